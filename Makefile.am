@@ -1,0 +1,72 @@
+# Non-recursive build: the engine library, the program, tests, benchmark.
+ACLOCAL_AMFLAGS = -I m4
+AM_CFLAGS = -std=c11 $(WARN_CFLAGS)
+AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src -I$(top_builddir)/src \
+	-DHP_PKGDATADIR='"$(pkgdatadir)"' -DHP_SRCDIR='"$(abs_top_srcdir)"' \
+	-DHP_BUILDDIR='"$(abs_top_builddir)"'
+
+# The engine: plain C over plain structs, no readline/curses/NLopt/gnuplot.
+noinst_LIBRARIES = libengine.a
+libengine_a_SOURCES = \
+	src/vec3.h src/xalloc.h src/xalloc.c src/geom.h src/geom.c \
+	src/solve.h src/solve.c src/kind-macpherson.c src/kind-wishbone.c \
+	src/charac.h src/charac.c src/sweep.h src/sweep.c \
+	src/design.h src/design.c
+
+# The command layer: the language, reports and files; no terminal code.
+noinst_LIBRARIES += libcmd.a
+libcmd_a_SOURCES = \
+	src/session.h src/session.c \
+	src/cmd.h src/cmd.c src/cmd-table.c src/handlers.h \
+	src/cmd-design.c src/cmd-show.c src/cmd-analysis.c src/cmd-file.c \
+	src/cmd-session.c src/help.h src/help.c src/param.h src/param.c \
+	src/report.h src/report.c src/save.h src/save.c src/script.h src/script.c \
+	src/strbuf.h src/strbuf.c src/preset.h src/preset.c
+nodist_libcmd_a_SOURCES = src/presets-data.c
+
+# The front ends.
+bin_PROGRAMS = hardpoint
+hardpoint_SOURCES = src/main.c src/repl.h src/repl.c
+hardpoint_CFLAGS = $(AM_CFLAGS) $(READLINE_CFLAGS) $(NCURSES_CFLAGS) $(NLOPT_CFLAGS)
+hardpoint_LDADD = libcmd.a libengine.a $(READLINE_LIBS) $(NCURSES_LIBS) $(NLOPT_LIBS)
+
+PRESETS = presets/peugeot405.hp presets/family-optimized.hp presets/sports.hp \
+	presets/suv.hp presets/suv-optimized.hp
+presetsdir = $(pkgdatadir)/presets
+dist_presets_DATA = $(PRESETS)
+
+src/presets-data.c: $(PRESETS) $(srcdir)/presets/embed.sh
+	$(AM_V_GEN)$(MKDIR_P) src && sh $(srcdir)/presets/embed.sh $@ $(addprefix $(srcdir)/,$(PRESETS))
+BUILT_SOURCES = src/presets-data.c
+CLEANFILES = src/presets-data.c
+
+helpdir = $(pkgdatadir)/help
+dist_help_DATA = $(wildcard $(srcdir)/help/*.txt)
+
+dist_man_MANS = man/hardpoint.1 man/hardpoint.5
+
+EXTRA_DIST = bootstrap presets/embed.sh README.md .ci/run
+
+# Tests: unit tests link the engine alone; the rest drive the program.
+check_PROGRAMS = tests/test-solve
+tests_test_solve_SOURCES = tests/test-solve.c tests/tap.h tests/presets-read.h
+tests_test_solve_LDADD = libengine.a
+
+TESTS = tests/test-solve
+TEST_EXTENSIONS = .sh
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+SH_LOG_DRIVER = $(LOG_DRIVER)
+SH_LOG_COMPILER = $(SHELL)
+AM_TESTS_ENVIRONMENT = HARDPOINT=$(abs_top_builddir)/hardpoint$(EXEEXT) \
+	HARDPOINT_DATADIR=$(abs_top_srcdir) srcdir=$(abs_top_srcdir) \
+	GNUPLOT='$(GNUPLOT)' TMUX_BIN='$(TMUX)'; export HARDPOINT HARDPOINT_DATADIR srcdir GNUPLOT TMUX_BIN;
+
+# Benchmark: figures, not pass/fail.
+EXTRA_PROGRAMS = bench/bench
+bench_bench_SOURCES = bench/bench.c
+bench_bench_LDADD = libcmd.a libengine.a
+bench_bench_CFLAGS = $(AM_CFLAGS) -O2
+.PHONY: bench
+bench: bench/bench$(EXEEXT)
+	./bench/bench$(EXEEXT)
+CLEANFILES += bench/bench$(EXEEXT)

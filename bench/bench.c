@@ -1,0 +1,73 @@
+/* bench.c - `make bench`: solver throughput in poses per second.
+ *
+ * A pose is one solved (travel, rack) state with all its characteristics.
+ * Figures only; nothing here passes or fails.  Uses the compiled-in
+ * presets through the command layer, so it measures what users run. */
+#include <stdio.h>
+#include <time.h>
+
+#include "cmd.h"
+#include "preset.h"
+#include "script.h"
+#include "session.h"
+#include "sweep.h"
+
+static double now(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void quiet(void *ctx, const char *text) { (void)ctx; (void)text; }
+
+static double poses_per_second(const struct rig *r, const struct sweep_spec *sp, size_t *n)
+{
+	struct table t;
+	const char *why;
+	double t0, dt;
+	int reps = 0;
+
+	table_init(&t);
+	t0 = now();
+	do {
+		sweep_run(r, sp, &t, &why);
+		reps++;
+		dt = now() - t0;
+	} while (dt < 0.5);
+	*n = t.n;
+	table_free(&t);
+	return (double)*n * reps / dt;
+}
+
+static void bench_preset(const char *name)
+{
+	struct session s;
+	const struct rig *r;
+	struct sweep_spec travel = { SWEEP_TRAVEL, { -80, 80, 1 }, { 0, 0, 1 } };
+	struct sweep_spec grid = { SWEEP_GRID, { -80, 80, 2 }, { -60, 60, 2 } };
+	size_t n;
+	double pps;
+
+	session_init(&s);
+	s.sink.out = s.sink.err = quiet;
+	script_run_text(&s, preset_find(name)->text, name);
+	r = session_rig(&s);
+	pps = poses_per_second(r, &travel, &n);
+	printf("%-18s %-10s travel sweep (%4zu poses): %6.2f M poses/s\n", name,
+	       geom_kind_name(r->g.kind), n, pps / 1e6);
+	pps = poses_per_second(r, &grid, &n);
+	printf("%-18s %-10s grid sweep   (%4zu poses): %6.2f M poses/s\n", name,
+	       geom_kind_name(r->g.kind), n, pps / 1e6);
+	session_free(&s);
+}
+
+int main(void)
+{
+	printf("hardpoint benchmark: one core, poses with all characteristics (target >= 2 M/s)\n");
+	bench_preset("peugeot405");
+	bench_preset("sports");
+	bench_preset("suv");
+	bench_preset("suv-optimized");
+	return 0;
+}

@@ -1,0 +1,114 @@
+/* cmd-design.c - commands that edit the design: type, point, move, set.
+ *
+ * Handlers validate everything before they write, and the dispatcher
+ * restores the design if they fail anyway. */
+#include <string.h>
+#include <strings.h>
+
+#include "cmd.h"
+#include "handlers.h"
+#include "param.h"
+
+
+int cmd_type(struct session *s, int argc, char **argv)
+{
+	int k;
+
+	if (argc == 1) {
+		session_out(s, "%s\n", geom_kind_name(s->d.g.kind));
+		return 0;
+	}
+	k = geom_kind_find(argv[1]);
+	if (k < 0)
+		return session_err(s, "unknown type '%.40s'; expected macpherson or wishbone", argv[1]);
+	s->d.g.kind = (enum geom_kind)k;
+	return 0;
+}
+
+static int find_point(struct session *s, const char *name)
+{
+	int pt = geom_point_find(name);
+	if (pt < 0)
+		session_err(s, "unknown point '%.40s'; expected one of A B C C0 D E F G B0 P", name);
+	return pt;
+}
+
+static int read_xyz(struct session *s, char **argv, vec3 *v)
+{
+	if (arg_number(s, "x", argv[0], &v->x) || arg_number(s, "y", argv[1], &v->y) ||
+	    arg_number(s, "z", argv[2], &v->z))
+		return -1;
+	return 0;
+}
+
+static void show_point(struct session *s, int pt)
+{
+	const struct geom *g = &s->d.g;
+	if (!geom_has(g, pt)) {
+		session_out(s, "%-3s (not defined)\n", geom_point_name(pt));
+		return;
+	}
+	session_out(s, "%-3s %10.3f %10.3f %10.3f\n", geom_point_name(pt), g->pt[pt].x,
+	            g->pt[pt].y, g->pt[pt].z);
+}
+
+int cmd_point(struct session *s, int argc, char **argv)
+{
+	int pt = find_point(s, argv[1]);
+	vec3 v;
+
+	if (pt < 0)
+		return -1;
+	if (argc == 2) {
+		show_point(s, pt);
+		return 0;
+	}
+	if (argc == 3 && strcasecmp(argv[2], "none") == 0) {
+		if (pt != PT_F && pt != PT_G)
+			return session_err(s, "only the optional points F and G can be removed");
+		geom_clear_point(&s->d.g, pt);
+		return 0;
+	}
+	if (argc != 5)
+		return session_err(s, "expected X Y Z (mm) or 'none'; usage: point NAME [X Y Z | none]");
+	if (read_xyz(s, argv + 2, &v) < 0)
+		return -1;
+	geom_set_point(&s->d.g, pt, v);
+	return 0;
+}
+
+int cmd_move(struct session *s, int argc, char **argv)
+{
+	int pt = find_point(s, argv[1]);
+	vec3 v;
+
+	(void)argc;
+	if (pt < 0)
+		return -1;
+	if (!geom_has(&s->d.g, pt))
+		return session_err(s, "point %s is not defined; set it with 'point'", geom_point_name(pt));
+	if (read_xyz(s, argv + 2, &v) < 0)
+		return -1;
+	geom_set_point(&s->d.g, pt, v3_add(s->d.g.pt[pt], v));
+	return 0;
+}
+
+int cmd_set(struct session *s, int argc, char **argv)
+{
+	const struct param *p = param_find(argv[1]);
+	const char *why;
+
+	if (!p)
+		return session_err(s, "unknown setting '%.40s' (type 'show params' for the list)", argv[1]);
+	if (argc == 2) {
+		struct strbuf b;
+		sb_init(&b);
+		param_format(p, &s->d, &b);
+		session_out(s, "%s %s\n", p->name, sb_str(&b));
+		sb_free(&b);
+		return 0;
+	}
+	if ((why = param_set(p, &s->d, argc - 2, argv + 2)) != NULL)
+		return session_err(s, "%s: %s", p->name, why);
+	return 0;
+}

@@ -1,0 +1,53 @@
+/* cmd-session.c - session commands: undo, redo, echo, quit. */
+#include <string.h>
+#include <strings.h>
+
+#include "cmd.h"
+#include "handlers.h"
+#include "strbuf.h"
+
+int cmd_undo(struct session *s, int argc, char **argv)
+{
+	(void)argc; (void)argv;
+	if (session_undo(s) != 0)
+		return session_err(s, "nothing to undo");
+	return 0;
+}
+
+int cmd_redo(struct session *s, int argc, char **argv)
+{
+	(void)argc; (void)argv;
+	if (session_redo(s) != 0)
+		return session_err(s, "nothing to redo");
+	return 0;
+}
+
+int cmd_echo(struct session *s, int argc, char **argv)
+{
+	struct strbuf b;
+
+	sb_init(&b);
+	for (int i = 1; i < argc; i++) {
+		if (i > 1)
+			sb_add(&b, " ");
+		sb_add(&b, argv[i]);
+	}
+	session_out(s, "%s\n", sb_str(&b));
+	sb_free(&b);
+	return 0;
+}
+
+int cmd_quit(struct session *s, int argc, char **argv)
+{
+	int force = argc > 1 && (strcasecmp(argv[1], "force") == 0 || strcmp(argv[1], "!") == 0);
+
+	if (argc > 1 && !force)
+		return session_err(s, "unknown option '%.40s'; usage: quit [force]", argv[1]);
+	if (!force && s->interactive && session_dirty(s)) {
+		if (!s->sink.confirm ||
+		    !s->sink.confirm(s->sink.ctx, "The design has unsaved changes. Quit anyway? [y/N] "))
+			return 0;
+	}
+	s->quit = 1;
+	return 0;
+}

@@ -1,0 +1,101 @@
+/* cmd-show.c - show: read any part of the design or of the last results. */
+#include <string.h>
+#include <strings.h>
+
+#include "cmd.h"
+#include "handlers.h"
+#include "param.h"
+#include "report.h"
+
+static int show_points(struct session *s)
+{
+	const struct geom *g = &s->d.g;
+	session_out(s, "%s: hard points (mm), forward %s, outward %s, %s wheel\n",
+	            geom_kind_name(g->kind), g->frame.fwd > 0 ? "+x" : "-x",
+	            g->frame.out > 0 ? "+y" : "-y", g->frame.side == SIDE_LEFT ? "left" : "right");
+	session_out(s, "      %10s %10s %10s\n", "x", "y", "z");
+	for (int i = 0; i < PT_COUNT; i++) {
+		if (!geom_has(g, i) && ((geom_kind_required(g->kind) >> i) & 1) == 0 &&
+		    g->kind != GEOM_WISHBONE)
+			continue;
+		if (geom_has(g, i))
+			session_out(s, "  %-3s %10.3f %10.3f %10.3f  %s\n", geom_point_name(i), g->pt[i].x,
+			            g->pt[i].y, g->pt[i].z, geom_point_summary(g->kind, i));
+		else
+			session_out(s, "  %-3s %32s  %s\n", geom_point_name(i), "(not defined)",
+			            geom_point_summary(g->kind, i));
+	}
+	return 0;
+}
+
+static int show_params(struct session *s)
+{
+	size_t n;
+	const struct param *p = param_table(&n);
+	struct strbuf b;
+
+	sb_init(&b);
+	for (size_t i = 0; i < n; i++) {
+		size_t start = b.n;
+		sb_printf(&b, "  %-14s ", p[i].name);
+		param_format(&p[i], &s->d, &b);
+		while (b.n - start < 34)
+			sb_add(&b, " ");
+		sb_printf(&b, " %-4s %s\n", p[i].unit, p[i].help);
+	}
+	session_out(s, "%s", sb_str(&b));
+	sb_free(&b);
+	return 0;
+}
+
+static int show_pose(struct session *s)
+{
+	char *argv[] = { "solve", "0", "0" };
+	return cmd_solve(s, 3, argv);
+}
+
+static int show_sweep(struct session *s)
+{
+	if (!s->have_table)
+		return session_err(s, "no sweep yet: run 'sweep travel', 'sweep rack' or 'sweep grid'");
+	report_table(s, &s->table);
+	return 0;
+}
+
+static int show_all(struct session *s)
+{
+	if (show_points(s) || show_params(s))
+		return -1;
+	return report_statics(s);
+}
+
+static int (*const topic_fn[])(struct session *) = {
+	show_points, show_params, report_statics, show_pose, show_sweep, show_all,
+};
+static const struct choice topics[] = {
+	{ "points", 0 }, { "params", 1 }, { "statics", 2 }, { "pose", 3 }, { "sweep", 4 },
+	{ "all", 5 }, { NULL, 0 },
+};
+
+int cmd_show(struct session *s, int argc, char **argv)
+{
+	const char *what = argc > 1 ? argv[1] : "all";
+	const struct param *p;
+	int t = choice_find(topics, what);
+
+	if (t >= 0)
+		return topic_fn[t](s);
+	if ((p = param_find(what)) != NULL) {
+		struct strbuf b;
+		sb_init(&b);
+		param_format(p, &s->d, &b);
+		session_out(s, "%s %s\n", p->name, sb_str(&b));
+		sb_free(&b);
+		return 0;
+	}
+	if (geom_point_find(what) >= 0) {
+		char *av[] = { "point", argv[1] };
+		return cmd_point(s, 2, av);
+	}
+	return session_err(s, "nothing called '%.40s'; expected points, params, statics, pose, sweep, all, a setting or a point", what);
+}

@@ -1,0 +1,68 @@
+/* cmd-table.c - the command table: every command described once, as data.
+ *
+ * Order is the order `help` lists them in.  Later issues add their rows
+ * here and their handlers in a cmd-*.c of their own. */
+#include "cmd.h"
+#include "handlers.h"
+
+static const char *const type_words[] = { "macpherson", "wishbone", NULL };
+static const char *const show_words[] = { "points", "params", "statics", "pose", "sweep", "all", NULL };
+static const char *const sweep_words[] = { "travel", "rack", "grid", NULL };
+static const char *const export_words[] = { "csv", NULL };
+
+static const struct cmd table[] = {
+	{ .name = "preset", .usage = "preset [NAME]", .min_args = 0, .max_args = 1,
+	  .summary = "list the built-in designs, or load one", .flags = CMD_CHANGES,
+	  .run = cmd_preset, .complete = CMPL_PRESET },
+	{ .name = "load", .usage = "load FILE", .min_args = 1, .max_args = 1,
+	  .summary = "replace the design by the one a design file builds", .flags = CMD_CHANGES,
+	  .run = cmd_load, .complete = CMPL_FILE },
+	{ .name = "save", .usage = "save [FILE]", .min_args = 0, .max_args = 1,
+	  .summary = "write the design as the commands that rebuild it (atomic)",
+	  .run = cmd_save, .complete = CMPL_FILE },
+	{ .name = "type", .usage = "type [macpherson|wishbone]", .min_args = 0, .max_args = 1,
+	  .summary = "show or switch the suspension topology", .flags = CMD_CHANGES,
+	  .run = cmd_type, .complete = CMPL_WORDS, .words = type_words },
+	{ .name = "point", .usage = "point NAME [X Y Z | none]", .min_args = 1, .max_args = 4,
+	  .summary = "show or set a hard point (mm, hard-point frame)", .flags = CMD_CHANGES,
+	  .run = cmd_point, .complete = CMPL_POINT },
+	{ .name = "move", .usage = "move NAME DX DY DZ", .min_args = 4, .max_args = 4,
+	  .summary = "move a hard point by an offset (mm)", .flags = CMD_CHANGES,
+	  .run = cmd_move, .complete = CMPL_POINT },
+	{ .name = "set", .usage = "set NAME [VALUE...]", .min_args = 1, .max_args = 4,
+	  .summary = "show or change a setting (show params lists them)", .flags = CMD_CHANGES,
+	  .run = cmd_set, .complete = CMPL_PARAM },
+	{ .name = "show", .usage = "show [points|params|statics|pose|sweep|all|SETTING|POINT]",
+	  .min_args = 0, .max_args = 1, .summary = "show the design, its statics or the last sweep",
+	  .run = cmd_show, .complete = CMPL_WORDS, .words = show_words },
+	{ .name = "solve", .usage = "solve [TRAVEL [RACK]]", .min_args = 0, .max_args = 2,
+	  .summary = "solve one pose (mm) and print all its characteristics", .run = cmd_solve },
+	{ .name = "sweep", .usage = "sweep travel|rack|grid [FROM TO STEP] [rack R|travel Z]",
+	  .min_args = 1, .max_args = 7, .summary = "sweep wheel travel, rack travel or both and tabulate",
+	  .run = cmd_sweep, .complete = CMPL_WORDS, .words = sweep_words },
+	{ .name = "export", .usage = "export csv FILE|-", .min_args = 2, .max_args = 2,
+	  .summary = "write the last sweep as CSV to a file or standard output",
+	  .run = cmd_export, .complete = CMPL_WORDS, .words = export_words },
+	{ .name = "undo", .usage = "undo", .min_args = 0, .max_args = 0,
+	  .summary = "undo the last change of the design", .run = cmd_undo },
+	{ .name = "redo", .usage = "redo", .min_args = 0, .max_args = 0,
+	  .summary = "redo what undo undid", .run = cmd_redo },
+	{ .name = "diff", .usage = "diff [FILE]", .min_args = 0, .max_args = 1,
+	  .summary = "compare the design with the loaded one, or with a file",
+	  .run = cmd_diff, .complete = CMPL_FILE },
+	{ .name = "source", .usage = "source FILE", .min_args = 1, .max_args = 1,
+	  .summary = "run the commands of a file", .run = cmd_source, .complete = CMPL_FILE },
+	{ .name = "echo", .usage = "echo [TEXT...]", .min_args = 0, .max_args = -1,
+	  .summary = "print a line of text", .run = cmd_echo },
+	{ .name = "help", .alias = "?", .usage = "help [TOPIC | -k WORD]", .min_args = 0, .max_args = 2,
+	  .summary = "list help topics, show one, or search them", .run = cmd_help,
+	  .complete = CMPL_TOPIC },
+	{ .name = "quit", .alias = "exit", .usage = "quit [force]", .min_args = 0, .max_args = 1,
+	  .summary = "leave hardpoint (asks first if the design is unsaved)", .run = cmd_quit },
+};
+
+const struct cmd *cmd_table(size_t *n)
+{
+	*n = sizeof table / sizeof table[0];
+	return table;
+}

@@ -1,0 +1,70 @@
+/* cmd.h - the command table, lookup, tokenizing and dispatch.
+ *
+ * Every command is described once, as data (DESIGN.md section 2): the same
+ * row drives dispatch (exact name, alias, unique prefix), the arity check
+ * and its usage line, help listings, completion, and the tests that check
+ * every command has a help topic and a man-page entry.  Sub-choices are
+ * small tables looked up the same way. */
+#ifndef HP_CMD_H
+#define HP_CMD_H
+
+#include <stddef.h>
+
+#include "session.h"
+
+enum {
+	CMD_CHANGES = 1 << 0,  /* may change the design: snapshot, undo */
+	CMD_TTY = 1 << 1,      /* needs a terminal */
+};
+
+enum cmd_complete {
+	CMPL_NONE, CMPL_COMMAND, CMPL_POINT, CMPL_PARAM, CMPL_PRESET, CMPL_FILE,
+	CMPL_TOPIC, CMPL_WORDS,
+};
+
+struct cmd {
+	const char *name;
+	const char *alias;     /* may be NULL */
+	const char *usage;     /* synopsis, starting with the name */
+	const char *summary;   /* one line */
+	int min_args, max_args; /* not counting the name; max -1 = no limit */
+	unsigned flags;
+	int (*run)(struct session *s, int argc, char **argv); /* 0, or -1 after an error */
+	enum cmd_complete complete;  /* what the first argument is */
+	const char *const *words;    /* CMPL_WORDS: the first argument's choices */
+};
+
+/* The table, in the order help lists it. */
+const struct cmd *cmd_table(size_t *n);
+
+/* Look up by exact name, alias, then unique prefix.  NULL if none; then
+ * *ambiguous is set to 1 when several matched. */
+const struct cmd *cmd_find(const char *name, int *ambiguous);
+
+/* Run one line: ';' separates commands, '#' starts a comment, quotes
+ * group words.  Returns 0, or -1 after reporting the first error. */
+int cmd_run_line(struct session *s, const char *line);
+int cmd_run_argv(struct session *s, int argc, char **argv);
+
+/* A choice among words: exact, then unique prefix; -1 if none. */
+struct choice { const char *name; int value; };
+int choice_find(const struct choice *c, const char *word);
+/* "a|b|c" of a choice list, for messages (static buffer). */
+const char *choice_list(const struct choice *c);
+
+/* Argument parsing that reports its own errors.  what names the argument
+ * in the message.  Numbers must be finite and within +-1e6. */
+int arg_number(struct session *s, const char *what, const char *text, double *out);
+int arg_count(struct session *s, const char *what, const char *text, long lo, long hi, long *out);
+int arg_choice(struct session *s, const char *what, const struct choice *c,
+               const char *text, int *out);
+
+/* Tokenize a line into words (at most max).  Returns the count, or -1 with
+ * a static reason in *why.  Words point into buf, which must hold the line.
+ * *rest gets the text after a top-level ';', or NULL. */
+int cmd_split(char *buf, char **argv, int max, const char **rest, const char **why);
+
+#define CMD_MAX_LINE 4096
+#define CMD_MAX_ARGS 64
+
+#endif

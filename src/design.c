@@ -1,0 +1,12 @@
+/* design.c - defaults of a design value. */
+#include "design.h"
+
+#include <string.h>
+
+void design_init(struct design *d)
+{
+	memset(d, 0, sizeof *d);
+	geom_init(&d->g);
+	d->travel = (struct range){ -80, 80, 10 };
+	d->rack = (struct range){ -60, 60, 10 };
+}

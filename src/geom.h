@@ -1,0 +1,75 @@
+/* geom.h - the design: topology, hard points, wheel and vehicle data.
+ *
+ * A plain value type the whole program shares.  Hard points are stored in
+ * the hard-point frame the user types them in; the frame record says how the
+ * car sits in it.  Nothing here solves or prints. */
+#ifndef HP_GEOM_H
+#define HP_GEOM_H
+
+#include "vec3.h"
+
+enum geom_kind { GEOM_MACPHERSON, GEOM_WISHBONE, GEOM_NKINDS };
+
+/* Hard points, thesis names (chapter 3, Figures 11 and 13). */
+enum geom_pt {
+	PT_A, PT_B, PT_C, PT_C0, PT_D, PT_E, PT_F, PT_G, PT_B0, PT_P, PT_COUNT
+};
+
+enum geom_side { SIDE_LEFT, SIDE_RIGHT };
+
+struct geom_frame {
+	int fwd;  /* +1: forward is +x, -1: forward is -x */
+	int out;  /* +1: outward (for the modelled wheel) is +y, -1: -y */
+	enum geom_side side; /* which wheel of the car the points describe */
+};
+
+struct geom {
+	enum geom_kind kind;
+	vec3 pt[PT_COUNT];
+	unsigned has;            /* bit per point: set when the design defines it */
+	double radius;           /* loaded wheel radius R, mm */
+	double camber0, toe0;    /* static camber and toe at design, deg */
+	struct geom_frame frame;
+	double track;            /* mm; 0 = from the geometry (2 |P.y - centre|) */
+	double centre_y;         /* y of the vehicle centre plane, mm */
+	double wheelbase;        /* mm */
+	double turn_radius;      /* minimum turning radius, mm (at the CG) */
+	double rear_to_cg;       /* rear axle to CG, longitudinal, mm */
+};
+
+/* Name <-> index of hard points.  geom_point_find returns -1 if unknown;
+ * matching ignores case. */
+int geom_point_find(const char *name);
+const char *geom_point_name(int pt);
+const char *geom_point_summary(enum geom_kind kind, int pt);
+
+/* Topology names, "macpherson" / "wishbone"; find returns -1 if unknown and
+ * accepts the aliases "strut", "dw", "double-wishbone". */
+int geom_kind_find(const char *name);
+const char *geom_kind_name(enum geom_kind kind);
+
+/* The points topology kind needs, as a bit mask over enum geom_pt. */
+unsigned geom_kind_required(enum geom_kind kind);
+
+void geom_init(struct geom *g);      /* empty design with defaults */
+int geom_has(const struct geom *g, int pt);
+void geom_set_point(struct geom *g, int pt, vec3 p);
+void geom_clear_point(struct geom *g, int pt);
+
+/* The track the steering and statics use: the setting, or from geometry. */
+double geom_track(const struct geom *g);
+
+/* Unit vectors of the vehicle in the hard-point frame. */
+vec3 geom_fwd(const struct geom *g);
+vec3 geom_out(const struct geom *g);
+
+/* Check the design can be solved at all: the points its kind needs, finite
+ * values, no coincident pivots.  Returns NULL if fine, else a static
+ * one-line reason. */
+const char *geom_check(const struct geom *g);
+
+/* The same design with every point mirrored in the vehicle centre plane:
+ * the other wheel of the axle, in the same hard-point frame. */
+void geom_mirror(const struct geom *src, struct geom *dst);
+
+#endif

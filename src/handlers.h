@@ -1,0 +1,31 @@
+/* handlers.h - every command handler, for the command table.
+ *
+ * Each takes the session and argv (argv[0] is the command name as typed),
+ * returns 0 or -1 after reporting one error line. */
+#ifndef HP_HANDLERS_H
+#define HP_HANDLERS_H
+
+#include "session.h"
+
+#define HANDLER(name) int cmd_##name(struct session *s, int argc, char **argv)
+
+HANDLER(type);
+HANDLER(point);
+HANDLER(move);
+HANDLER(set);
+HANDLER(show);
+HANDLER(preset);
+HANDLER(load);
+HANDLER(save);
+HANDLER(diff);
+HANDLER(solve);
+HANDLER(sweep);
+HANDLER(export);
+HANDLER(undo);
+HANDLER(redo);
+HANDLER(source);
+HANDLER(echo);
+HANDLER(help);
+HANDLER(quit);
+
+#endif

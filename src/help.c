@@ -1,0 +1,196 @@
+/* help.c - the help command: list topics, show one, search them. */
+#include "help.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <unistd.h>
+
+#include "cmd.h"
+#include "handlers.h"
+#include "strbuf.h"
+
+#ifndef HP_PKGDATADIR
+#define HP_PKGDATADIR "/usr/local/share/hardpoint"
+#endif
+#ifndef HP_SRCDIR
+#define HP_SRCDIR "."
+#endif
+#ifndef HP_BUILDDIR
+#define HP_BUILDDIR "."
+#endif
+
+static int running_from_build_tree(void)
+{
+	char exe[PATH_MAX], *slash, *build;
+	ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+	int same;
+
+	if (n <= 0)
+		return 0;
+	exe[n] = '\0';
+	if (!(slash = strrchr(exe, '/')))
+		return 0;
+	*slash = '\0';
+	if (!(build = realpath(HP_BUILDDIR, NULL)))
+		return 0;
+	same = strcmp(exe, build) == 0;
+	free(build);
+	return same;
+}
+
+const char *help_dir(void)
+{
+	static char dir[PATH_MAX];
+	const char *env = getenv("HARDPOINT_DATADIR");
+
+	if (env && *env)
+		snprintf(dir, sizeof dir, "%s/help", env);
+	else if (running_from_build_tree())
+		snprintf(dir, sizeof dir, "%s/help", HP_SRCDIR);
+	else
+		snprintf(dir, sizeof dir, "%s/help", HP_PKGDATADIR);
+	return dir;
+}
+
+static int valid_topic(const char *name)
+{
+	if (!*name || strlen(name) > 64)
+		return 0;
+	for (const char *p = name; *p; p++)
+		if (!((*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') || *p == '-'))
+			return 0;
+	return 1;
+}
+
+static FILE *open_topic(const char *name)
+{
+	char path[PATH_MAX];
+	if (!valid_topic(name))
+		return NULL;
+	snprintf(path, sizeof path, "%s/%s.txt", help_dir(), name);
+	return fopen(path, "r");
+}
+
+static void print_file(struct session *s, FILE *f)
+{
+	char line[1024];
+	while (fgets(line, sizeof line, f))
+		session_out(s, "%s", line);
+}
+
+static int is_command_topic(const char *name)
+{
+	size_t n;
+	const struct cmd *t = cmd_table(&n);
+	for (size_t i = 0; i < n; i++)
+		if (strcmp(t[i].name, name) == 0)
+			return 1;
+	return 0;
+}
+
+static int topic_names(char names[][72], int max)
+{
+	DIR *d = opendir(help_dir());
+	struct dirent *e;
+	int k = 0;
+
+	if (!d)
+		return 0;
+	while ((e = readdir(d)) != NULL && k < max) {
+		size_t len = strlen(e->d_name);
+		if (len > 4 && len < 70 && strcmp(e->d_name + len - 4, ".txt") == 0) {
+			memcpy(names[k], e->d_name, len - 4);
+			names[k++][len - 4] = '\0';
+		}
+	}
+	closedir(d);
+	qsort(names, (size_t)k, sizeof names[0], (int (*)(const void *, const void *))strcmp);
+	return k;
+}
+
+static int list_topics(struct session *s)
+{
+	size_t n;
+	const struct cmd *t = cmd_table(&n);
+	char names[128][72];
+	int k = topic_names(names, 128), any = 0;
+
+	session_out(s, "Commands (help COMMAND for one; abbreviate to any unique prefix):\n");
+	for (size_t i = 0; i < n; i++)
+		session_out(s, "  %-9s %s\n", t[i].name, t[i].summary);
+	for (int i = 0; i < k; i++)
+		if (!is_command_topic(names[i])) {
+			session_out(s, any++ ? " %s" : "Other topics:\n  %s", names[i]);
+		}
+	if (any)
+		session_out(s, "\n");
+	if (k == 0)
+		session_out(s, "(help topics not found in %s; set HARDPOINT_DATADIR)\n", help_dir());
+	session_out(s, "help -k WORD searches every topic.\n");
+	return 0;
+}
+
+static int search_topics(struct session *s, const char *word)
+{
+	char names[128][72], line[1024];
+	int k = topic_names(names, 128), hits = 0;
+
+	for (int i = 0; i < k; i++) {
+		FILE *f = open_topic(names[i]);
+		long no = 0;
+		if (!f)
+			continue;
+		while (fgets(line, sizeof line, f)) {
+			no++;
+			if (strcasestr(line, word)) {
+				session_out(s, "%-14s %s", names[i], line);
+				hits++;
+				break;
+			}
+		}
+		fclose(f);
+	}
+	if (!hits)
+		session_out(s, "no topic mentions '%s'\n", word);
+	return 0;
+}
+
+static int show_topic(struct session *s, const char *word)
+{
+	int amb;
+	const struct cmd *c = cmd_find(word, &amb);
+	const char *name = c ? c->name : word;
+	FILE *f = open_topic(name);
+
+	if (!f && !c)
+		return session_err(s, "no help topic '%.40s' (type 'help' for the list)", word);
+	if (!f) {
+		session_out(s, "%s\n    %s\n", c->usage, c->summary);
+		return 0;
+	}
+	print_file(s, f);
+	fclose(f);
+	return 0;
+}
+
+int cmd_help(struct session *s, int argc, char **argv)
+{
+	const char *cmd = s->cmd;
+	int rc;
+
+	s->cmd = NULL;
+	if (argc == 1)
+		rc = list_topics(s);
+	else if (strcmp(argv[1], "-k") == 0)
+		rc = argc == 3 ? search_topics(s, argv[2])
+		               : session_err(s, "help: usage: help -k WORD");
+	else
+		rc = show_topic(s, argv[1]);
+	s->cmd = cmd;
+	return rc;
+}

@@ -1,0 +1,84 @@
+/* kind-macpherson.c - the MacPherson strut topology driver.
+ *
+ * The strut axis is rigid in the upright and must pass through the top mount
+ * C0.  With A placed by the lower arm, the distance d of A from that axis is
+ * a body constant, so the angle between the axis and A->C0 follows from
+ * |A C0| alone; what is left is a rotation about A-C0, which the tie rod
+ * fixes (solve.c).  No I/O. */
+#include "solve.h"
+
+/* A unit vector perpendicular to unit a. */
+static vec3 perp(vec3 a)
+{
+	vec3 t = fabs(a.x) < 0.6 ? v3(1, 0, 0) : v3(0, 1, 0);
+	return v3_unit(v3_cross(a, t));
+}
+
+static enum solve_status mac_setup(struct rig *r)
+{
+	struct rig_mac *m = &r->u.mac;
+	const vec3 *p = r->g.pt;
+	vec3 h;
+	double along;
+
+	m->u = v3_unit(v3_sub(p[PT_C0], p[PT_C]));
+	along = v3_dot(v3_sub(p[PT_A], p[PT_C]), m->u);
+	h = v3_axpy(p[PT_C], along, m->u);
+	m->d = v3_dist(p[PT_A], h);
+	m->e1 = m->d > 1e-9 ? v3_scale(v3_sub(h, p[PT_A]), 1.0 / m->d) : perp(m->u);
+	m->sig_c = v3_dot(v3_sub(p[PT_C], p[PT_A]), m->u);
+	m->sig_s = v3_dot(v3_sub(p[PT_C0], p[PT_A]), m->u) >= 0 ? 1.0 : -1.0;
+	return SOLVE_OK;
+}
+
+static enum solve_status mac_upright(const struct rig *r, struct chain *c)
+{
+	const struct rig_mac *m = &r->u.mac;
+	vec3 w = v3_sub(r->g.pt[PT_C0], c->A);
+	double L2 = v3_norm2(w), s2 = L2 - m->d * m->d, s, L;
+	vec3 b;
+
+	if (!(s2 > 1e-12))
+		return SOLVE_STRUT;
+	s = m->sig_s * sqrt(s2);
+	L = sqrt(L2);
+	b = v3_scale(v3_axpy(v3_scale(m->e1, m->d), s, m->u), 1.0 / L);
+	c->k = v3_scale(w, 1.0 / L);
+	if (v3_dot(b, c->k) < -0.999999)
+		return SOLVE_STRUT;
+	c->Mc = m3_rot_between(b, c->k);
+	c->Q = r->g.pt[PT_C0];
+	c->strut = s - m->sig_c;
+	c->dstrut = -v3_dot(w, c->dA) / s;
+	return SOLVE_OK;
+}
+
+static void mac_rows(const struct rig *r, const struct chain *c, vec3 row[2], double rhs[2])
+{
+	vec3 u = m3_apply(c->M, r->u.mac.u);
+	vec3 w = v3_sub(r->g.pt[PT_C0], c->A);
+	vec3 ea = perp(u), eb = v3_cross(u, ea);
+
+	row[0] = v3_cross(w, ea);
+	rhs[0] = -v3_dot(c->dA, ea);
+	row[1] = v3_cross(w, eb);
+	rhs[1] = -v3_dot(c->dA, eb);
+}
+
+static double mac_residual(const struct rig *r, const struct chain *c)
+{
+	vec3 u = m3_apply(c->M, r->u.mac.u);
+	return v3_norm(v3_cross(v3_sub(r->g.pt[PT_C0], c->C), u));
+}
+
+const struct kind_ops kind_macpherson = {
+	.name = "macpherson",
+	.summary = "MacPherson strut: lower arm D-E-A, strut C-C0, tie rod B-B0",
+	/* lower arm, upright, strut rod, tie rod, rack; D-E revolute, strut and
+	 * rack prismatic, B0 universal, A, B, C0 spherical (thesis eq. 3-3) */
+	.bodies = 5, .revolute = 1, .prismatic = 2, .universal = 1, .spherical = 3,
+	.setup = mac_setup,
+	.upright = mac_upright,
+	.rows = mac_rows,
+	.residual = mac_residual,
+};

@@ -1,0 +1,141 @@
+/* main.c - command line, start-up and batch mode.
+ *
+ * Loads the built-in default design, then runs -c commands, -f files and
+ * FILE arguments in order, or standard input when it is not a terminal, or
+ * the interactive REPL.  The only place that calls exit(). */
+#include <getopt.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cmd.h"
+#include "config.h"
+#include "preset.h"
+#include "repl.h"
+#include "script.h"
+#include "session.h"
+
+enum { EXIT_CMD = 1, EXIT_USAGE = 2 };
+
+static void out_stdout(void *ctx, const char *text) { (void)ctx; fputs(text, stdout); }
+static void err_stderr(void *ctx, const char *text)
+{
+	(void)ctx;
+	fflush(stdout);
+	fputs(text, stderr);
+}
+
+static void usage(FILE *f)
+{
+	fprintf(f,
+	        "Usage: hardpoint [OPTION]... [FILE]...\n"
+	        "Kinematics of MacPherson and double-wishbone front suspensions and their steering.\n"
+	        "\n"
+	        "With no FILE, -f or -c: an interactive session if standard input is a terminal,\n"
+	        "else the commands on standard input.  Starts on the Peugeot 405 preset.\n"
+	        "\n"
+	        "  -f, --file=FILE       run the commands in FILE (as a FILE argument does)\n"
+	        "  -c, --command=CMDS    run CMDS (';' separates commands)\n"
+	        "  -k, --keep-going      in batch mode, go on after a failed command\n"
+	        "  -q, --quiet           no start-up banner\n"
+	        "  -h, --help            show this help and exit\n"
+	        "  -V, --version         show the version and exit\n"
+	        "\n"
+	        "Exit status: 0 success, 1 a command failed, 2 bad command line.\n"
+	        "Type 'help' in hardpoint for the commands; see hardpoint(1) and hardpoint(5).\n");
+}
+
+struct job { char kind; const char *arg; }; /* 'c' command, 'f' file */
+
+struct opts {
+	struct job *jobs;
+	int njobs, quiet, keep_going;
+};
+
+static int parse_args(int argc, char **argv, struct opts *o)
+{
+	static const struct option lo[] = {
+		{ "file", required_argument, NULL, 'f' }, { "command", required_argument, NULL, 'c' },
+		{ "keep-going", no_argument, NULL, 'k' }, { "quiet", no_argument, NULL, 'q' },
+		{ "help", no_argument, NULL, 'h' }, { "version", no_argument, NULL, 'V' },
+		{ NULL, 0, NULL, 0 },
+	};
+	int c;
+
+	o->jobs = calloc((size_t)argc + 1, sizeof *o->jobs);
+	if (!o->jobs)
+		return EXIT_USAGE;
+	while ((c = getopt_long(argc, argv, "+f:c:kqhV", lo, NULL)) != -1) {
+		switch (c) {
+		case 'f': case 'c': o->jobs[o->njobs++] = (struct job){ (char)c, optarg }; break;
+		case 'k': o->keep_going = 1; break;
+		case 'q': o->quiet = 1; break;
+		case 'h': usage(stdout); exit(0);
+		case 'V': printf("hardpoint %s\n", PACKAGE_VERSION); exit(0);
+		default: usage(stderr); return EXIT_USAGE;
+		}
+	}
+	for (; optind < argc; optind++)
+		o->jobs[o->njobs++] = (struct job){ 'f', argv[optind] };
+	return 0;
+}
+
+static int load_default(struct session *s)
+{
+	const struct preset *p = preset_find(PRESET_DEFAULT);
+	if (!p || script_run_text(s, p->text, "preset " PRESET_DEFAULT) != 0)
+		return -1;
+	s->base = s->d;
+	return 0;
+}
+
+static int run_jobs(struct session *s, const struct opts *o)
+{
+	int rc = 0;
+	for (int i = 0; i < o->njobs && !s->quit; i++) {
+		struct script_loc loc = { "-c", 1, NULL };
+		int r;
+		if (o->jobs[i].kind == 'c') {
+			s->loc = &loc;
+			r = cmd_run_line(s, o->jobs[i].arg);
+			s->loc = NULL;
+		} else {
+			r = script_run_file(s, o->jobs[i].arg);
+		}
+		if (r != 0) {
+			rc = EXIT_CMD;
+			if (!s->keep_going)
+				break;
+		}
+	}
+	return rc;
+}
+
+int main(int argc, char **argv)
+{
+	struct session s;
+	struct opts o = { 0 };
+	int rc = parse_args(argc, argv, &o);
+
+	if (rc)
+		return rc;
+	signal(SIGPIPE, SIG_IGN);
+	session_init(&s);
+	s.sink.out = out_stdout;
+	s.sink.err = err_stderr;
+	s.keep_going = o.keep_going;
+	if (load_default(&s) != 0)
+		return EXIT_CMD;
+	if (o.njobs)
+		rc = run_jobs(&s, &o);
+	else if (isatty(STDIN_FILENO))
+		rc = repl_run(&s, o.quiet);
+	else
+		rc = script_run_stream(&s, stdin, "<stdin>") ? EXIT_CMD : 0;
+	fflush(stdout);
+	session_free(&s);
+	free(o.jobs);
+	return rc;
+}

@@ -1,0 +1,164 @@
+/* param.c - the settings table, and the generic set and format. */
+#include "param.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#define G(f) offsetof(struct design, g.f)
+#define D(f) offsetof(struct design, f)
+
+static const struct param params[] = {
+	{ "radius", P_NUMBER, "mm", 50, 2000, G(radius), "loaded wheel radius R" },
+	{ "static-camber", P_NUMBER, "deg", -15, 15, G(camber0), "camber at design, + top outward" },
+	{ "static-toe", P_NUMBER, "deg", -15, 15, G(toe0), "toe at design, + toe-in" },
+	{ "forward", P_XSIGN, "", 0, 0, G(frame.fwd), "which way the car's forward points in the hard-point frame: +x or -x" },
+	{ "outward", P_YSIGN, "", 0, 0, G(frame.out), "which way is outward for the modelled wheel: +y or -y" },
+	{ "side", P_SIDE, "", 0, 0, G(frame.side), "which wheel the hard points describe: left or right" },
+	{ "track", P_TRACK, "mm", 100, 5000, G(track), "vehicle track; auto = twice the wheel centre's distance from the centre plane" },
+	{ "centre", P_NUMBER, "mm", -1e5, 1e5, G(centre_y), "y of the vehicle centre plane in the hard-point frame" },
+	{ "wheelbase", P_NUMBER, "mm", 100, 10000, G(wheelbase), "vehicle wheelbase" },
+	{ "turn-radius", P_NUMBER, "mm", 1000, 100000, G(turn_radius), "minimum turning radius, measured at the centre of mass" },
+	{ "rear-cg", P_NUMBER, "mm", 0, 10000, G(rear_to_cg), "longitudinal distance from the rear axle to the centre of mass" },
+	{ "travel", P_RANGE, "mm", -500, 500, D(travel), "default wheel-travel sweep: FROM TO STEP" },
+	{ "rack", P_RANGE, "mm", -500, 500, D(rack), "default rack-travel sweep: FROM TO STEP" },
+};
+
+const struct param *param_table(size_t *n)
+{
+	*n = sizeof params / sizeof params[0];
+	return params;
+}
+
+const struct param *param_find(const char *name)
+{
+	size_t n, len = strlen(name), k = 0;
+	const struct param *t = param_table(&n), *hit = NULL;
+
+	for (size_t i = 0; i < n; i++)
+		if (strcasecmp(t[i].name, name) == 0)
+			return &t[i];
+	for (size_t i = 0; i < n && len; i++)
+		if (strncasecmp(t[i].name, name, len) == 0) {
+			hit = &t[i];
+			k++;
+		}
+	return k == 1 ? hit : NULL;
+}
+
+static void *field(const struct param *p, struct design *d)
+{
+	return (char *)d + p->offset;
+}
+
+static const void *cfield(const struct param *p, const struct design *d)
+{
+	return (const char *)d + p->offset;
+}
+
+static const char *number(const char *text, double lo, double hi, double *out)
+{
+	static char why[120];
+	char *end;
+	double x;
+
+	errno = 0;
+	x = strtod(text, &end);
+	if (end == text || *end || !isfinite(x) || errno == ERANGE) {
+		snprintf(why, sizeof why, "expected a number, got '%.40s'", text);
+		return why;
+	}
+	if (x < lo || x > hi) {
+		snprintf(why, sizeof why, "%.40s is out of range (%g to %g)", text, lo, hi);
+		return why;
+	}
+	*out = x == 0 ? 0.0 : x;
+	return NULL;
+}
+
+static const char *set_range(const struct param *p, struct range *r, char **argv)
+{
+	struct range v;
+	const char *why;
+
+	if ((why = number(argv[0], p->lo, p->hi, &v.from)) ||
+	    (why = number(argv[1], p->lo, p->hi, &v.to)) ||
+	    (why = number(argv[2], 1e-3, p->hi - p->lo, &v.step)))
+		return why;
+	if (sweep_count(&v) == 0 || sweep_count(&v) > 10001)
+		return "the range has too many points (at most 10001)";
+	*r = v;
+	return NULL;
+}
+
+static const char *set_sign(int *out, const char *text, const char *plus, const char *minus)
+{
+	if (strcasecmp(text, plus) == 0)
+		*out = 1;
+	else if (strcasecmp(text, minus) == 0)
+		*out = -1;
+	else
+		return "expected one of the two directions";
+	return NULL;
+}
+
+const char *param_set(const struct param *p, struct design *d, int argc, char **argv)
+{
+	void *f = field(p, d);
+	int want = p->kind == P_RANGE ? 3 : 1;
+
+	if (argc != want)
+		return p->kind == P_RANGE ? "expected three numbers: FROM TO STEP" : "expected one value";
+	switch (p->kind) {
+	case P_NUMBER:
+		return number(argv[0], p->lo, p->hi, f);
+	case P_TRACK:
+		if (strcasecmp(argv[0], "auto") == 0) {
+			*(double *)f = 0;
+			return NULL;
+		}
+		return number(argv[0], p->lo, p->hi, f);
+	case P_XSIGN:
+		return set_sign(f, argv[0], "+x", "-x") ? "expected +x or -x" : NULL;
+	case P_YSIGN:
+		return set_sign(f, argv[0], "+y", "-y") ? "expected +y or -y" : NULL;
+	case P_SIDE:
+		if (strcasecmp(argv[0], "left") == 0)
+			*(enum geom_side *)f = SIDE_LEFT;
+		else if (strcasecmp(argv[0], "right") == 0)
+			*(enum geom_side *)f = SIDE_RIGHT;
+		else
+			return "expected left or right";
+		return NULL;
+	case P_RANGE:
+		return set_range(p, f, argv);
+	}
+	return "unknown setting kind";
+}
+
+void param_format(const struct param *p, const struct design *d, struct strbuf *b)
+{
+	const void *f = cfield(p, d);
+	const struct range *r = f;
+
+	switch (p->kind) {
+	case P_NUMBER: sb_num(b, *(const double *)f); break;
+	case P_TRACK:
+		if (*(const double *)f > 0)
+			sb_num(b, *(const double *)f);
+		else
+			sb_add(b, "auto");
+		break;
+	case P_XSIGN: sb_add(b, *(const int *)f > 0 ? "+x" : "-x"); break;
+	case P_YSIGN: sb_add(b, *(const int *)f > 0 ? "+y" : "-y"); break;
+	case P_SIDE: sb_add(b, *(const enum geom_side *)f == SIDE_LEFT ? "left" : "right"); break;
+	case P_RANGE:
+		sb_num(b, r->from); sb_add(b, " ");
+		sb_num(b, r->to); sb_add(b, " ");
+		sb_num(b, r->step);
+		break;
+	}
+}

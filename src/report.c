@@ -1,0 +1,148 @@
+/* report.c - text reports of poses, sweep tables, CSV and statics. */
+#include "report.h"
+
+#include <math.h>
+#include <string.h>
+
+static int decimals(int id)
+{
+	const char *u = charac_info(id)->unit;
+	if (id == CH_TRAVEL || id == CH_RACK)
+		return 2;
+	return strcmp(u, "deg") == 0 || !*u ? 4 : 3;
+}
+
+void report_value(struct strbuf *b, int id, double v, int width)
+{
+	int dec = decimals(id);
+	if (isnan(v))
+		sb_printf(b, "%*s", width, "-");
+	else /* no "-0.0000" for rounding noise */
+		sb_printf(b, "%*.*f", width, dec, fabs(v) < 0.5 * pow(10, -dec) ? 0.0 : v);
+}
+
+void report_charac(struct session *s, const struct charac *c)
+{
+	struct strbuf b;
+
+	sb_init(&b);
+	sb_printf(&b, "pose at travel %.3f mm, rack %.3f mm: %s\n", c->v[CH_TRAVEL],
+	          c->v[CH_RACK], c->status == SOLVE_OK ? "ok" : solve_reason(c->status));
+	for (int i = CH_CAMBER; i < CH_COUNT && c->status == SOLVE_OK; i++) {
+		const struct charac_info *in = charac_info(i);
+		if (isnan(c->v[i]))
+			continue;
+		sb_printf(&b, "  %-12s", in->name);
+		report_value(&b, i, c->v[i], 11);
+		sb_printf(&b, " %-4s %s\n", in->unit, in->summary);
+	}
+	session_out(s, "%s", sb_str(&b));
+	sb_free(&b);
+}
+
+void report_points(struct session *s, const struct pose *p)
+{
+	const struct chain *c = &p->c;
+	struct { const char *name; vec3 v; } pts[] = {
+		{ "A", c->A }, { "B", c->B }, { "C", c->C }, { "B0", c->B0 }, { "P", c->P },
+		{ "patch", c->T },
+	};
+	session_out(s, "moved points (hard-point frame, mm):\n");
+	for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++)
+		session_out(s, "  %-5s %11.4f %11.4f %11.4f\n", pts[i].name, pts[i].v.x,
+		            pts[i].v.y, pts[i].v.z);
+}
+
+static const int table_cols[] = {
+	CH_TRAVEL, CH_RACK, CH_CAMBER, CH_TOE, CH_STEER, CH_TRACK, CH_CASTER,
+	CH_KPI, CH_SCRUB, CH_TRAIL, CH_STRUT,
+};
+#define NCOLS (sizeof table_cols / sizeof table_cols[0])
+
+static void table_header(struct strbuf *b)
+{
+	for (size_t j = 0; j < NCOLS; j++)
+		sb_printf(b, "%9s", charac_info(table_cols[j])->name);
+	sb_add(b, "  status\n");
+	for (size_t j = 0; j < NCOLS; j++) {
+		const char *u = charac_info(table_cols[j])->unit;
+		sb_printf(b, "%9s", *u ? u : "-");
+	}
+	sb_add(b, "\n");
+}
+
+void report_table(struct session *s, const struct table *t)
+{
+	struct strbuf b;
+
+	sb_init(&b);
+	table_header(&b);
+	for (size_t i = 0; i < t->n; i++) {
+		const struct charac *c = &t->row[i];
+		for (size_t j = 0; j < NCOLS; j++)
+			report_value(&b, table_cols[j], c->v[table_cols[j]], 9);
+		sb_printf(&b, "  %s\n", solve_code(c->status));
+	}
+	if (table_failures(t))
+		sb_printf(&b, "%zu of %zu poses could not be solved (see the status column)\n",
+		          table_failures(t), t->n);
+	session_out(s, "%s", sb_str(&b));
+	sb_free(&b);
+}
+
+static void csv_row(const struct charac *c, struct strbuf *b)
+{
+	for (int j = 0; j < CH_COUNT; j++) {
+		if (!isnan(c->v[j]))
+			sb_num(b, c->v[j]);
+		sb_add(b, ",");
+	}
+	sb_printf(b, "%s\n", solve_code(c->status));
+}
+
+void report_csv(const struct table *t, struct strbuf *b)
+{
+	for (int j = 0; j < CH_COUNT; j++)
+		sb_printf(b, "%s,", charac_info(j)->column);
+	sb_add(b, "status\n");
+	for (size_t i = 0; i < t->n; i++)
+		csv_row(&t->row[i], b);
+}
+
+static void statics_links(struct session *s, const struct rig *r, const struct pose *p)
+{
+	const struct geom *g = &r->g;
+	const struct kind_ops *k = r->ops;
+
+	session_out(s, "mechanism: %s\n", k->summary);
+	session_out(s, "  DOF (Grubler, eq. 3-2)  %d = 6*%d - (5*%d + 4*%d + 3*%d)\n",
+	            solve_dof(k), k->bodies, k->revolute + k->prismatic, k->universal, k->spherical);
+	session_out(s, "  tie-rod length          %.3f mm\n", sqrt(r->l_tie2));
+	session_out(s, "  lower arm A-D, A-E      %.3f, %.3f mm\n", r->dAD, r->dAE);
+	session_out(s, "  steering axis           A (%.3f %.3f %.3f) to %s (%.3f %.3f %.3f)\n",
+	            g->pt[PT_A].x, g->pt[PT_A].y, g->pt[PT_A].z,
+	            g->kind == GEOM_WISHBONE ? "C" : "C0", p->c.Q.x, p->c.Q.y, p->c.Q.z);
+	session_out(s, "  contact patch           (%.3f %.3f %.3f)\n", r->T0.x, r->T0.y, r->T0.z);
+	session_out(s, "  patch rise per arm turn %.3f mm/rad\n", r->k0);
+	session_out(s, "vehicle: track %.1f mm, wheelbase %.1f mm, turning radius %.1f mm, rear axle to CG %.1f mm\n",
+	            geom_track(g), g->wheelbase, g->turn_radius, g->rear_to_cg);
+}
+
+int report_statics(struct session *s)
+{
+	const struct rig *r = session_rig(s);
+	struct pose p;
+	struct charac c;
+
+	if (!r)
+		return -1;
+	solve_pose(r, 0, 0, NULL, &p);
+	charac_compute(r, &p, &c);
+	session_out(s, "statics at design (%s, %s wheel; forward %s, outward %s):\n",
+	            geom_kind_name(r->g.kind), r->g.frame.side == SIDE_LEFT ? "left" : "right",
+	            r->g.frame.fwd > 0 ? "+x" : "-x", r->g.frame.out > 0 ? "+y" : "-y");
+	report_charac(s, &c);
+	if (p.status == SOLVE_OK)
+		statics_links(s, r, &p);
+	return 0;
+}

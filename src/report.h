@@ -1,0 +1,33 @@
+/* report.h - text reports of poses, tables and statics for the session.
+ *
+ * Formatting only: numbers come from the engine, text goes to the
+ * session's sink.  Fixed decimals per unit so columns line up. */
+#ifndef HP_REPORT_H
+#define HP_REPORT_H
+
+#include <stdio.h>
+
+#include "charac.h"
+#include "session.h"
+#include "strbuf.h"
+
+/* One value as a report shows it ("" for not applicable). */
+void report_value(struct strbuf *b, int id, double v, int width);
+
+/* All characteristics of one pose, one per line. */
+void report_charac(struct session *s, const struct charac *c);
+
+/* The moved points of a pose. */
+void report_points(struct session *s, const struct pose *p);
+
+/* A sweep table with a header of names and units. */
+void report_table(struct session *s, const struct table *t);
+
+/* The whole table as CSV text (header, then rows; failed rows keep travel
+ * and rack and leave the rest empty). */
+void report_csv(const struct table *t, struct strbuf *b);
+
+/* Statics of the design pose, the mechanism and its links. */
+int report_statics(struct session *s);
+
+#endif

@@ -1,0 +1,115 @@
+/* save.c - serialize a design as commands; atomic file replacement. */
+#include "save.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "param.h"
+#include "xalloc.h"
+
+static void write_point(const struct geom *g, int i, struct strbuf *b)
+{
+	sb_printf(b, "point %s ", geom_point_name(i));
+	sb_num(b, g->pt[i].x);
+	sb_add(b, " ");
+	sb_num(b, g->pt[i].y);
+	sb_add(b, " ");
+	sb_num(b, g->pt[i].z);
+	sb_add(b, "\n");
+}
+
+void design_write(const struct design *d, struct strbuf *b)
+{
+	size_t n;
+	const struct param *p = param_table(&n);
+
+	sb_printf(b, "type %s\n", geom_kind_name(d->g.kind));
+	for (size_t i = 0; i < n; i++) {
+		sb_printf(b, "set %s ", p[i].name);
+		param_format(&p[i], d, b);
+		sb_add(b, "\n");
+	}
+	for (int i = 0; i < PT_COUNT; i++)
+		if (geom_has(&d->g, i))
+			write_point(&d->g, i, b);
+}
+
+static int write_all(int fd, const char *text, size_t len)
+{
+	while (len > 0) {
+		ssize_t k = write(fd, text, len);
+		if (k < 0 && errno == EINTR)
+			continue;
+		if (k <= 0)
+			return -1;
+		text += k;
+		len -= (size_t)k;
+	}
+	return 0;
+}
+
+static void sync_dir(const char *path)
+{
+	char *dir = xstrdup(path), *slash = strrchr(dir, '/');
+	int fd;
+
+	if (slash == dir)
+		slash[1] = '\0';
+	else if (slash)
+		*slash = '\0';
+	else
+		strcpy(dir, ".");
+	fd = open(dir, O_RDONLY | O_DIRECTORY);
+	if (fd >= 0) {
+		fsync(fd);
+		close(fd);
+	}
+	free(dir);
+}
+
+/* Keep the old file's permissions, or the umask's for a new file (mkstemp
+ * makes 0600). */
+static void set_mode(int fd, const char *path)
+{
+	struct stat st;
+	mode_t um = umask(0);
+
+	umask(um);
+	fchmod(fd, stat(path, &st) == 0 ? (st.st_mode & 07777) : (0666 & ~um));
+}
+
+int save_atomic(const char *path, const char *text, size_t len, const char **why)
+{
+	size_t n = strlen(path);
+	char *tmp = xmalloc(n + 16);
+	int fd, err = 0;
+
+	memcpy(tmp, path, n);
+	memcpy(tmp + n, ".tmp.XXXXXX", 12);
+	fd = mkstemp(tmp);
+	if (fd < 0) {
+		*why = strerror(errno);
+		free(tmp);
+		return -1;
+	}
+	set_mode(fd, path);
+	if (write_all(fd, text, len) < 0 || fsync(fd) < 0)
+		err = errno ? errno : EIO;
+	if (close(fd) < 0 && !err)
+		err = errno;
+	if (!err && rename(tmp, path) < 0)
+		err = errno;
+	if (err) {
+		unlink(tmp);
+		*why = strerror(err);
+	} else {
+		sync_dir(path);
+	}
+	free(tmp);
+	return err ? -1 : 0;
+}

@@ -1,0 +1,181 @@
+/* session.c - session state, output sink, undo/redo and the cached rig. */
+#include "session.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "save.h"
+#include "strbuf.h"
+#include "xalloc.h"
+
+void session_init(struct session *s)
+{
+	memset(s, 0, sizeof *s);
+	design_init(&s->d);
+	s->base = s->d;
+	table_init(&s->table);
+	s->gen = 1;
+}
+
+void session_free(struct session *s)
+{
+	table_free(&s->table);
+	free(s->hist);
+	free(s->file);
+	s->hist = NULL;
+	s->file = NULL;
+}
+
+void session_vout(struct session *s, const char *fmt, va_list ap)
+{
+	struct strbuf b;
+	sb_init(&b);
+	sb_vprintf(&b, fmt, ap);
+	if (s->sink.out)
+		s->sink.out(s->sink.ctx, sb_str(&b));
+	sb_free(&b);
+}
+
+void session_out(struct session *s, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	session_vout(s, fmt, ap);
+	va_end(ap);
+}
+
+static void add_location(struct session *s, struct strbuf *b)
+{
+	const struct script_loc *l = s->loc;
+	if (!l || !l->file)
+		return;
+	sb_printf(b, "%s:%ld: ", l->file, l->line);
+}
+
+static void add_sources(struct session *s, struct strbuf *b)
+{
+	const struct script_loc *l = s->loc;
+	if (!l || !l->file)
+		return;
+	for (l = l->up; l && l->file; l = l->up)
+		sb_printf(b, " [sourced from %s:%ld]", l->file, l->line);
+}
+
+int session_err(struct session *s, const char *fmt, ...)
+{
+	struct strbuf b;
+	va_list ap;
+
+	sb_init(&b);
+	add_location(s, &b);
+	if (s->cmd)
+		sb_printf(&b, "%s: ", s->cmd);
+	va_start(ap, fmt);
+	sb_vprintf(&b, fmt, ap);
+	va_end(ap);
+	if (s->cmd)
+		sb_printf(&b, " (see 'help %s')", s->cmd);
+	add_sources(s, &b);
+	sb_add(&b, "\n");
+	if (s->sink.err)
+		s->sink.err(s->sink.ctx, sb_str(&b));
+	sb_free(&b);
+	return -1;
+}
+
+void session_touch(struct session *s)
+{
+	s->gen++;
+}
+
+const struct rig *session_rig(struct session *s)
+{
+	if (s->rig_gen != s->gen) {
+		s->rig_status = solve_setup(&s->rig, &s->d.g, &s->rig_why);
+		s->rig_gen = s->gen;
+	}
+	if (s->rig_status != SOLVE_OK) {
+		session_err(s, "the design cannot be solved: %s",
+		            s->rig_why ? s->rig_why : solve_reason(s->rig_status));
+		return NULL;
+	}
+	return &s->rig;
+}
+
+int design_equal(const struct design *a, const struct design *b)
+{
+	struct strbuf x, y;
+	int eq;
+
+	sb_init(&x);
+	sb_init(&y);
+	design_write(a, &x);
+	design_write(b, &y);
+	eq = strcmp(sb_str(&x), sb_str(&y)) == 0;
+	sb_free(&x);
+	sb_free(&y);
+	return eq;
+}
+
+static void push_undo(struct session *s, const struct design *d)
+{
+	if (s->nundo == SESSION_HISTORY) {
+		memmove(s->hist, s->hist + 1, (SESSION_HISTORY - 1) * sizeof *s->hist);
+		s->nundo--;
+	}
+	if (s->nundo + 1 > s->cap) {
+		s->cap = s->cap ? 2 * s->cap : 16;
+		s->hist = xrealloc(s->hist, s->cap * sizeof *s->hist);
+	}
+	s->hist[s->nundo++] = *d;
+}
+
+void session_commit(struct session *s, const struct design *before)
+{
+	session_touch(s);
+	if (design_equal(before, &s->d))
+		return;
+	push_undo(s, before);
+	s->nredo = 0;
+}
+
+/* hist[0..nundo) are undo states, oldest first; hist[nundo..nundo+nredo)
+ * are redo states, nearest first.  Moving between them is one copy. */
+int session_undo(struct session *s)
+{
+	struct design cur = s->d;
+	if (s->nundo == 0)
+		return -1;
+	s->d = s->hist[--s->nundo];
+	s->hist[s->nundo] = cur;
+	s->nredo++;
+	session_touch(s);
+	return 0;
+}
+
+int session_redo(struct session *s)
+{
+	struct design cur = s->d;
+	if (s->nredo == 0)
+		return -1;
+	s->d = s->hist[s->nundo];
+	s->hist[s->nundo++] = cur;
+	s->nredo--;
+	session_touch(s);
+	return 0;
+}
+
+int session_dirty(const struct session *s)
+{
+	return !design_equal(&s->d, &s->base);
+}
+
+void session_set_base(struct session *s, const char *file)
+{
+	s->base = s->d;
+	if (file) {
+		free(s->file);
+		s->file = xstrdup(file);
+	}
+}

@@ -1,0 +1,93 @@
+/* session.h - the state a command acts on, and its output sink.
+ *
+ * Holds the live design, its undo/redo history, the design as last loaded
+ * or saved, the last sweep table, and where output and errors go.  The
+ * front ends (batch, REPL, TUI) install the sink; command handlers only
+ * ever write through session_out/session_err.  No terminal code here. */
+#ifndef HP_SESSION_H
+#define HP_SESSION_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+#include "design.h"
+#include "solve.h"
+#include "sweep.h"
+
+struct sink {
+	void (*out)(void *ctx, const char *text);
+	void (*err)(void *ctx, const char *text);
+	/* Ask a yes/no question (interactive front ends only); 1 = yes. */
+	int (*confirm)(void *ctx, const char *question);
+	void *ctx;
+};
+
+/* Where a command came from: for file:line: in error messages. */
+struct script_loc {
+	const char *file;         /* NULL at the prompt */
+	long line;
+	struct script_loc *up;    /* the file that sourced this one */
+};
+
+#define SESSION_HISTORY 256
+
+struct session {
+	struct design d;          /* the live design */
+	struct design base;       /* as last loaded or saved: diff, dirty */
+	struct design *hist;      /* undo ring: hist[0..nundo) then redo */
+	size_t nundo, nredo, cap;
+
+	struct rig rig;           /* d.g prepared; valid while rig_gen == gen */
+	enum solve_status rig_status;
+	const char *rig_why;
+	unsigned long gen, rig_gen;
+
+	struct table table;       /* the last sweep */
+	int have_table;
+
+	struct sink sink;
+	struct script_loc *loc;
+	const char *cmd;          /* the command being run, for "help CMD" */
+	char *file;               /* the design's file name, if any */
+	int interactive;          /* a person at a terminal: prompts allowed */
+	int keep_going;           /* batch: go on after an error */
+	int quit;                 /* set by quit; the front end leaves */
+	volatile int interrupted; /* set by SIGINT; long commands poll it */
+	int depth;                /* source nesting */
+};
+
+void session_init(struct session *s);
+void session_free(struct session *s);
+
+/* Formatted output and one-line errors.  session_err prefixes file:line:
+ * when running a command file, and returns -1 so handlers can
+ * `return session_err(...)`. */
+void session_out(struct session *s, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+int session_err(struct session *s, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+void session_vout(struct session *s, const char *fmt, va_list ap);
+
+/* The prepared rig for the live design, rebuilt when the design changed.
+ * Returns NULL after reporting the reason as an error. */
+const struct rig *session_rig(struct session *s);
+
+/* Call after any change to s->d (the dispatcher does it for commands that
+ * change the design). */
+void session_touch(struct session *s);
+
+/* Record the design before a change for undo; session_commit keeps it if
+ * the design really changed.  session_undo/redo return 0, or -1 if there is
+ * nothing to undo/redo. */
+void session_commit(struct session *s, const struct design *before);
+int session_undo(struct session *s);
+int session_redo(struct session *s);
+
+/* Unsaved changes: the live design differs from the last loaded/saved. */
+int session_dirty(const struct session *s);
+/* Mark the live design as loaded/saved (the new base for diff and dirty). */
+void session_set_base(struct session *s, const char *file);
+
+int design_equal(const struct design *a, const struct design *b);
+
+#endif

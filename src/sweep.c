@@ -1,0 +1,102 @@
+/* sweep.c - travel, rack and grid sweeps into a table of characteristics. */
+#include "sweep.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "xalloc.h"
+
+size_t sweep_count(const struct range *r)
+{
+	double n;
+
+	if (!isfinite(r->from) || !isfinite(r->to) || !isfinite(r->step) || !(r->step > 0))
+		return 0;
+	n = floor(fabs(r->to - r->from) / r->step + 1e-9) + 1;
+	if (n > SWEEP_MAX_ROWS)
+		return 0;
+	return (size_t)n;
+}
+
+double sweep_at(const struct range *r, size_t i)
+{
+	double dir = r->to >= r->from ? 1.0 : -1.0;
+	return r->from + dir * r->step * (double)i;
+}
+
+void table_init(struct table *t)
+{
+	memset(t, 0, sizeof *t);
+}
+
+void table_free(struct table *t)
+{
+	free(t->row);
+	table_init(t);
+}
+
+static void table_reserve(struct table *t, size_t n)
+{
+	if (n > t->cap) {
+		t->row = xrealloc(t->row, n * sizeof *t->row);
+		t->cap = n;
+	}
+	t->n = 0;
+}
+
+size_t table_failures(const struct table *t)
+{
+	size_t k = 0;
+	for (size_t i = 0; i < t->n; i++)
+		k += t->row[i].status != SOLVE_OK;
+	return k;
+}
+
+static void add_pose(const struct rig *r, double travel, double rack,
+                     struct solve_warm *w, struct table *t)
+{
+	struct pose p;
+	solve_pose(r, travel, rack, w, &p);
+	charac_compute(r, &p, &t->row[t->n++]);
+}
+
+static void run_travel(const struct rig *r, const struct range *tr, double rack,
+                       struct solve_warm *w, struct table *t)
+{
+	size_t n = sweep_count(tr);
+	for (size_t i = 0; i < n; i++)
+		add_pose(r, sweep_at(tr, i), rack, w, t);
+}
+
+int sweep_run(const struct rig *r, const struct sweep_spec *s, struct table *t,
+              const char **why)
+{
+	size_t nt = s->kind == SWEEP_RACK ? 1 : sweep_count(&s->travel);
+	size_t nr = s->kind == SWEEP_TRAVEL ? 1 : sweep_count(&s->rack);
+	struct solve_warm w = { 0 };
+
+	if (nt == 0 || nr == 0 || nt * nr > SWEEP_MAX_ROWS) {
+		*why = "the sweep range is not valid (FROM TO STEP, finite, STEP > 0, at most 1000000 poses)";
+		return -1;
+	}
+	table_reserve(t, nt * nr);
+	t->ntravel = nt;
+	t->nrack = nr;
+	if (s->kind == SWEEP_TRAVEL) {
+		run_travel(r, &s->travel, s->rack.from, &w, t);
+	} else if (s->kind == SWEEP_RACK) {
+		for (size_t j = 0; j < nr; j++)
+			add_pose(r, s->travel.from, sweep_at(&s->rack, j), &w, t);
+	} else {
+		for (size_t j = 0; j < nr; j++) {
+			double rack = sweep_at(&s->rack, j);
+			struct solve_warm row = w; /* first point warm from the last row's */
+			add_pose(r, sweep_at(&s->travel, 0), rack, &row, t);
+			w = row;
+			for (size_t i = 1; i < nt; i++)
+				add_pose(r, sweep_at(&s->travel, i), rack, &row, t);
+		}
+	}
+	return 0;
+}
