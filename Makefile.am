@@ -11,7 +11,7 @@ libengine_a_SOURCES = \
 	src/vec3.h src/xalloc.h src/xalloc.c src/geom.h src/geom.c \
 	src/solve.h src/solve.c src/kind-macpherson.c src/kind-wishbone.c \
 	src/charac.h src/charac.c src/sweep.h src/sweep.c \
-	src/design.h src/design.c
+	src/design.h src/design.c src/steer.h src/steer.c
 
 # The command layer: the language, reports and files; no terminal code.
 noinst_LIBRARIES += libcmd.a
@@ -19,7 +19,7 @@ libcmd_a_SOURCES = \
 	src/session.h src/session.c \
 	src/cmd.h src/cmd.c src/cmd-table.c src/handlers.h \
 	src/cmd-design.c src/cmd-show.c src/cmd-analysis.c src/cmd-file.c \
-	src/cmd-session.c src/help.h src/help.c src/param.h src/param.c \
+	src/cmd-session.c src/cmd-steer.c src/report-steer.c src/help.h src/help.c src/param.h src/param.c \
 	src/report.h src/report.c src/save.h src/save.c src/script.h src/script.c \
 	src/strbuf.h src/strbuf.c src/preset.h src/preset.c
 nodist_libcmd_a_SOURCES = src/presets-data.c
@@ -48,11 +48,16 @@ dist_man_MANS = man/hardpoint.1 man/hardpoint.5
 EXTRA_DIST = bootstrap presets/embed.sh README.md .ci/run
 
 # Tests: unit tests link the engine alone; the rest drive the program.
-check_PROGRAMS = tests/test-solve
+check_PROGRAMS = tests/test-solve tests/test-steer
 tests_test_solve_SOURCES = tests/test-solve.c tests/tap.h tests/presets-read.h
 tests_test_solve_LDADD = libengine.a
+tests_test_steer_SOURCES = tests/test-steer.c tests/tap.h tests/presets-read.h
+tests_test_steer_LDADD = libengine.a
 
-TESTS = tests/test-solve
+TESTS = tests/test-solve tests/test-steer
+# --- help and man-page tests ---
+# --- golden and bad-input tests ---
+# --- REPL tests ---
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 SH_LOG_DRIVER = $(LOG_DRIVER)

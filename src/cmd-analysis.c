@@ -100,6 +100,7 @@ int cmd_sweep(struct session *s, int argc, char **argv)
 	if (sweep_run(r, &sp, &s->table, &why) < 0)
 		return session_err(s, "%s", why);
 	s->have_table = 1;
+	s->last = LAST_SWEEP;
 	if (sp.kind != SWEEP_GRID) {
 		report_table(s, &s->table);
 		return 0;
@@ -121,10 +122,13 @@ int cmd_export(struct session *s, int argc, char **argv)
 	(void)argc;
 	if (arg_choice(s, "export", export_kinds, argv[1], &kind) < 0)
 		return -1;
-	if (!s->have_table)
-		return session_err(s, "nothing to export: run a sweep first");
+	if (s->last == LAST_NONE)
+		return session_err(s, "nothing to export: run a sweep or a steer table first");
 	sb_init(&b);
-	report_csv(&s->table, &b);
+	if (s->last == LAST_STEER)
+		report_steer_csv(s->steer_rows, s->nsteer, &b);
+	else
+		report_csv(&s->table, &b);
 	if (strcmp(argv[2], "-") == 0)
 		session_out(s, "%s", sb_str(&b));
 	else if (save_atomic(argv[2], sb_str(&b), b.n, &why) != 0)

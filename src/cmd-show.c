@@ -69,12 +69,18 @@ static int show_all(struct session *s)
 	return report_statics(s);
 }
 
+static int show_steering(struct session *s)
+{
+	char *argv[] = { "steer" };
+	return cmd_steer(s, 1, argv);
+}
+
 static int (*const topic_fn[])(struct session *) = {
-	show_points, show_params, report_statics, show_pose, show_sweep, show_all,
+	show_points, show_params, report_statics, show_pose, show_sweep, show_all, show_steering,
 };
 static const struct choice topics[] = {
 	{ "points", 0 }, { "params", 1 }, { "statics", 2 }, { "pose", 3 }, { "sweep", 4 },
-	{ "all", 5 }, { NULL, 0 },
+	{ "all", 5 }, { "steering", 6 }, { NULL, 0 },
 };
 
 int cmd_show(struct session *s, int argc, char **argv)
@@ -83,6 +89,10 @@ int cmd_show(struct session *s, int argc, char **argv)
 	const struct param *p;
 	int t = choice_find(topics, what);
 
+	if (geom_point_find(what) >= 0) { /* exact point names first: "A" is not "all" */
+		char *av[] = { "point", argv[1] };
+		return cmd_point(s, 2, av);
+	}
 	if (t >= 0)
 		return topic_fn[t](s);
 	if ((p = param_find(what)) != NULL) {
@@ -93,9 +103,5 @@ int cmd_show(struct session *s, int argc, char **argv)
 		sb_free(&b);
 		return 0;
 	}
-	if (geom_point_find(what) >= 0) {
-		char *av[] = { "point", argv[1] };
-		return cmd_point(s, 2, av);
-	}
-	return session_err(s, "nothing called '%.40s'; expected points, params, statics, pose, sweep, all, a setting or a point", what);
+	return session_err(s, "nothing called '%.40s'; expected points, params, statics, pose, sweep, steering, all, a setting or a point", what);
 }

@@ -6,9 +6,11 @@
 #include "handlers.h"
 
 static const char *const type_words[] = { "macpherson", "wishbone", NULL };
-static const char *const show_words[] = { "points", "params", "statics", "pose", "sweep", "all", NULL };
+static const char *const show_words[] = { "points", "params", "statics", "pose", "sweep", "steering", "all", NULL };
 static const char *const sweep_words[] = { "travel", "rack", "grid", NULL };
 static const char *const export_words[] = { "csv", NULL };
+static const char *const target_words[] = { "ackermann", "anti", "parallel", "perfect", NULL };
+static const char *const steer_words[] = { "table", "lock", "bump", "inner", NULL };
 
 static const struct cmd table[] = {
 	{ .name = "preset", .usage = "preset [NAME]", .min_args = 0, .max_args = 1,
@@ -32,7 +34,7 @@ static const struct cmd table[] = {
 	{ .name = "set", .usage = "set NAME [VALUE...]", .min_args = 1, .max_args = 4,
 	  .summary = "show or change a setting (show params lists them)", .flags = CMD_CHANGES,
 	  .run = cmd_set, .complete = CMPL_PARAM },
-	{ .name = "show", .usage = "show [points|params|statics|pose|sweep|all|SETTING|POINT]",
+	{ .name = "show", .usage = "show [points|params|statics|pose|sweep|steering|all|SETTING|POINT]",
 	  .min_args = 0, .max_args = 1, .summary = "show the design, its statics or the last sweep",
 	  .run = cmd_show, .complete = CMPL_WORDS, .words = show_words },
 	{ .name = "solve", .usage = "solve [TRAVEL [RACK]]", .min_args = 0, .max_args = 2,
@@ -43,6 +45,12 @@ static const struct cmd table[] = {
 	{ .name = "export", .usage = "export csv FILE|-", .min_args = 2, .max_args = 2,
 	  .summary = "write the last sweep as CSV to a file or standard output",
 	  .run = cmd_export, .complete = CMPL_WORDS, .words = export_words },
+	{ .name = "target", .usage = "target [ackermann|anti|parallel|perfect [LO HI]]",
+	  .min_args = 0, .max_args = 3, .summary = "show or set the steering target (perfect: blend bounds, deg)",
+	  .flags = CMD_CHANGES, .run = cmd_target, .complete = CMPL_WORDS, .words = target_words },
+	{ .name = "steer", .usage = "steer [table] [FROM TO STEP [travel Z]] | lock | bump [FROM TO STEP] | inner DEG [left|right]",
+	  .min_args = 0, .max_args = 5, .summary = "both wheels over rack travel: angles, target, error, Ackermann %, lock",
+	  .run = cmd_steer, .complete = CMPL_WORDS, .words = steer_words },
 	{ .name = "undo", .usage = "undo", .min_args = 0, .max_args = 0,
 	  .summary = "undo the last change of the design", .run = cmd_undo },
 	{ .name = "redo", .usage = "redo", .min_args = 0, .max_args = 0,

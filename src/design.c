@@ -9,4 +9,5 @@ void design_init(struct design *d)
 	geom_init(&d->g);
 	d->travel = (struct range){ -80, 80, 10 };
 	d->rack = (struct range){ -60, 60, 10 };
+	d->steer = (struct steer_spec){ TARGET_ACKERMANN, 6, 10 };
 }

@@ -1,18 +1,20 @@
 /* design.h - everything a saved design file holds.
  *
  * The geometry plus the analysis settings that belong to a design (sweep
- * ranges; later the steering target, cost weights, free points, bounds and
- * constraints).  A plain value: undo, redo and diff copy and compare it. */
+ * ranges, the steering target; later cost weights, free points, bounds
+ * and constraints).  A plain value: undo, redo and diff copy and compare it. */
 #ifndef HP_DESIGN_H
 #define HP_DESIGN_H
 
 #include "geom.h"
+#include "steer.h"
 #include "sweep.h"
 
 struct design {
 	struct geom g;
 	struct range travel;   /* default wheel-travel sweep, mm */
 	struct range rack;     /* default rack-travel sweep, mm */
+	struct steer_spec steer; /* the steering target */
 };
 
 void design_init(struct design *d);

@@ -21,6 +21,8 @@ HANDLER(diff);
 HANDLER(solve);
 HANDLER(sweep);
 HANDLER(export);
+HANDLER(target);
+HANDLER(steer);
 HANDLER(undo);
 HANDLER(redo);
 HANDLER(source);

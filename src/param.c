@@ -25,6 +25,9 @@ static const struct param params[] = {
 	{ "rear-cg", P_NUMBER, "mm", 0, 10000, G(rear_to_cg), "longitudinal distance from the rear axle to the centre of mass" },
 	{ "travel", P_RANGE, "mm", -500, 500, D(travel), "default wheel-travel sweep: FROM TO STEP" },
 	{ "rack", P_RANGE, "mm", -500, 500, D(rack), "default rack-travel sweep: FROM TO STEP" },
+	{ "target", P_TARGET, "", 0, 0, D(steer.target), "steering target: ackermann, anti, parallel or perfect" },
+	{ "blend-lo", P_NUMBER, "deg", 0, 45, D(steer.blend_lo), "perfect target: anti-Ackermann up to this inner angle" },
+	{ "blend-hi", P_NUMBER, "deg", 0, 60, D(steer.blend_hi), "perfect target: Ackermann from this inner angle" },
 };
 
 const struct param *param_table(size_t *n)
@@ -135,6 +138,13 @@ const char *param_set(const struct param *p, struct design *d, int argc, char **
 		return NULL;
 	case P_RANGE:
 		return set_range(p, f, argv);
+	case P_TARGET: {
+		int t = steer_target_find(argv[0]);
+		if (t < 0)
+			return "expected ackermann, anti, parallel or perfect";
+		*(enum steer_target *)f = (enum steer_target)t;
+		return NULL;
+	}
 	}
 	return "unknown setting kind";
 }
@@ -155,6 +165,7 @@ void param_format(const struct param *p, const struct design *d, struct strbuf *
 	case P_XSIGN: sb_add(b, *(const int *)f > 0 ? "+x" : "-x"); break;
 	case P_YSIGN: sb_add(b, *(const int *)f > 0 ? "+y" : "-y"); break;
 	case P_SIDE: sb_add(b, *(const enum geom_side *)f == SIDE_LEFT ? "left" : "right"); break;
+	case P_TARGET: sb_add(b, steer_target_name(*(const enum steer_target *)f)); break;
 	case P_RANGE:
 		sb_num(b, r->from); sb_add(b, " ");
 		sb_num(b, r->to); sb_add(b, " ");

@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include "charac.h"
+#include "steer.h"
 #include "session.h"
 #include "strbuf.h"
 
@@ -26,6 +27,11 @@ void report_table(struct session *s, const struct table *t);
 /* The whole table as CSV text (header, then rows; failed rows keep travel
  * and rack and leave the rest empty). */
 void report_csv(const struct table *t, struct strbuf *b);
+
+/* Two-wheel steering rows: over rack travel, or over wheel travel
+ * (by_travel) at a fixed rack; and as CSV. */
+void report_steer_table(struct session *s, const struct steer_pose *rows, size_t n, int by_travel);
+void report_steer_csv(const struct steer_pose *rows, size_t n, struct strbuf *b);
 
 /* Statics of the design pose, the mechanism and its links. */
 int report_statics(struct session *s);

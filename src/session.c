@@ -21,6 +21,7 @@ void session_init(struct session *s)
 void session_free(struct session *s)
 {
 	table_free(&s->table);
+	free(s->steer_rows);
 	free(s->hist);
 	free(s->file);
 	s->hist = NULL;
@@ -134,7 +135,8 @@ static void push_undo(struct session *s, const struct design *d)
 void session_commit(struct session *s, const struct design *before)
 {
 	session_touch(s);
-	if (design_equal(before, &s->d))
+	/* Inside preset/load (depth > 0) the whole command is one undo step. */
+	if (s->depth > 0 || design_equal(before, &s->d))
 		return;
 	push_undo(s, before);
 	s->nredo = 0;

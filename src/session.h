@@ -44,6 +44,9 @@ struct session {
 
 	struct table table;       /* the last sweep */
 	int have_table;
+	struct steer_pose *steer_rows; /* the last steering table */
+	size_t nsteer, steer_cap;
+	enum { LAST_NONE, LAST_SWEEP, LAST_STEER } last; /* what export writes */
 
 	struct sink sink;
 	struct script_loc *loc;

@@ -1,0 +1,210 @@
+/* cmd-steer.c - the steering target and the two-wheel steering reports:
+ * target, steer [table|lock|bump|inner]. */
+#include <math.h>
+#include <string.h>
+#include <strings.h>
+
+#include "cmd.h"
+#include "handlers.h"
+#include "report.h"
+#include "xalloc.h"
+
+#define DEG (180.0 / M_PI)
+
+int cmd_target(struct session *s, int argc, char **argv)
+{
+	struct steer_spec *sp = &s->d.steer;
+	int t;
+
+	if (argc == 1) {
+		session_out(s, "target %s", steer_target_name(sp->target));
+		if (sp->target == TARGET_PERFECT)
+			session_out(s, " (anti-Ackermann up to %g deg, Ackermann from %g deg)",
+			            sp->blend_lo, sp->blend_hi);
+		session_out(s, "\n");
+		return 0;
+	}
+	if ((t = steer_target_find(argv[1])) < 0)
+		return session_err(s, "unknown target '%.40s'; expected ackermann, anti, parallel or perfect", argv[1]);
+	if (argc == 3 || (argc == 4 && t != TARGET_PERFECT))
+		return session_err(s, "only 'perfect' takes the blend bounds LO HI");
+	if (argc == 4) {
+		double lo, hi;
+		if (arg_number(s, "LO", argv[2], &lo) || arg_number(s, "HI", argv[3], &hi))
+			return -1;
+		if (!(lo >= 0 && lo < hi && hi <= 60))
+			return session_err(s, "blend bounds must satisfy 0 <= LO < HI <= 60 (deg)");
+		sp->blend_lo = lo;
+		sp->blend_hi = hi;
+	}
+	sp->target = (enum steer_target)t;
+	return 0;
+}
+
+static int steer_rig(struct session *s, struct steer_rig *sr)
+{
+	const char *why = NULL;
+	enum solve_status st = steer_setup(sr, &s->d.g, &s->d.steer, &why);
+	if (st != SOLVE_OK)
+		return session_err(s, "the design cannot be solved: %s", why ? why : solve_reason(st));
+	return 0;
+}
+
+static struct steer_pose *steer_reserve(struct session *s, size_t n)
+{
+	if (n > s->steer_cap) {
+		s->steer_rows = xrealloc(s->steer_rows, n * sizeof *s->steer_rows);
+		s->steer_cap = n;
+	}
+	s->nsteer = n;
+	s->last = LAST_STEER;
+	return s->steer_rows;
+}
+
+static int read_range(struct session *s, char **argv, struct range *r)
+{
+	if (arg_number(s, "FROM", argv[0], &r->from) || arg_number(s, "TO", argv[1], &r->to) ||
+	    arg_number(s, "STEP", argv[2], &r->step))
+		return -1;
+	if (sweep_count(r) == 0 || sweep_count(r) > 100000)
+		return session_err(s, "range: STEP must be > 0 and give at most 100000 points");
+	return 0;
+}
+
+/* Steering table over rack travel. */
+static int steer_table(struct session *s, const struct steer_rig *sr, struct range r, double travel)
+{
+	size_t n = sweep_count(&r);
+	struct steer_pose *rows = steer_reserve(s, n);
+	struct solve_warm w[2] = { { 0 }, { 0 } };
+
+	for (size_t i = 0; i < n; i++)
+		steer_solve(sr, travel, sweep_at(&r, i), w, &rows[i]);
+	report_steer_table(s, rows, n, 0);
+	return 0;
+}
+
+struct lock { double d_in, d_out, rack[2]; struct steer_pose pose[2]; enum solve_status st[2]; };
+
+static int find_lock(struct session *s, const struct steer_rig *sr, struct lock *k)
+{
+	if (steer_lock_angles(sr, &k->d_in, &k->d_out) != 0)
+		return session_err(s, "turn-radius is too small for this track, wheelbase and rear-cg");
+	for (int i = 0; i < 2; i++) {
+		k->st[i] = steer_rack_for_inner(sr, 0, i == 0 ? 1 : -1, k->d_in, &k->rack[i]);
+		if (k->st[i] == SOLVE_OK)
+			steer_solve(sr, 0, k->rack[i], NULL, &k->pose[i]);
+	}
+	return 0;
+}
+
+static void print_lock_turn(struct session *s, const struct steer_rig *sr, const struct lock *k, int i)
+{
+	const struct steer_pose *p = &k->pose[i];
+	double circle;
+
+	if (k->st[i] != SOLVE_OK) {
+		session_out(s, "  %-5s turn: inner %.3f deg not reached: %s\n", i ? "right" : "left",
+		            k->d_in, solve_reason(k->st[i]));
+		return;
+	}
+	circle = 2 * sr->l / sin(p->d_out / DEG);
+	session_out(s, "  %-5s turn: rack %+.3f mm, inner %.3f, outer %.3f deg (target %.3f, error %+.3f),"
+	            " Ackermann %.1f %% (angle) / %.1f %% (cot)\n", i ? "right" : "left", k->rack[i],
+	            p->d_in, p->d_out, p->target_out, p->error, p->ack_angle, p->ack_cot);
+	session_out(s, "               turning circle %.2f m (outer front wheel path, 2 l / sin d_out)\n",
+	            circle / 1000);
+}
+
+static int steer_lock(struct session *s, const struct steer_rig *sr)
+{
+	struct lock k;
+
+	if (find_lock(s, sr, &k) != 0)
+		return -1;
+	session_out(s, "full lock from turn-radius %.0f mm and rear-cg %.0f mm (eq. %s): inner %.3f, outer %.3f deg\n",
+	            sr->turn_radius, sr->rear_to_cg, sr->spec.target == TARGET_ANTI ? "4-21" : "4-19",
+	            k.d_in, k.d_out);
+	print_lock_turn(s, sr, &k, 0);
+	print_lock_turn(s, sr, &k, 1);
+	return 0;
+}
+
+/* Steering error over wheel travel at full left lock (thesis Figure 36). */
+static int steer_bump(struct session *s, const struct steer_rig *sr, struct range r)
+{
+	struct lock k;
+	struct steer_pose *rows;
+	struct solve_warm w[2] = { { 0 }, { 0 } };
+	size_t n = sweep_count(&r);
+
+	if (find_lock(s, sr, &k) != 0)
+		return -1;
+	if (k.st[0] != SOLVE_OK)
+		return session_err(s, "full left lock not reached: %s", solve_reason(k.st[0]));
+	rows = steer_reserve(s, n);
+	for (size_t i = 0; i < n; i++)
+		steer_solve(sr, sweep_at(&r, i), k.rack[0], w, &rows[i]);
+	session_out(s, "left turn at full lock (rack %+.3f mm): road-wheel angles over wheel travel;"
+	            " at travel 0: inner %.3f, outer %.3f deg\n", k.rack[0], k.pose[0].d_in, k.pose[0].d_out);
+	report_steer_table(s, rows, n, 1);
+	return 0;
+}
+
+static int steer_inner(struct session *s, const struct steer_rig *sr, int argc, char **argv)
+{
+	double d, rack;
+	int dir = 1;
+	enum solve_status st;
+
+	if (argc < 3 || argc > 4)
+		return session_err(s, "usage: steer inner DEG [left|right]");
+	if (arg_number(s, "DEG", argv[2], &d))
+		return -1;
+	if (!(d > 0 && d < 80))
+		return session_err(s, "DEG must be between 0 and 80");
+	if (argc == 4 && strcasecmp(argv[3], "right") == 0)
+		dir = -1;
+	else if (argc == 4 && strcasecmp(argv[3], "left") != 0)
+		return session_err(s, "expected left or right, got '%.40s'", argv[3]);
+	if ((st = steer_rack_for_inner(sr, 0, dir, d, &rack)) != SOLVE_OK)
+		return session_err(s, "inner angle %g deg not reached: %s", d, solve_reason(st));
+	session_out(s, "rack %+.6f mm turns the inner (%s) wheel to %.6f deg\n", rack,
+	            dir > 0 ? "left" : "right", d);
+	return 0;
+}
+
+int cmd_steer(struct session *s, int argc, char **argv)
+{
+	struct steer_rig sr;
+	struct range r = s->d.rack;
+	double travel = 0;
+	const char *sub = argc > 1 ? argv[1] : "table";
+
+	if (steer_rig(s, &sr) < 0)
+		return -1;
+	if (strcasecmp(sub, "lock") == 0)
+		return argc == 2 ? steer_lock(s, &sr) : session_err(s, "usage: steer lock");
+	if (strcasecmp(sub, "inner") == 0)
+		return steer_inner(s, &sr, argc, argv);
+	if (strcasecmp(sub, "bump") == 0) {
+		r = s->d.travel;
+		if (argc != 2 && (argc != 5 || read_range(s, argv + 2, &r) < 0))
+			return argc == 5 ? -1 : session_err(s, "usage: steer bump [FROM TO STEP]");
+		return steer_bump(s, &sr, r);
+	}
+	if (argc > 1 && strcasecmp(sub, "table") == 0) {
+		argc--;
+		argv++;
+	}
+	if (argc != 1 && argc != 4 && argc != 6)
+		return session_err(s, "usage: steer [table] [FROM TO STEP [travel Z]] | lock | bump | inner DEG");
+	if (argc >= 4 && read_range(s, argv + 1, &r) < 0)
+		return -1;
+	if (argc == 6 && (strcasecmp(argv[4], "travel") != 0 || arg_number(s, "travel", argv[5], &travel)))
+		return strcasecmp(argv[4], "travel") != 0 ? session_err(s, "expected 'travel Z'") : -1;
+	steer_table(s, &sr, r, travel);
+	session_out(s, "target %s, track %.1f mm, wheelbase %.1f mm; ack = Ackermann %% by angle difference, ack_cot = by cotangents\n",
+	            steer_target_name(sr.spec.target), sr.w, sr.l);
+	return 0;
+}

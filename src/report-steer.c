@@ -1,0 +1,84 @@
+/* report-steer.c - text and CSV reports of the two-wheel steering tables. */
+#include <math.h>
+
+#include "report.h"
+
+static const char *inner_name(const struct steer_pose *p)
+{
+	return p->inner == WHEEL_LEFT ? "L" : p->inner == WHEEL_RIGHT ? "R" : "-";
+}
+
+static void num(struct strbuf *b, double v, int width, int dec)
+{
+	if (isnan(v))
+		sb_printf(b, "%*s", width, "-");
+	else
+		sb_printf(b, "%*.*f", width, dec, fabs(v) < 0.5 * pow(10, -dec) ? 0.0 : v);
+}
+
+void report_steer_table(struct session *s, const struct steer_pose *rows, size_t n, int by_travel)
+{
+	struct strbuf b;
+
+	sb_init(&b);
+	sb_printf(&b, "%8s %8s %8s %5s %8s %8s %8s %8s %8s %8s %8s %8s  status\n",
+	          by_travel ? "travel" : "rack", "left", "right", "inner", "d_in", "d_out",
+	          "target", "error", "ack", "ack_cot", "trackL", "trackR");
+	sb_printf(&b, "%8s %8s %8s %5s %8s %8s %8s %8s %8s %8s %8s %8s\n", "mm", "deg", "deg", "",
+	          "deg", "deg", "deg", "deg", "%", "%", "mm", "mm");
+	for (size_t i = 0; i < n; i++) {
+		const struct steer_pose *p = &rows[i];
+		num(&b, by_travel ? p->travel : p->rack, 8, 2);
+		num(&b, p->wheel[WHEEL_LEFT].v[CH_STEER], 9, 3);
+		num(&b, p->wheel[WHEEL_RIGHT].v[CH_STEER], 9, 3);
+		sb_printf(&b, " %5s", inner_name(p));
+		num(&b, p->d_in, 9, 3);
+		num(&b, p->d_out, 9, 3);
+		num(&b, p->target_out, 9, 3);
+		num(&b, p->error, 9, 3);
+		num(&b, p->ack_angle, 9, 1);
+		num(&b, p->ack_cot, 9, 1);
+		num(&b, p->wheel[WHEEL_LEFT].v[CH_TRACK], 9, 2);
+		num(&b, p->wheel[WHEEL_RIGHT].v[CH_TRACK], 9, 2);
+		sb_printf(&b, "  %s\n", solve_code(p->status));
+	}
+	session_out(s, "%s", sb_str(&b));
+	sb_free(&b);
+}
+
+static void csv_num(struct strbuf *b, double v)
+{
+	if (!isnan(v))
+		sb_num(b, v);
+	sb_add(b, ",");
+}
+
+void report_steer_csv(const struct steer_pose *rows, size_t n, struct strbuf *b)
+{
+	sb_add(b, "travel_mm,rack_mm,left_steer_deg,right_steer_deg,inner,inner_deg,outer_deg,"
+	          "target_outer_deg,steer_error_deg,ackermann_angle_pct,ackermann_cot_pct,"
+	          "left_toe_deg,right_toe_deg,left_track_mm,right_track_mm,"
+	          "left_camber_deg,right_camber_deg,status\n");
+	for (size_t i = 0; i < n; i++) {
+		const struct steer_pose *p = &rows[i];
+		const double *L = p->wheel[WHEEL_LEFT].v, *R = p->wheel[WHEEL_RIGHT].v;
+		csv_num(b, p->travel);
+		csv_num(b, p->rack);
+		csv_num(b, L[CH_STEER]);
+		csv_num(b, R[CH_STEER]);
+		sb_printf(b, "%s,", p->status == SOLVE_OK ? (p->inner == WHEEL_LEFT ? "left" : p->inner == WHEEL_RIGHT ? "right" : "none") : "");
+		csv_num(b, p->d_in);
+		csv_num(b, p->d_out);
+		csv_num(b, p->target_out);
+		csv_num(b, p->error);
+		csv_num(b, p->ack_angle);
+		csv_num(b, p->ack_cot);
+		csv_num(b, L[CH_TOE]);
+		csv_num(b, R[CH_TOE]);
+		csv_num(b, L[CH_TRACK]);
+		csv_num(b, R[CH_TRACK]);
+		csv_num(b, L[CH_CAMBER]);
+		csv_num(b, R[CH_CAMBER]);
+		sb_printf(b, "%s\n", solve_code(p->status));
+	}
+}

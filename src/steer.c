@@ -1,0 +1,195 @@
+/* steer.c - two wheels, one rack: angles, targets, Ackermann measures and
+ * the inverse (rack for an inner angle). */
+#include "steer.h"
+
+#include <string.h>
+#include <strings.h>
+
+#define DEG (180.0 / M_PI)
+#define RAD (M_PI / 180.0)
+
+static const char *const target_names[TARGET_COUNT] = {
+	[TARGET_ACKERMANN] = "ackermann", [TARGET_ANTI] = "anti",
+	[TARGET_PARALLEL] = "parallel", [TARGET_PERFECT] = "perfect",
+};
+
+const char *steer_target_name(enum steer_target t)
+{
+	return t < TARGET_COUNT ? target_names[t] : "?";
+}
+
+int steer_target_find(const char *name)
+{
+	for (int i = 0; i < TARGET_COUNT; i++)
+		if (strcasecmp(name, target_names[i]) == 0)
+			return i;
+	if (strcasecmp(name, "anti-ackermann") == 0 || strcasecmp(name, "reverse") == 0)
+		return TARGET_ANTI;
+	return -1;
+}
+
+/* Outer angle whose cotangent is cot(d_in) + k (k = +-w/l), in (0, 180). */
+static double outer_cot(double d_in, double k)
+{
+	if (d_in <= 0)
+		return 0;
+	return atan2(1.0, 1.0 / tan(d_in * RAD) + k) * DEG;
+}
+
+double steer_target_outer(const struct steer_spec *spec, double w, double l, double d_in)
+{
+	double ack = outer_cot(d_in, w / l), anti = outer_cot(d_in, -w / l), t;
+
+	switch (spec->target) {
+	case TARGET_ACKERMANN: return ack;
+	case TARGET_ANTI: return anti;
+	case TARGET_PARALLEL: return d_in;
+	default: break;
+	}
+	if (d_in <= spec->blend_lo)
+		return anti;
+	if (d_in >= spec->blend_hi)
+		return ack;
+	t = (d_in - spec->blend_lo) / (spec->blend_hi - spec->blend_lo);
+	t = t * t * (3 - 2 * t);
+	return (1 - t) * anti + t * ack;
+}
+
+double steer_ack_angle(double w, double l, double d_in, double d_out)
+{
+	double ack = outer_cot(d_in, w / l);
+	if (!(d_in > 1e-6))
+		return NAN;
+	return 100.0 * (d_in - d_out) / (d_in - ack);
+}
+
+double steer_ack_cot(double w, double l, double d_in, double d_out)
+{
+	if (!(d_in > 1e-6) || !(d_out > 1e-9))
+		return NAN;
+	return 100.0 * (1.0 / tan(d_out * RAD) - 1.0 / tan(d_in * RAD)) * l / w;
+}
+
+int steer_lock_angles(const struct steer_rig *s, double *d_in, double *d_out)
+{
+	double r2 = s->turn_radius * s->turn_radius - s->rear_to_cg * s->rear_to_cg, r1, h;
+
+	if (!(r2 > 0))
+		return -1;
+	r1 = sqrt(r2);
+	h = s->spec.target == TARGET_ANTI ? -s->w / 2 : s->w / 2;
+	if (!(r1 - fabs(h) > 0))
+		return -1;
+	*d_in = atan2(s->l, r1 - h) * DEG;
+	*d_out = atan2(s->l, r1 + h) * DEG;
+	return 0;
+}
+
+enum solve_status steer_setup(struct steer_rig *s, const struct geom *g,
+                              const struct steer_spec *spec, const char **why)
+{
+	struct geom m;
+	int mod = g->frame.side == SIDE_LEFT ? WHEEL_LEFT : WHEEL_RIGHT;
+	enum solve_status st;
+	struct steer_pose p;
+
+	memset(s, 0, sizeof *s);
+	geom_mirror(g, &m);
+	if ((st = solve_setup(&s->wheel[mod], g, why)) != SOLVE_OK ||
+	    (st = solve_setup(&s->wheel[1 - mod], &m, why)) != SOLVE_OK)
+		return st;
+	s->w = geom_track(g);
+	s->l = g->wheelbase;
+	s->turn_radius = g->turn_radius;
+	s->rear_to_cg = g->rear_to_cg;
+	s->spec = *spec;
+	s->left_dir = 1;
+	if (steer_solve(s, 0, 1.0, NULL, &p) == SOLVE_OK)
+		s->left_dir = p.wheel[WHEEL_LEFT].v[CH_STEER] + p.wheel[WHEEL_RIGHT].v[CH_STEER] > 0 ? 1 : -1;
+	return SOLVE_OK;
+}
+
+static void classify(const struct steer_rig *s, struct steer_pose *p)
+{
+	double L = p->wheel[WHEEL_LEFT].v[CH_STEER], R = p->wheel[WHEEL_RIGHT].v[CH_STEER];
+
+	p->inner = L + R > 1e-12 ? WHEEL_LEFT : L + R < -1e-12 ? WHEEL_RIGHT : -1;
+	p->d_in = p->inner == WHEEL_LEFT ? L : p->inner == WHEEL_RIGHT ? -R : 0;
+	p->d_out = p->inner == WHEEL_LEFT ? R : p->inner == WHEEL_RIGHT ? -L : 0;
+	p->target_out = steer_target_outer(&s->spec, s->w, s->l, p->d_in);
+	p->error = p->d_out - p->target_out;
+	p->ack_angle = steer_ack_angle(s->w, s->l, p->d_in, p->d_out);
+	p->ack_cot = steer_ack_cot(s->w, s->l, p->d_in, p->d_out);
+}
+
+enum solve_status steer_solve(const struct steer_rig *s, double travel, double rack,
+                              struct solve_warm *warm, struct steer_pose *out)
+{
+	memset(out, 0, sizeof *out);
+	out->travel = travel;
+	out->rack = rack;
+	out->status = SOLVE_OK;
+	for (int i = 0; i < 2; i++) {
+		struct pose p;
+		solve_pose(&s->wheel[i], travel, rack, warm ? &warm[i] : NULL, &p);
+		charac_compute(&s->wheel[i], &p, &out->wheel[i]);
+		if (p.status != SOLVE_OK && out->status == SOLVE_OK)
+			out->status = p.status;
+	}
+	if (out->status != SOLVE_OK) {
+		out->inner = -1;
+		out->d_in = out->d_out = out->target_out = out->error = NAN;
+		out->ack_angle = out->ack_cot = NAN;
+		return out->status;
+	}
+	classify(s, out);
+	return SOLVE_OK;
+}
+
+/* The inner angle of a turn in direction dir at rack q (NaN on failure). */
+static double inner_at(const struct steer_rig *s, double travel, int dir, double q,
+                       enum solve_status *st)
+{
+	struct steer_pose p;
+	*st = steer_solve(s, travel, q, NULL, &p);
+	if (*st != SOLVE_OK)
+		return NAN;
+	return dir > 0 ? p.wheel[WHEEL_LEFT].v[CH_STEER] : -p.wheel[WHEEL_RIGHT].v[CH_STEER];
+}
+
+enum solve_status steer_rack_for_inner(const struct steer_rig *s, double travel, int dir,
+                                       double d_in, double *rack)
+{
+	double sgn = dir > 0 ? s->left_dir : -s->left_dir, lo = 0, hi, flo, fhi = 0;
+	enum solve_status st;
+
+	flo = inner_at(s, travel, dir, 0, &st) - d_in;
+	if (st != SOLVE_OK)
+		return st;
+	for (hi = 5; hi <= 400; hi += 5) { /* bracket the angle */
+		fhi = inner_at(s, travel, dir, sgn * hi, &st) - d_in;
+		if (st != SOLVE_OK)
+			return st;
+		if ((fhi > 0) != (flo > 0))
+			break;
+		lo = hi;
+		flo = fhi;
+	}
+	if (hi > 400)
+		return SOLVE_LOCKUP;
+	for (int it = 0; it < 200 && hi - lo > 1e-12; it++) { /* regula falsi / bisection */
+		double mid = fabs(fhi - flo) > 0 ? lo + (hi - lo) * flo / (flo - fhi) : 0.5 * (lo + hi), f;
+		if (!(mid > lo && mid < hi) || it % 3 == 2)
+			mid = 0.5 * (lo + hi);
+		f = inner_at(s, travel, dir, sgn * mid, &st) - d_in;
+		if (st != SOLVE_OK)
+			return st;
+		if (fabs(f) < 1e-11) {
+			lo = hi = mid;
+			break;
+		}
+		if ((f > 0) == (flo > 0)) { lo = mid; flo = f; } else { hi = mid; fhi = f; }
+	}
+	*rack = sgn * 0.5 * (lo + hi);
+	return SOLVE_OK;
+}

@@ -1,0 +1,76 @@
+/* steer.h - both front wheels on one rigid rack: road-wheel angles, the
+ * steering targets (thesis section 4.3) and steering error (eq. 5-5).
+ *
+ * The other wheel is the mirror image of the hard points in the vehicle
+ * centre plane; a rack travel moves both tie-rod inner points the same way
+ * along +y of the hard-point frame.  Angles in degrees.  No I/O. */
+#ifndef HP_STEER_H
+#define HP_STEER_H
+
+#include "charac.h"
+#include "solve.h"
+
+enum steer_target { TARGET_ACKERMANN, TARGET_ANTI, TARGET_PARALLEL, TARGET_PERFECT, TARGET_COUNT };
+
+struct steer_spec {
+	enum steer_target target;
+	double blend_lo, blend_hi; /* perfect: anti below lo, Ackermann above hi (deg) */
+};
+
+enum { WHEEL_LEFT, WHEEL_RIGHT };
+
+struct steer_rig {
+	struct rig wheel[2];   /* [WHEEL_LEFT], [WHEEL_RIGHT] */
+	double w, l;           /* track and wheelbase, mm */
+	double turn_radius, rear_to_cg;
+	int left_dir;          /* sign of rack travel that turns left */
+	struct steer_spec spec;
+};
+
+struct steer_pose {
+	double travel, rack;
+	enum solve_status status;   /* the first wheel's failure, or OK */
+	struct charac wheel[2];     /* characteristics of each wheel */
+	int inner;                  /* WHEEL_LEFT, WHEEL_RIGHT, or -1 straight */
+	double d_in, d_out;         /* inner and outer road-wheel angles, >= 0 */
+	double target_out;          /* the target's outer angle for d_in */
+	double error;               /* steering error d_out - target_out */
+	double ack_angle, ack_cot;  /* Ackermann percentages (see steer.c) */
+};
+
+/* Prepare both wheels of g.  Returns SOLVE_OK or the failure; *why as for
+ * solve_setup. */
+enum solve_status steer_setup(struct steer_rig *s, const struct geom *g,
+                              const struct steer_spec *spec, const char **why);
+
+/* Both wheels at one (travel, rack).  warm may be NULL or an array of 2. */
+enum solve_status steer_solve(const struct steer_rig *s, double travel, double rack,
+                              struct solve_warm *warm, struct steer_pose *out);
+
+/* The target's outer angle for inner angle d_in (deg), for track w and
+ * wheelbase l.  Ackermann: cot do - cot di = w/l (eq. 4-18); anti:
+ * cot di - cot do = w/l (eq. 4-20); parallel: do = di; perfect: anti below
+ * blend_lo, Ackermann above blend_hi, a C1 (smoothstep) blend between. */
+double steer_target_outer(const struct steer_spec *spec, double w, double l, double d_in);
+
+/* Ackermann percentages of a pair of angles: by angle difference,
+ * 100 (di - do) / (di - do_ackermann(di)), and by cotangents,
+ * 100 (cot do - cot di) l / w.  NaN when not defined (di = 0). */
+double steer_ack_angle(double w, double l, double d_in, double d_out);
+double steer_ack_cot(double w, double l, double d_in, double d_out);
+
+/* Full-lock road-wheel angles from the minimum turning radius R at the
+ * CG and the rear-axle-to-CG distance (eq. 4-19; eq. 4-21 for the anti
+ * target).  Returns 0, or -1 if R is too small for the vehicle. */
+int steer_lock_angles(const struct steer_rig *s, double *d_in, double *d_out);
+
+/* The rack travel at which the inner wheel of a left (dir > 0) or right
+ * (dir < 0) turn reaches d_in degrees, at the given wheel travel.
+ * Returns SOLVE_OK, or the status that stopped the search. */
+enum solve_status steer_rack_for_inner(const struct steer_rig *s, double travel, int dir,
+                                       double d_in, double *rack);
+
+const char *steer_target_name(enum steer_target t);
+int steer_target_find(const char *name); /* -1 if unknown */
+
+#endif
