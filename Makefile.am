@@ -22,12 +22,18 @@ libcmd_a_SOURCES = \
 	src/cmd-session.c src/cmd-steer.c src/report-steer.c src/help.h src/help.c src/param.h src/param.c \
 	src/report.h src/report.c src/save.h src/save.c src/script.h src/script.c \
 	src/strbuf.h src/strbuf.c src/preset.h src/preset.c
+# --- plot sources (libcmd) ---
+# --- cost and optimizer sources (libcmd) ---
+libengine_a_SOURCES += src/cost.h src/cost.c
+libcmd_a_SOURCES += src/cost-cmd.h src/cmd-cost.c src/optim.h src/optim.c src/cmd-optim.c
 nodist_libcmd_a_SOURCES = src/presets-data.c
 
 # The front ends.
 bin_PROGRAMS = hardpoint
 hardpoint_SOURCES = src/main.c src/repl.h src/repl.c
-hardpoint_CFLAGS = $(AM_CFLAGS) $(READLINE_CFLAGS) $(NCURSES_CFLAGS) $(NLOPT_CFLAGS)
+# --- tui sources (front end) ---
+hardpoint_CFLAGS = $(AM_CFLAGS) $(READLINE_CFLAGS) $(NCURSES_CFLAGS)
+libcmd_a_CFLAGS = $(AM_CFLAGS) $(NLOPT_CFLAGS)
 hardpoint_LDADD = libcmd.a libengine.a $(READLINE_LIBS) $(NCURSES_LIBS) $(NLOPT_LIBS)
 
 PRESETS = presets/peugeot405.hp presets/family-optimized.hp presets/sports.hp \
@@ -56,8 +62,18 @@ tests_test_steer_LDADD = libengine.a
 
 TESTS = tests/test-solve tests/test-steer
 # --- help and man-page tests ---
+check_PROGRAMS += tests/test-help
+tests_test_help_SOURCES = tests/test-help.c tests/tap.h
+tests_test_help_LDADD = libcmd.a libengine.a $(NLOPT_LIBS)
+TESTS += tests/test-help tests/man.sh
+EXTRA_DIST += tests/man.sh
 # --- golden and bad-input tests ---
 # --- REPL tests ---
+TESTS += tests/repl.sh
+EXTRA_DIST += tests/repl.sh
+# --- plot tests ---
+# --- tui tests ---
+# --- cost and optimizer tests ---
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 SH_LOG_DRIVER = $(LOG_DRIVER)
@@ -69,7 +85,7 @@ AM_TESTS_ENVIRONMENT = HARDPOINT=$(abs_top_builddir)/hardpoint$(EXEEXT) \
 # Benchmark: figures, not pass/fail.
 EXTRA_PROGRAMS = bench/bench
 bench_bench_SOURCES = bench/bench.c
-bench_bench_LDADD = libcmd.a libengine.a
+bench_bench_LDADD = libcmd.a libengine.a $(NLOPT_LIBS)
 bench_bench_CFLAGS = $(AM_CFLAGS) -O2
 .PHONY: bench
 bench: bench/bench$(EXEEXT)

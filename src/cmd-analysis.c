@@ -65,7 +65,7 @@ static int parse_spec(struct session *s, int argc, char **argv, struct sweep_spe
 {
 	int kind;
 
-	if (arg_choice(s, "sweep", sweep_kinds, argv[1], &kind) < 0)
+	if (arg_choice(s, "kind", sweep_kinds, argv[1], &kind) < 0)
 		return -1;
 	sp->kind = (enum sweep_kind)kind;
 	sp->travel = s->d.travel;
@@ -120,7 +120,7 @@ int cmd_export(struct session *s, int argc, char **argv)
 	int kind, rc = 0;
 
 	(void)argc;
-	if (arg_choice(s, "export", export_kinds, argv[1], &kind) < 0)
+	if (arg_choice(s, "format", export_kinds, argv[1], &kind) < 0)
 		return -1;
 	if (s->last == LAST_NONE)
 		return session_err(s, "nothing to export: run a sweep or a steer table first");

@@ -10,6 +10,7 @@ static const char *const show_words[] = { "points", "params", "statics", "pose",
 static const char *const sweep_words[] = { "travel", "rack", "grid", NULL };
 static const char *const export_words[] = { "csv", NULL };
 static const char *const target_words[] = { "ackermann", "anti", "parallel", "perfect", NULL };
+static const char *const weight_words[] = { "toe", "camber", "track", "caster", "kpi", "steer", "all", NULL };
 static const char *const steer_words[] = { "table", "lock", "bump", "inner", NULL };
 
 static const struct cmd table[] = {
@@ -31,7 +32,7 @@ static const struct cmd table[] = {
 	{ .name = "move", .usage = "move NAME DX DY DZ", .min_args = 4, .max_args = 4,
 	  .summary = "move a hard point by an offset (mm)", .flags = CMD_CHANGES,
 	  .run = cmd_move, .complete = CMPL_POINT },
-	{ .name = "set", .usage = "set NAME [VALUE...]", .min_args = 1, .max_args = 4,
+	{ .name = "set", .usage = "set NAME [VALUE...]", .min_args = 1, .max_args = 5,
 	  .summary = "show or change a setting (show params lists them)", .flags = CMD_CHANGES,
 	  .run = cmd_set, .complete = CMPL_PARAM },
 	{ .name = "show", .usage = "show [points|params|statics|pose|sweep|steering|all|SETTING|POINT]",
@@ -51,6 +52,32 @@ static const struct cmd table[] = {
 	{ .name = "steer", .usage = "steer [table] [FROM TO STEP [travel Z]] | lock | bump [FROM TO STEP] | inner DEG [left|right]",
 	  .min_args = 0, .max_args = 5, .summary = "both wheels over rack travel: angles, target, error, Ackermann %, lock",
 	  .run = cmd_steer, .complete = CMPL_WORDS, .words = steer_words },
+	/* --- plot commands (plot, replot, term) --- */
+	/* --- cost and optimizer commands --- */
+	{ .name = "weight", .usage = "weight [NAME VALUE | NAME|all grid W1 ... W9]", .min_args = 0, .max_args = 11,
+	  .summary = "cost weights: toe camber track caster kpi steer, and their interval grids",
+	  .flags = CMD_CHANGES, .run = cmd_weight, .complete = CMPL_WORDS, .words = weight_words },
+	{ .name = "desired", .usage = "desired NAME [zero | gain G | table T1 V1 T2 V2 ...]", .min_args = 1, .max_args = 34,
+	  .summary = "the desired change of a characteristic over wheel travel",
+	  .flags = CMD_CHANGES, .run = cmd_desired, .complete = CMPL_WORDS, .words = weight_words },
+	{ .name = "free", .usage = "free [POINT[.x|.y|.z] [+-RANGE | LO HI]]", .min_args = 0, .max_args = 3,
+	  .summary = "let the optimizer move a point or one coordinate within bounds (mm)",
+	  .flags = CMD_CHANGES, .run = cmd_free, .complete = CMPL_POINT },
+	{ .name = "fix", .usage = "fix POINT[.x|.y|.z] | all", .min_args = 1, .max_args = 1,
+	  .summary = "keep a point or coordinate fixed (every point is fixed unless freed)",
+	  .flags = CMD_CHANGES, .run = cmd_fix, .complete = CMPL_POINT },
+	{ .name = "constrain", .usage = "constrain [LHS < RHS | LHS > RHS]", .min_args = 0, .max_args = 3,
+	  .summary = "list or add a constraint between coordinates, numbers and design statics",
+	  .flags = CMD_CHANGES, .run = cmd_constrain },
+	{ .name = "unconstrain", .usage = "unconstrain N | all", .min_args = 1, .max_args = 1,
+	  .summary = "remove constraint N (as 'constrain' lists them), or all",
+	  .flags = CMD_CHANGES, .run = cmd_unconstrain },
+	{ .name = "cost", .usage = "cost", .min_args = 0, .max_args = 0,
+	  .summary = "the cost of the design, by characteristic and interval", .run = cmd_cost },
+	{ .name = "optimize", .alias = "optimise", .usage = "optimize [local|global] [maxeval N] [tol MM] [starts N] [algo NAME]",
+	  .min_args = 0, .max_args = 9, .summary = "move the free coordinates to minimise the cost",
+	  .flags = CMD_CHANGES, .run = cmd_optimize },
+	/* --- full-screen view (tui) --- */
 	{ .name = "undo", .usage = "undo", .min_args = 0, .max_args = 0,
 	  .summary = "undo the last change of the design", .run = cmd_undo },
 	{ .name = "redo", .usage = "redo", .min_args = 0, .max_args = 0,

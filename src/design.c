@@ -10,4 +10,6 @@ void design_init(struct design *d)
 	d->travel = (struct range){ -80, 80, 10 };
 	d->rack = (struct range){ -60, 60, 10 };
 	d->steer = (struct steer_spec){ TARGET_ACKERMANN, 6, 10 };
+	cost_spec_init(&d->cost);
+	problem_init(&d->prob);
 }

@@ -1,11 +1,12 @@
 /* design.h - everything a saved design file holds.
  *
  * The geometry plus the analysis settings that belong to a design (sweep
- * ranges, the steering target; later cost weights, free points, bounds
- * and constraints).  A plain value: undo, redo and diff copy and compare it. */
+ * ranges, the steering target, cost weights, free points, bounds and
+ * constraints).  A plain value: undo, redo and diff copy and compare it. */
 #ifndef HP_DESIGN_H
 #define HP_DESIGN_H
 
+#include "cost.h"
 #include "geom.h"
 #include "steer.h"
 #include "sweep.h"
@@ -15,6 +16,8 @@ struct design {
 	struct range travel;   /* default wheel-travel sweep, mm */
 	struct range rack;     /* default rack-travel sweep, mm */
 	struct steer_spec steer; /* the steering target */
+	struct cost_spec cost;   /* weights, intervals, desired curves */
+	struct problem prob;     /* free coordinates, bounds, constraints */
 };
 
 void design_init(struct design *d);

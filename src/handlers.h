@@ -23,6 +23,17 @@ HANDLER(sweep);
 HANDLER(export);
 HANDLER(target);
 HANDLER(steer);
+/* --- plot handlers --- */
+/* --- cost and optimizer handlers --- */
+HANDLER(weight);
+HANDLER(desired);
+HANDLER(free);
+HANDLER(fix);
+HANDLER(constrain);
+HANDLER(unconstrain);
+HANDLER(cost);
+HANDLER(optimize);
+/* --- tui handler --- */
 HANDLER(undo);
 HANDLER(redo);
 HANDLER(source);

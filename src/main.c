@@ -85,7 +85,12 @@ static int parse_args(int argc, char **argv, struct opts *o)
 static int load_default(struct session *s)
 {
 	const struct preset *p = preset_find(PRESET_DEFAULT);
-	if (!p || script_run_text(s, p->text, "preset " PRESET_DEFAULT) != 0)
+	int rc;
+
+	s->depth++; /* the start-up design is not an undo step */
+	rc = !p ? -1 : script_run_text(s, p->text, "preset " PRESET_DEFAULT);
+	s->depth--;
+	if (rc != 0)
 		return -1;
 	s->base = s->d;
 	return 0;

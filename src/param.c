@@ -28,6 +28,11 @@ static const struct param params[] = {
 	{ "target", P_TARGET, "", 0, 0, D(steer.target), "steering target: ackermann, anti, parallel or perfect" },
 	{ "blend-lo", P_NUMBER, "deg", 0, 45, D(steer.blend_lo), "perfect target: anti-Ackermann up to this inner angle" },
 	{ "blend-hi", P_NUMBER, "deg", 0, 60, D(steer.blend_hi), "perfect target: Ackermann from this inner angle" },
+	{ "cost-form", P_FORM, "", 0, 0, D(cost.form), "squares (each characteristic squared alone) or literal (eq. 5-2)" },
+	{ "cost-bounds", P_BOUNDS, "mm", -500, 500, D(cost.bounds), "wheel-travel interval bounds of the cost: LOW MID1 MID2 HIGH" },
+	{ "cost-split", P_NUMBER, "", 0.01, 0.99, D(cost.split), "steering intervals split at this fraction of each lock (1/3)" },
+	{ "cost-step", P_NUMBER, "mm", 0.5, 100, D(cost.step), "wheel-travel step of the cost grid" },
+	{ "keep-tie-rod", P_BOOL, "", 0, 0, D(prob.keep_tie_rod), "optimizer keeps the tie-rod length (eq. 5-14): on or off" },
 };
 
 const struct param *param_table(size_t *n)
@@ -97,6 +102,21 @@ static const char *set_range(const struct param *p, struct range *r, char **argv
 	return NULL;
 }
 
+static const char *set_bounds(const struct param *p, double *out, char **argv)
+{
+	double v[4];
+	const char *why;
+
+	for (int i = 0; i < 4; i++) {
+		if ((why = number(argv[i], p->lo, p->hi, &v[i])))
+			return why;
+		if (i && !(v[i] > v[i - 1]))
+			return "the four bounds must increase";
+	}
+	memcpy(out, v, sizeof v);
+	return NULL;
+}
+
 static const char *set_sign(int *out, const char *text, const char *plus, const char *minus)
 {
 	if (strcasecmp(text, plus) == 0)
@@ -111,10 +131,11 @@ static const char *set_sign(int *out, const char *text, const char *plus, const 
 const char *param_set(const struct param *p, struct design *d, int argc, char **argv)
 {
 	void *f = field(p, d);
-	int want = p->kind == P_RANGE ? 3 : 1;
+	int want = p->kind == P_RANGE ? 3 : p->kind == P_BOUNDS ? 4 : 1;
 
 	if (argc != want)
-		return p->kind == P_RANGE ? "expected three numbers: FROM TO STEP" : "expected one value";
+		return p->kind == P_RANGE ? "expected three numbers: FROM TO STEP"
+		     : p->kind == P_BOUNDS ? "expected four increasing numbers" : "expected one value";
 	switch (p->kind) {
 	case P_NUMBER:
 		return number(argv[0], p->lo, p->hi, f);
@@ -138,6 +159,24 @@ const char *param_set(const struct param *p, struct design *d, int argc, char **
 		return NULL;
 	case P_RANGE:
 		return set_range(p, f, argv);
+	case P_FORM:
+		if (strcasecmp(argv[0], "squares") == 0)
+			*(enum cost_form *)f = FORM_SQUARES;
+		else if (strcasecmp(argv[0], "literal") == 0)
+			*(enum cost_form *)f = FORM_LITERAL;
+		else
+			return "expected squares or literal";
+		return NULL;
+	case P_BOOL:
+		if (strcasecmp(argv[0], "on") == 0 || strcmp(argv[0], "1") == 0)
+			*(int *)f = 1;
+		else if (strcasecmp(argv[0], "off") == 0 || strcmp(argv[0], "0") == 0)
+			*(int *)f = 0;
+		else
+			return "expected on or off";
+		return NULL;
+	case P_BOUNDS:
+		return set_bounds(p, f, argv);
 	case P_TARGET: {
 		int t = steer_target_find(argv[0]);
 		if (t < 0)
@@ -166,6 +205,15 @@ void param_format(const struct param *p, const struct design *d, struct strbuf *
 	case P_YSIGN: sb_add(b, *(const int *)f > 0 ? "+y" : "-y"); break;
 	case P_SIDE: sb_add(b, *(const enum geom_side *)f == SIDE_LEFT ? "left" : "right"); break;
 	case P_TARGET: sb_add(b, steer_target_name(*(const enum steer_target *)f)); break;
+	case P_FORM: sb_add(b, *(const enum cost_form *)f == FORM_LITERAL ? "literal" : "squares"); break;
+	case P_BOOL: sb_add(b, *(const int *)f ? "on" : "off"); break;
+	case P_BOUNDS:
+		for (int i = 0; i < 4; i++) {
+			if (i)
+				sb_add(b, " ");
+			sb_num(b, ((const double *)f)[i]);
+		}
+		break;
 	case P_RANGE:
 		sb_num(b, r->from); sb_add(b, " ");
 		sb_num(b, r->to); sb_add(b, " ");

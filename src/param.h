@@ -11,7 +11,7 @@
 #include "design.h"
 #include "strbuf.h"
 
-enum param_kind { P_NUMBER, P_TRACK, P_XSIGN, P_YSIGN, P_SIDE, P_RANGE, P_TARGET };
+enum param_kind { P_NUMBER, P_TRACK, P_XSIGN, P_YSIGN, P_SIDE, P_RANGE, P_TARGET, P_FORM, P_BOUNDS, P_BOOL };
 
 struct param {
 	const char *name;
@@ -25,7 +25,7 @@ struct param {
 const struct param *param_table(size_t *n);
 const struct param *param_find(const char *name); /* exact or unique prefix */
 
-/* Set from words (1, or 3 for a range).  Returns NULL, or a static
+/* Set from words (1; 3 for a range; 4 for cost-bounds).  Returns NULL, or a static
  * one-line reason why the value is not accepted (the design is then
  * unchanged). */
 const char *param_set(const struct param *p, struct design *d, int argc, char **argv);

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "cost-cmd.h"
 #include "param.h"
 #include "xalloc.h"
 
@@ -37,6 +38,7 @@ void design_write(const struct design *d, struct strbuf *b)
 	for (int i = 0; i < PT_COUNT; i++)
 		if (geom_has(&d->g, i))
 			write_point(&d->g, i, b);
+	cost_write_design(d, b);
 }
 
 static int write_all(int fd, const char *text, size_t len)

@@ -14,11 +14,22 @@
 #include "solve.h"
 #include "sweep.h"
 
+struct session;
+
+/* What the front end offers beyond text: the full-screen view.  NULL when
+ * the program has none (tests, batch). */
+struct frontend {
+	int (*tui)(struct session *s);
+};
+
 struct sink {
 	void (*out)(void *ctx, const char *text);
 	void (*err)(void *ctx, const char *text);
 	/* Ask a yes/no question (interactive front ends only); 1 = yes. */
 	int (*confirm)(void *ctx, const char *question);
+	/* A transient status line (optimizer progress); NULL text ends it.
+	 * NULL when the front end shows none (batch). */
+	void (*progress)(void *ctx, const char *line);
 	void *ctx;
 };
 
@@ -49,6 +60,7 @@ struct session {
 	enum { LAST_NONE, LAST_SWEEP, LAST_STEER } last; /* what export writes */
 
 	struct sink sink;
+	struct frontend fe;
 	struct script_loc *loc;
 	const char *cmd;          /* the command being run, for "help CMD" */
 	char *file;               /* the design's file name, if any */

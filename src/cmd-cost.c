@@ -1,0 +1,432 @@
+/* cmd-cost.c - the cost function and the optimizer's problem: weight,
+ * desired, free, fix, constrain, unconstrain, cost; and how they are saved. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "cmd.h"
+#include "cost-cmd.h"
+#include "handlers.h"
+
+static const char axis_name[3] = { 'x', 'y', 'z' };
+
+/* "A.x" -> point, axis; "A" -> point, axis -1.  -1 after an error. */
+int coord_parse(struct session *s, const char *text, int *pt, int *axis)
+{
+	char name[8];
+	const char *dot = strchr(text, '.');
+	size_t n = dot ? (size_t)(dot - text) : strlen(text);
+
+	*axis = -1;
+	if (n == 0 || n >= sizeof name)
+		return session_err(s, "expected POINT or POINT.x|y|z, got '%.40s'", text);
+	memcpy(name, text, n);
+	name[n] = '\0';
+	if ((*pt = geom_point_find(name)) < 0)
+		return session_err(s, "unknown point '%.20s'; expected one of A B C C0 D E F G B0 P", name);
+	if (dot) {
+		const char *a = dot + 1;
+		if (strlen(a) != 1 || !strchr("xyzXYZ", *a))
+			return session_err(s, "expected .x, .y or .z after %s, got '%.20s'", name, dot);
+		*axis = (*a | 32) - 'x';
+	}
+	return 0;
+}
+
+static double coord_get(const struct geom *g, int pt, int axis)
+{
+	vec3 v = g->pt[pt];
+	return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
+}
+
+int cmd_weight_list(struct session *s)
+{
+	const struct cost_spec *c = &s->d.cost;
+	session_out(s, "cost form: %s; steering-target weight %g\n",
+	            c->form == FORM_LITERAL ? "literal (eq. 5-2, errors summed before squaring)"
+	                                    : "squares (each characteristic squared on its own)", c->w_steer);
+	session_out(s, "%-7s %8s   grid: travel %g..%g | %g..%g | %g..%g mm (rows) x steer inner | middle | outer\n",
+	            "char", "weight", c->bounds[2], c->bounds[3], c->bounds[1], c->bounds[2], c->bounds[0], c->bounds[1]);
+	for (int k = 0; k < CC_COUNT; k++) {
+		session_out(s, "%-7s %8g  ", cost_char_name(k), c->w[k]);
+		for (int i = 0; i < 3; i++)
+			session_out(s, " %s%g %g %g", i ? "| " : "", c->grid[k][i][0], c->grid[k][i][1], c->grid[k][i][2]);
+		session_out(s, "\n");
+	}
+	return 0;
+}
+
+static int set_grid(struct session *s, int k, char **argv)
+{
+	double g[9];
+	for (int i = 0; i < 9; i++) {
+		if (arg_number(s, "grid weight", argv[i], &g[i]))
+			return -1;
+		if (g[i] < 0)
+			return session_err(s, "grid weights must be >= 0, got %s", argv[i]);
+	}
+	for (int c = k < 0 ? 0 : k; c < (k < 0 ? CC_COUNT : k + 1); c++)
+		memcpy(s->d.cost.grid[c], g, sizeof g);
+	return 0;
+}
+
+int cmd_weight(struct session *s, int argc, char **argv)
+{
+	int k = -2;
+	double v;
+
+	if (argc == 1)
+		return cmd_weight_list(s);
+	if (strcasecmp(argv[1], "steer") == 0)
+		k = CC_COUNT;
+	else if (strcasecmp(argv[1], "all") == 0)
+		k = -1;
+	else if ((k = cost_char_find(argv[1])) < 0)
+		return session_err(s, "unknown characteristic '%.40s'; expected toe, camber, track, caster, kpi, steer or all", argv[1]);
+	if (argc == 12 && strcasecmp(argv[2], "grid") == 0 && k != CC_COUNT)
+		return set_grid(s, k, argv + 3);
+	if (argc != 3 || k == -1)
+		return session_err(s, "usage: weight NAME VALUE | weight NAME|all grid W1 ... W9");
+	if (arg_number(s, "weight", argv[2], &v))
+		return -1;
+	if (v < 0)
+		return session_err(s, "a weight must be >= 0, got %s", argv[2]);
+	if (k == CC_COUNT)
+		s->d.cost.w_steer = v;
+	else
+		s->d.cost.w[k] = v;
+	return 0;
+}
+
+static int desired_table(struct session *s, struct desired *w, int argc, char **argv)
+{
+	if (argc < 4 || argc % 2 || argc / 2 > DESIRED_MAX)
+		return session_err(s, "a table takes 2 to %d pairs TRAVEL VALUE", DESIRED_MAX);
+	w->n = 0;
+	for (int i = 0; i < argc; i += 2) {
+		if (arg_number(s, "travel", argv[i], &w->t[w->n]) || arg_number(s, "value", argv[i + 1], &w->v[w->n]))
+			return -1;
+		if (w->n > 0 && !(w->t[w->n] > w->t[w->n - 1]))
+			return session_err(s, "table travels must increase (%s after %g)", argv[i], w->t[w->n - 1]);
+		w->n++;
+	}
+	w->kind = DESIRED_TABLE;
+	return 0;
+}
+
+int cmd_desired(struct session *s, int argc, char **argv)
+{
+	int k = cost_char_find(argv[1]);
+	struct desired w = { 0 };
+
+	if (k < 0)
+		return session_err(s, "unknown characteristic '%.40s'; expected toe, camber, track, caster or kpi", argv[1]);
+	if (argc == 2) {
+		struct strbuf b;
+		sb_init(&b);
+		cost_write_desired(k, &s->d.cost.want[k], &b);
+		session_out(s, "%s", sb_str(&b));
+		sb_free(&b);
+		return 0;
+	}
+	if (strcasecmp(argv[2], "zero") == 0 && argc == 3)
+		w.kind = DESIRED_ZERO;
+	else if (strcasecmp(argv[2], "gain") == 0 && argc == 4) {
+		if (arg_number(s, "gain", argv[3], &w.gain))
+			return -1;
+		w.kind = DESIRED_GAIN;
+	} else if (strcasecmp(argv[2], "table") == 0) {
+		if (desired_table(s, &w, argc - 3, argv + 3) < 0)
+			return -1;
+	} else
+		return session_err(s, "usage: desired NAME zero | gain G | table T1 V1 T2 V2 ...");
+	s->d.cost.want[k] = w;
+	return 0;
+}
+
+static void list_free(struct session *s)
+{
+	const struct problem *p = &s->d.prob;
+	int any = 0;
+	for (int i = 0; i < PT_COUNT; i++)
+		for (int a = 0; a < 3; a++)
+			if (p->free[i][a]) {
+				session_out(s, "  %s.%c  %10.3f  in [%g, %g]\n", geom_point_name(i), axis_name[a],
+				            coord_get(&s->d.g, i, a), p->lo[i][a], p->hi[i][a]);
+				any = 1;
+			}
+	if (!any)
+		session_out(s, "no free coordinates (every point is fixed)\n");
+}
+
+static int free_bounds(struct session *s, int argc, char **argv, int *absolute, double *lo, double *hi)
+{
+	const char *t = argc > 2 ? argv[2] : "100";
+	*absolute = 0;
+	if (argc == 4) {
+		*absolute = 1;
+		if (arg_number(s, "LO", argv[2], lo) || arg_number(s, "HI", argv[3], hi))
+			return -1;
+		if (!(*lo < *hi))
+			return session_err(s, "LO must be less than HI");
+		return 0;
+	}
+	if (!strncmp(t, "+-", 2) || !strncmp(t, "\xc2\xb1", 2))
+		t += 2;
+	else if (*t == '+' || *t == '-')
+		t++;
+	if (arg_number(s, "RANGE", t, hi))
+		return -1;
+	if (!(*hi > 0))
+		return session_err(s, "RANGE must be > 0");
+	*lo = -*hi;
+	return 0;
+}
+
+int cmd_free(struct session *s, int argc, char **argv)
+{
+	int pt, axis, absolute;
+	double lo, hi;
+
+	if (argc == 1) {
+		list_free(s);
+		return 0;
+	}
+	if (argc > 4 || coord_parse(s, argv[1], &pt, &axis) < 0 || free_bounds(s, argc, argv, &absolute, &lo, &hi) < 0)
+		return argc > 4 ? session_err(s, "usage: free POINT[.x|.y|.z] [+-RANGE | LO HI]") : -1;
+	if (pt == PT_P)
+		return session_err(s, "P stays fixed: the wheel centre comes from earlier design stages (thesis eq. 5-15)");
+	if (!geom_has(&s->d.g, pt))
+		return session_err(s, "point %s is not defined", geom_point_name(pt));
+	if (absolute && axis < 0)
+		return session_err(s, "LO HI bounds need one coordinate (POINT.x, .y or .z)");
+	for (int a = axis < 0 ? 0 : axis; a <= (axis < 0 ? 2 : axis); a++) {
+		double v = coord_get(&s->d.g, pt, a);
+		double l = absolute ? lo : v + lo, h = absolute ? hi : v + hi;
+		if (v < l || v > h)
+			return session_err(s, "bounds [%g, %g] do not contain the current %s.%c = %g", l, h,
+			                   geom_point_name(pt), axis_name[a], v);
+		s->d.prob.free[pt][a] = 1;
+		s->d.prob.lo[pt][a] = l;
+		s->d.prob.hi[pt][a] = h;
+	}
+	return 0;
+}
+
+int cmd_fix(struct session *s, int argc, char **argv)
+{
+	int pt, axis;
+
+	(void)argc;
+	if (strcasecmp(argv[1], "all") == 0) {
+		memset(s->d.prob.free, 0, sizeof s->d.prob.free);
+		return 0;
+	}
+	if (coord_parse(s, argv[1], &pt, &axis) < 0)
+		return -1;
+	for (int a = axis < 0 ? 0 : axis; a <= (axis < 0 ? 2 : axis); a++)
+		s->d.prob.free[pt][a] = 0;
+	return 0;
+}
+
+static int parse_operand(struct session *s, const char *text, struct operand *o)
+{
+	char *end;
+	int id;
+
+	memset(o, 0, sizeof *o);
+	o->value = strtod(text, &end);
+	if (end != text && *end == '\0') {
+		o->kind = OPD_NUMBER;
+		return arg_number(s, "number", text, &o->value);
+	}
+	if ((id = static_find(text)) >= 0) {
+		o->kind = OPD_STATIC;
+		o->id = (enum static_id)id;
+		return 0;
+	}
+	o->kind = OPD_COORD;
+	if (coord_parse(s, text, &o->pt, &o->axis) < 0)
+		return -1;
+	if (o->axis < 0)
+		return session_err(s, "a constraint compares one coordinate: %s.x, .y or .z", text);
+	return 0;
+}
+
+static void list_constraints(struct session *s)
+{
+	const struct problem *p = &s->d.prob;
+	if (p->ncons == 0)
+		session_out(s, "no constraints\n");
+	for (int i = 0; i < p->ncons; i++) {
+		struct strbuf b;
+		double v = constraint_violation(&s->d, &p->cons[i]);
+		sb_init(&b);
+		cost_write_constraint(&p->cons[i], &b);
+		session_out(s, "  %2d  %-28s %s (%+.4g)\n", i + 1, sb_str(&b) + strlen("constrain "),
+		            v <= 0 ? "holds" : "VIOLATED", -v);
+		sb_free(&b);
+	}
+}
+
+int cmd_constrain(struct session *s, int argc, char **argv)
+{
+	struct constraint c;
+	struct problem *p = &s->d.prob;
+
+	if (argc == 1) {
+		list_constraints(s);
+		return 0;
+	}
+	if (argc != 4)
+		return session_err(s, "usage: constrain LHS < RHS | LHS > RHS (a coordinate A.y, a number, or caster|kpi|scrub|trail|tie-rod)");
+	if (!strcmp(argv[2], "<") || !strcmp(argv[2], "<="))
+		c.less = 1;
+	else if (!strcmp(argv[2], ">") || !strcmp(argv[2], ">="))
+		c.less = 0;
+	else
+		return session_err(s, "expected < or > between the operands, got '%.10s'", argv[2]);
+	if (parse_operand(s, argv[1], &c.lhs) < 0 || parse_operand(s, argv[3], &c.rhs) < 0)
+		return -1;
+	if (p->ncons == CONSTRAINT_MAX)
+		return session_err(s, "at most %d constraints", CONSTRAINT_MAX);
+	p->cons[p->ncons++] = c;
+	return 0;
+}
+
+int cmd_unconstrain(struct session *s, int argc, char **argv)
+{
+	struct problem *p = &s->d.prob;
+	long n;
+
+	(void)argc;
+	if (strcasecmp(argv[1], "all") == 0) {
+		p->ncons = 0;
+		return 0;
+	}
+	if (arg_count(s, "N", argv[1], 1, p->ncons > 0 ? p->ncons : 1, &n) < 0)
+		return -1;
+	if (n > p->ncons)
+		return session_err(s, "there are no constraints");
+	memmove(&p->cons[n - 1], &p->cons[n], (size_t)(p->ncons - n) * sizeof p->cons[0]);
+	p->ncons--;
+	return 0;
+}
+
+static void print_cells(struct session *s, const struct cost_result *r, const struct cost_spec *c)
+{
+	static const char *const rows[3] = { "bump", "middle", "rebound" };
+	session_out(s, "  by interval (travel x steer: inner | middle | outer):\n");
+	for (int i = 0; i < 3; i++)
+		session_out(s, "    %-8s %5g..%-5g %14.6g %14.6g %14.6g\n", rows[i], c->bounds[2 - i], c->bounds[3 - i],
+		            r->by_cell[i][0], r->by_cell[i][1], r->by_cell[i][2]);
+}
+
+int cmd_cost(struct session *s, int argc, char **argv)
+{
+	struct cost_result r;
+	const struct cost_spec *c = &s->d.cost;
+
+	(void)argc; (void)argv;
+	cost_eval(&s->d, &r);
+	if (!r.ok)
+		return session_err(s, "%s", r.why ? r.why : "the cost cannot be computed");
+	session_out(s, "cost %.6g = wheel travel %.6g + steering %.6g", r.total, r.travel_part, r.steer_part);
+	if (r.failed)
+		session_out(s, " + penalty %.6g (%zu of %zu grid poses cannot be solved)", r.penalty, r.failed, r.poses);
+	session_out(s, "\n  form %s; %zu poses over travel %g..%g step %g mm x rack %g..%g step %g mm\n",
+	            c->form == FORM_LITERAL ? "literal" : "squares", r.poses, c->bounds[0], c->bounds[3],
+	            c->step, s->d.rack.from, s->d.rack.to, s->d.rack.step);
+	session_out(s, "  by characteristic%s:", c->form == FORM_LITERAL ? " (each alone)" : "");
+	for (int k = 0; k < CC_COUNT; k++)
+		session_out(s, " %s %.6g", cost_char_name(k), r.by_char[k]);
+	session_out(s, "\n");
+	print_cells(s, &r, c);
+	session_out(s, "  steering target %s, weight %g: %.6g\n", steer_target_name(s->d.steer.target),
+	            c->w_steer, r.steer_part);
+	return 0;
+}
+
+/* ---- saving ---- */
+
+void cost_write_desired(int k, const struct desired *w, struct strbuf *b)
+{
+	sb_printf(b, "desired %s ", cost_char_name(k));
+	if (w->kind == DESIRED_ZERO) {
+		sb_add(b, "zero\n");
+		return;
+	}
+	if (w->kind == DESIRED_GAIN) {
+		sb_add(b, "gain ");
+		sb_num(b, w->gain);
+		sb_add(b, "\n");
+		return;
+	}
+	sb_add(b, "table");
+	for (int i = 0; i < w->n; i++) {
+		sb_add(b, " ");
+		sb_num(b, w->t[i]);
+		sb_add(b, " ");
+		sb_num(b, w->v[i]);
+	}
+	sb_add(b, "\n");
+}
+
+static void write_operand(const struct operand *o, struct strbuf *b)
+{
+	if (o->kind == OPD_NUMBER)
+		sb_num(b, o->value);
+	else if (o->kind == OPD_STATIC)
+		sb_add(b, static_name(o->id));
+	else
+		sb_printf(b, "%s.%c", geom_point_name(o->pt), axis_name[o->axis]);
+}
+
+void cost_write_constraint(const struct constraint *c, struct strbuf *b)
+{
+	sb_add(b, "constrain ");
+	write_operand(&c->lhs, b);
+	sb_add(b, c->less ? " < " : " > ");
+	write_operand(&c->rhs, b);
+}
+
+static void write_weights(const struct cost_spec *c, struct strbuf *b)
+{
+	for (int k = 0; k < CC_COUNT; k++) {
+		sb_printf(b, "weight %s ", cost_char_name(k));
+		sb_num(b, c->w[k]);
+		sb_printf(b, "\nweight %s grid", cost_char_name(k));
+		for (int i = 0; i < 9; i++) {
+			sb_add(b, " ");
+			sb_num(b, c->grid[k][i / 3][i % 3]);
+		}
+		sb_add(b, "\n");
+	}
+	sb_add(b, "weight steer ");
+	sb_num(b, c->w_steer);
+	sb_add(b, "\n");
+}
+
+void cost_write_design(const struct design *d, struct strbuf *b)
+{
+	const struct problem *p = &d->prob;
+
+	write_weights(&d->cost, b);
+	for (int k = 0; k < CC_COUNT; k++)
+		cost_write_desired(k, &d->cost.want[k], b);
+	for (int i = 0; i < PT_COUNT; i++)
+		for (int a = 0; a < 3; a++)
+			if (p->free[i][a]) {
+				sb_printf(b, "free %s.%c ", geom_point_name(i), axis_name[a]);
+				sb_num(b, p->lo[i][a]);
+				sb_add(b, " ");
+				sb_num(b, p->hi[i][a]);
+				sb_add(b, "\n");
+			}
+	for (int i = 0; i < p->ncons; i++) {
+		cost_write_constraint(&p->cons[i], b);
+		sb_add(b, "\n");
+	}
+}

@@ -1,0 +1,331 @@
+/* cost.c - the weighted cost of a design over the travel x rack grid.
+ *
+ * Errors: toe, camber, caster and KPI are taken relative to the same rack
+ * travel at zero wheel travel (steering itself is not an error: what counts
+ * is how wheel travel changes them at each steering position); track is
+ * taken relative to design, so track change by steering counts too, as the
+ * thesis wants (Figures 35, 44).  Each grid cell is weighted by the
+ * interval of the weight grid its centre falls in; cells integrate by the
+ * trapezoid rule.
+ *
+ * Units: the cost is evaluated in SI units, radians and metres, for the
+ * errors and for the integration variables, as the thesis's model
+ * evidently was: only then are its weights balanced (toe 10, track 5; a
+ * steering weight of 90 "equal to the weight of toe changes near the
+ * working point", 10 x 9).  In millimetres and degrees track would
+ * outweigh toe a thousandfold.
+ *
+ * Forms: "squares" (the default) sums W w e^2 per characteristic, so the
+ * steering weight compares with W w as the thesis says, and errors of
+ * different characteristics cannot cancel.  "literal" is eq. 5-2 as
+ * printed: (sum of sqrt(W) w e)^2, which is W (sum w e)^2 when the grids
+ * agree; there a toe error can cancel a camber error.  No I/O. */
+#include "cost.h"
+
+#include <string.h>
+#include <strings.h>
+
+#include "design.h"
+#include "steer.h"
+
+static const char *const cc_names[CC_COUNT] = { "toe", "camber", "track", "caster", "kpi" };
+static const int cc_charac[CC_COUNT] = { CH_TOE, CH_CAMBER, CH_TRACK, CH_CASTER, CH_KPI };
+/* to SI: degrees to radians, millimetres to metres */
+#define RAD_PER_DEG (M_PI / 180.0)
+static const double cc_si[CC_COUNT] = { RAD_PER_DEG, RAD_PER_DEG, 1e-3, RAD_PER_DEG, RAD_PER_DEG };
+static const char *const st_names[ST_COUNT] = { "caster", "kpi", "scrub", "trail", "tie-rod" };
+
+const char *cost_char_name(int c) { return c >= 0 && c < CC_COUNT ? cc_names[c] : "?"; }
+const char *static_name(enum static_id id) { return id < ST_COUNT ? st_names[id] : "?"; }
+
+int cost_char_find(const char *name)
+{
+	for (int i = 0; i < CC_COUNT; i++)
+		if (strcasecmp(name, cc_names[i]) == 0)
+			return i;
+	return -1;
+}
+
+int static_find(const char *name)
+{
+	for (int i = 0; i < ST_COUNT; i++)
+		if (strcasecmp(name, st_names[i]) == 0)
+			return i;
+	return -1;
+}
+
+void cost_spec_init(struct cost_spec *c)
+{
+	static const double table3[3][3] = { { 1.5, 4.5, 2.5 }, { 3, 9, 5 }, { 1, 3, 1.5 } };
+	static const double w2[CC_COUNT] = { 10, 1, 5, 0, 0 };
+
+	memset(c, 0, sizeof *c);
+	for (int k = 0; k < CC_COUNT; k++) {
+		c->w[k] = w2[k];
+		memcpy(c->grid[k], table3, sizeof table3);
+	}
+	c->w_steer = 90;
+	c->bounds[0] = -80;
+	c->bounds[1] = -40;
+	c->bounds[2] = 40;
+	c->bounds[3] = 80;
+	c->split = 1.0 / 3.0;
+	c->step = 10;
+	c->form = FORM_SQUARES;
+}
+
+void problem_init(struct problem *p)
+{
+	memset(p, 0, sizeof *p);
+}
+
+double desired_at(const struct desired *w, double t)
+{
+	switch (w->kind) {
+	case DESIRED_ZERO: return 0;
+	case DESIRED_GAIN: return w->gain * t;
+	case DESIRED_TABLE: break;
+	}
+	if (w->n == 0)
+		return 0;
+	if (t <= w->t[0])
+		return w->v[0];
+	for (int i = 1; i < w->n; i++)
+		if (t <= w->t[i])
+			return w->v[i - 1] + (w->v[i] - w->v[i - 1]) * (t - w->t[i - 1]) / (w->t[i] - w->t[i - 1]);
+	return w->v[w->n - 1];
+}
+
+#define GRID_MAX 256
+
+/* The grid of one evaluation. */
+struct grid {
+	size_t nt, nr;
+	double t[GRID_MAX], r[GRID_MAX];
+	double sigma;  /* +1: the modelled wheel is inner for positive steer */
+	double umax[2]; /* largest inner (0) and outer (1) steer at zero travel */
+	double u[GRID_MAX]; /* signed inner-ness of each rack node */
+};
+
+static int travel_interval(const struct cost_spec *c, double t)
+{
+	return t >= c->bounds[2] ? 0 : t >= c->bounds[1] ? 1 : 2; /* bump first */
+}
+
+static int steer_interval(const struct cost_spec *c, const struct grid *g, double u)
+{
+	if (u >= 0)
+		return u >= c->split * g->umax[0] && g->umax[0] > 0 ? 0 : 1;
+	return -u >= c->split * g->umax[1] && g->umax[1] > 0 ? 2 : 1;
+}
+
+static int make_grid(const struct design *d, struct grid *g)
+{
+	const struct cost_spec *c = &d->cost;
+	struct range tr = { c->bounds[0], c->bounds[3], c->step };
+
+	g->nt = sweep_count(&tr);
+	g->nr = sweep_count(&d->rack);
+	if (g->nt < 2 || g->nt > GRID_MAX || g->nr < 1 || g->nr > GRID_MAX)
+		return -1;
+	for (size_t i = 0; i < g->nt; i++)
+		g->t[i] = sweep_at(&tr, i);
+	for (size_t j = 0; j < g->nr; j++)
+		g->r[j] = sweep_at(&d->rack, j);
+	return 0;
+}
+
+/* Reference values and steering errors at zero travel, per rack node. */
+struct refs { double v[GRID_MAX][CC_COUNT]; double err[GRID_MAX]; int ok[GRID_MAX]; };
+
+static void zero_travel(const struct design *d, const struct steer_rig *sr, int mod,
+                        struct grid *g, struct refs *rf, struct cost_result *out)
+{
+	struct solve_warm w[2] = { { 0 }, { 0 } };
+	g->umax[0] = g->umax[1] = 0;
+	for (size_t j = 0; j < g->nr; j++) {
+		struct steer_pose p;
+		rf->ok[j] = steer_solve(sr, 0, g->r[j], w, &p) == SOLVE_OK;
+		out->poses++;
+		if (!rf->ok[j]) {
+			out->failed++;
+			continue;
+		}
+		for (int k = 0; k < CC_COUNT; k++)
+			rf->v[j][k] = p.wheel[mod].v[cc_charac[k]];
+		rf->err[j] = p.inner < 0 ? 0 : p.error;
+		g->u[j] = g->sigma * p.wheel[mod].v[CH_STEER];
+		if (g->u[j] > g->umax[0]) g->umax[0] = g->u[j];
+		if (-g->u[j] > g->umax[1]) g->umax[1] = -g->u[j];
+	}
+	(void)d;
+}
+
+/* Per-characteristic errors of one grid node; 0 if it failed. */
+static int node_errors(const struct design *d, const struct rig *r, const struct refs *rf,
+                       double t, double rack, size_t j, struct solve_warm *w, double e[CC_COUNT])
+{
+	struct pose p;
+	struct charac ch;
+
+	if (!rf->ok[j] || solve_pose(r, t, rack, w, &p) != SOLVE_OK)
+		return 0;
+	charac_compute(r, &p, &ch);
+	for (int k = 0; k < CC_COUNT; k++) {
+		double ref = k == CC_TRACK ? 0 : rf->v[j][k];
+		e[k] = (ch.v[cc_charac[k]] - ref - desired_at(&d->cost.want[k], t)) * cc_si[k];
+	}
+	return 1;
+}
+
+/* Integrand pieces of one node for one cell's weights: per characteristic
+ * (squares form) or the literal combined square. */
+static void node_terms(const struct cost_spec *c, int ti, int si, const double e[CC_COUNT],
+                       double terms[CC_COUNT + 1])
+{
+	double sum = 0;
+	for (int k = 0; k < CC_COUNT; k++) {
+		double W = c->grid[k][ti][si];
+		terms[k] = W * c->w[k] * e[k] * e[k];
+		sum += sqrt(W) * c->w[k] * e[k];
+	}
+	terms[CC_COUNT] = sum * sum;
+}
+
+static void add_cell(const struct cost_spec *c, const struct grid *g, size_t i, size_t j,
+                     double e[4][CC_COUNT], struct cost_result *out)
+{
+	double area = 1e-6 * (g->t[i + 1] - g->t[i]) * (g->nr > 1 ? fabs(g->r[j + 1] - g->r[j]) : 1e3);
+	int ti = travel_interval(c, 0.5 * (g->t[i] + g->t[i + 1]));
+	int si = steer_interval(c, g, g->nr > 1 ? 0.5 * (g->u[j] + g->u[j + 1]) : g->u[j]);
+	double acc[CC_COUNT + 1] = { 0 }, cell;
+
+	for (int q = 0; q < 4; q++) {
+		double terms[CC_COUNT + 1];
+		node_terms(c, ti, si, e[q], terms);
+		for (int k = 0; k <= CC_COUNT; k++)
+			acc[k] += 0.25 * area * terms[k];
+	}
+	cell = 0;
+	for (int k = 0; k < CC_COUNT; k++) {
+		out->by_char[k] += acc[k];
+		cell += acc[k];
+	}
+	if (c->form == FORM_LITERAL)
+		cell = acc[CC_COUNT];
+	out->by_cell[ti][si] += cell;
+	out->travel_part += cell;
+}
+
+/* Node errors for every travel at rack node j (row[i][k]); bad[i] marks failures. */
+static void solve_row(const struct design *d, const struct rig *r, const struct grid *g,
+                      const struct refs *rf, size_t j, double row[][CC_COUNT], int *bad,
+                      struct cost_result *out)
+{
+	struct solve_warm w = { 0 };
+	for (size_t i = 0; i < g->nt; i++) {
+		bad[i] = !node_errors(d, r, rf, g->t[i], g->r[j], j, &w, row[i]);
+		out->poses++;
+		out->failed += (size_t)bad[i];
+	}
+}
+
+static void travel_cost(const struct design *d, const struct rig *r, const struct grid *g,
+                        const struct refs *rf, struct cost_result *out)
+{
+	double rows[2][GRID_MAX][CC_COUNT];
+	int bad[2][GRID_MAX];
+	size_t nr = g->nr > 1 ? g->nr - 1 : 1;
+
+	solve_row(d, r, g, rf, 0, rows[0], bad[0], out);
+	for (size_t j = 0; j < nr; j++) {
+		int a = (int)(j & 1), b = 1 - a;
+		if (g->nr > 1)
+			solve_row(d, r, g, rf, j + 1, rows[b], bad[b], out);
+		else
+			b = a;
+		for (size_t i = 0; i + 1 < g->nt; i++) {
+			double e[4][CC_COUNT];
+			if (bad[a][i] || bad[a][i + 1] || bad[b][i] || bad[b][i + 1])
+				continue;
+			memcpy(e[0], rows[a][i], sizeof e[0]);
+			memcpy(e[1], rows[a][i + 1], sizeof e[0]);
+			memcpy(e[2], rows[b][i], sizeof e[0]);
+			memcpy(e[3], rows[b][i + 1], sizeof e[0]);
+			add_cell(&d->cost, g, i, j, e, out);
+		}
+	}
+}
+
+static void steer_cost(const struct design *d, const struct grid *g, const struct refs *rf,
+                       struct cost_result *out)
+{
+	double J = 0;
+	for (size_t j = 0; j + 1 < g->nr; j++)
+		if (rf->ok[j] && rf->ok[j + 1])
+			J += 0.5e-3 * fabs(g->r[j + 1] - g->r[j]) *
+			     (rf->err[j] * rf->err[j] + rf->err[j + 1] * rf->err[j + 1]);
+	out->steer_part = d->cost.w_steer * J * RAD_PER_DEG * RAD_PER_DEG;
+}
+
+void cost_eval(const struct design *d, struct cost_result *out)
+{
+	struct refs rf;
+	struct grid g;
+	struct steer_rig sr;
+	int mod = d->g.frame.side == SIDE_LEFT ? WHEEL_LEFT : WHEEL_RIGHT;
+
+	memset(out, 0, sizeof *out);
+	if (make_grid(d, &g) < 0) {
+		out->why = "the cost grid is not valid (cost-bounds, cost-step and rack range)";
+		return;
+	}
+	if (steer_setup(&sr, &d->g, &d->steer, &out->why) != SOLVE_OK) {
+		if (!out->why)
+			out->why = "the design cannot be solved";
+		return;
+	}
+	g.sigma = mod == WHEEL_LEFT ? 1 : -1;
+	zero_travel(d, &sr, mod, &g, &rf, out);
+	travel_cost(d, &sr.wheel[mod], &g, &rf, out);
+	steer_cost(d, &g, &rf, out);
+	out->penalty = COST_FAIL_PENALTY * (double)out->failed;
+	out->total = out->travel_part + out->steer_part + out->penalty;
+	out->ok = 1;
+}
+
+static double static_value(const struct design *d, enum static_id id)
+{
+	struct rig r;
+	struct pose p;
+	struct charac c;
+	static const int ch[] = { CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL };
+
+	if (id == ST_TIE_ROD)
+		return v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]);
+	if (solve_setup(&r, &d->g, NULL) != SOLVE_OK || solve_pose(&r, 0, 0, NULL, &p) != SOLVE_OK)
+		return NAN;
+	charac_compute(&r, &p, &c);
+	return c.v[ch[id]];
+}
+
+double operand_value(const struct design *d, const struct operand *o)
+{
+	switch (o->kind) {
+	case OPD_NUMBER: return o->value;
+	case OPD_COORD: {
+		vec3 v = d->g.pt[o->pt];
+		return o->axis == 0 ? v.x : o->axis == 1 ? v.y : v.z;
+	}
+	case OPD_STATIC: return static_value(d, o->id);
+	}
+	return NAN;
+}
+
+double constraint_violation(const struct design *d, const struct constraint *c)
+{
+	double a = operand_value(d, &c->lhs), b = operand_value(d, &c->rhs);
+	if (isnan(a) || isnan(b))
+		return 1e6;
+	return c->less ? a - b : b - a;
+}

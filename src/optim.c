@@ -1,0 +1,306 @@
+/* optim.c - the optimizer on NLopt (the only file that includes it). */
+#include "optim.h"
+
+#include <nlopt.h>
+#include <string.h>
+#include <strings.h>
+#include <time.h>
+
+#define VAR_MAX (PT_COUNT * 3)
+#define FEAS_TOL 1e-6
+
+struct ctx {
+	const struct optim_cb *cb;
+	struct design d;             /* work copy: the variables applied */
+	int n, pt[VAR_MAX], axis[VAR_MAX];
+	double lo[VAR_MAX], hi[VAR_MAX];
+	double tie0;
+	long evals;
+	double best, last_report;
+	int have_best, start, stopped;
+	struct design best_d;
+	nlopt_opt opt;
+};
+
+void optim_opts_init(struct optim_opts *o)
+{
+	o->global = 0;
+	o->starts = 8;
+	o->maxeval = 3000;
+	o->xtol = 1e-3;
+	o->ftol = 1e-9;
+	o->algo = "cobyla";
+}
+
+static double now(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double *coord(struct design *d, int pt, int axis)
+{
+	vec3 *v = &d->g.pt[pt];
+	return axis == 0 ? &v->x : axis == 1 ? &v->y : &v->z;
+}
+
+/* Variables are scaled to [0, 1] over their bounds. */
+static void apply(struct ctx *c, const double *x)
+{
+	for (int i = 0; i < c->n; i++)
+		*coord(&c->d, c->pt[i], c->axis[i]) = c->lo[i] + x[i] * (c->hi[i] - c->lo[i]);
+}
+
+static double violation(struct ctx *c)
+{
+	double v = 0;
+	for (int i = 0; i < c->d.prob.ncons; i++)
+		v = fmax(v, constraint_violation(&c->d, &c->d.prob.cons[i]));
+	if (c->d.prob.keep_tie_rod)
+		v = fmax(v, fabs(v3_dist(c->d.g.pt[PT_B], c->d.g.pt[PT_B0]) - c->tie0));
+	return v;
+}
+
+static void report(struct ctx *c, double cost, double viol, int force)
+{
+	struct optim_progress p = { c->evals, cost, c->have_best ? c->best : NAN, viol, c->start };
+	double t = now();
+	if (c->cb && c->cb->progress && (force || t - c->last_report > 0.1)) {
+		c->last_report = t;
+		c->cb->progress(c->cb->ctx, &p);
+	}
+}
+
+static double objective(unsigned n, const double *x, double *grad, void *data);
+
+static double eval_at(struct ctx *c, const double *x)
+{
+	struct cost_result r;
+	double viol;
+
+	apply(c, x);
+	cost_eval(&c->d, &r);
+	c->evals++;
+	if (!r.ok)
+		return 1e12;
+	viol = violation(c);
+	if (r.failed == 0 && viol <= FEAS_TOL && (!c->have_best || r.total < c->best)) {
+		c->best = r.total;
+		c->best_d = c->d;
+		c->have_best = 1;
+	}
+	report(c, r.total, viol, 0);
+	if (c->cb && c->cb->stop && c->cb->stop(c->cb->ctx)) {
+		c->stopped = 1;
+		nlopt_force_stop(c->opt);
+	}
+	return r.total;
+}
+
+/* Central differences in the scaled variables. */
+static void fd_grad(unsigned n, const double *x, double *grad, double (*f)(unsigned, const double *, double *, void *), void *data)
+{
+	double xs[VAR_MAX], h = 1e-5;
+	memcpy(xs, x, n * sizeof *x);
+	for (unsigned i = 0; i < n; i++) {
+		double fp, fm;
+		xs[i] = x[i] + h;
+		fp = f(n, xs, NULL, data);
+		xs[i] = x[i] - h;
+		fm = f(n, xs, NULL, data);
+		xs[i] = x[i];
+		grad[i] = (fp - fm) / (2 * h);
+	}
+}
+
+static double objective(unsigned n, const double *x, double *grad, void *data)
+{
+	if (grad)
+		fd_grad(n, x, grad, objective, data);
+	return eval_at(data, x);
+}
+
+struct cons_data { struct ctx *c; int index; };
+
+static double cons_fn(unsigned n, const double *x, double *grad, void *data)
+{
+	struct cons_data *cd = data;
+	if (grad)
+		fd_grad(n, x, grad, cons_fn, data);
+	apply(cd->c, x);
+	return constraint_violation(&cd->c->d, &cd->c->d.prob.cons[cd->index]);
+}
+
+static double tie_fn(unsigned n, const double *x, double *grad, void *data)
+{
+	struct ctx *c = data;
+	if (grad)
+		fd_grad(n, x, grad, tie_fn, data);
+	apply(c, x);
+	return v3_dist(c->d.g.pt[PT_B], c->d.g.pt[PT_B0]) - c->tie0;
+}
+
+static int collect(struct ctx *c, const struct design *d)
+{
+	c->n = 0;
+	for (int i = 0; i < PT_COUNT; i++)
+		for (int a = 0; a < 3; a++)
+			if (d->prob.free[i][a] && geom_has(&d->g, i)) {
+				c->pt[c->n] = i;
+				c->axis[c->n] = a;
+				c->lo[c->n] = d->prob.lo[i][a];
+				c->hi[c->n] = d->prob.hi[i][a];
+				c->n++;
+			}
+	return c->n;
+}
+
+static nlopt_algorithm pick(const char *name, int *bounds_only)
+{
+	*bounds_only = 0;
+	if (!strcasecmp(name, "cobyla")) return NLOPT_LN_COBYLA;
+	if (!strcasecmp(name, "slsqp")) return NLOPT_LD_SLSQP;
+	*bounds_only = 1;
+	if (!strcasecmp(name, "bobyqa")) return NLOPT_LN_BOBYQA;
+	if (!strcasecmp(name, "sbplx")) return NLOPT_LN_SBPLX;
+	return NLOPT_NUM_ALGORITHMS;
+}
+
+static const char *reason_of(nlopt_result r, int stopped)
+{
+	if (stopped)
+		return "stopped by the user";
+	switch (r) {
+	case NLOPT_SUCCESS: return "converged";
+	case NLOPT_STOPVAL_REACHED: return "cost reached its stop value";
+	case NLOPT_FTOL_REACHED: return "converged: the cost changes less than the tolerance";
+	case NLOPT_XTOL_REACHED: return "converged: the points move less than the tolerance";
+	case NLOPT_MAXEVAL_REACHED: return "the evaluation budget is used up";
+	case NLOPT_MAXTIME_REACHED: return "the time budget is used up";
+	case NLOPT_FORCED_STOP: return "stopped";
+	case NLOPT_ROUNDOFF_LIMITED: return "stopped by round-off";
+	case NLOPT_OUT_OF_MEMORY: return "out of memory";
+	case NLOPT_INVALID_ARGS: return "NLopt refused the problem (invalid arguments)";
+	default: return "NLopt failed";
+	}
+}
+
+static struct cons_data cons_store[CONSTRAINT_MAX];
+
+static nlopt_opt make_opt(struct ctx *c, nlopt_algorithm alg, const struct optim_opts *o, long budget)
+{
+	nlopt_opt opt = nlopt_create(alg, (unsigned)c->n);
+	double lb[VAR_MAX], ub[VAR_MAX], xt[VAR_MAX], step[VAR_MAX];
+
+	for (int i = 0; i < c->n; i++) {
+		lb[i] = 0;
+		ub[i] = 1;
+		xt[i] = o->xtol / (c->hi[i] - c->lo[i]);
+		step[i] = 0.05;
+	}
+	nlopt_set_lower_bounds(opt, lb);
+	nlopt_set_upper_bounds(opt, ub);
+	nlopt_set_xtol_abs(opt, xt);
+	nlopt_set_ftol_rel(opt, o->ftol);
+	nlopt_set_maxeval(opt, (int)budget);
+	nlopt_set_initial_step(opt, step);
+	nlopt_set_min_objective(opt, objective, c);
+	for (int i = 0; i < c->d.prob.ncons; i++) {
+		cons_store[i] = (struct cons_data){ c, i };
+		nlopt_add_inequality_constraint(opt, cons_fn, &cons_store[i], FEAS_TOL / 10);
+	}
+	if (c->d.prob.keep_tie_rod)
+		nlopt_add_equality_constraint(opt, tie_fn, c, FEAS_TOL / 10);
+	return opt;
+}
+
+/* A deterministic pseudo-random start in [0, 1]^n. */
+static void random_start(double *x, int n, unsigned *seed)
+{
+	for (int i = 0; i < n; i++) {
+		*seed = *seed * 1103515245u + 12345u;
+		x[i] = ((*seed >> 8) & 0xffff) / 65535.0;
+	}
+}
+
+static nlopt_result run_starts(struct ctx *c, nlopt_algorithm alg, const struct optim_opts *o,
+                               const double *x0)
+{
+	int starts = o->global ? (o->starts > 0 ? o->starts : 1) : 1;
+	long budget = o->maxeval / starts > 20 ? o->maxeval / starts : 20;
+	unsigned seed = 1;
+	nlopt_result r = NLOPT_SUCCESS;
+
+	for (c->start = 0; c->start < starts && !c->stopped; c->start++) {
+		double x[VAR_MAX], f;
+		if (c->start == 0)
+			memcpy(x, x0, (size_t)c->n * sizeof *x);
+		else
+			random_start(x, c->n, &seed);
+		c->opt = make_opt(c, alg, o, budget);
+		r = nlopt_optimize(c->opt, x, &f);
+		nlopt_destroy(c->opt);
+	}
+	return r;
+}
+
+static int prepare(struct ctx *c, const struct design *start, const struct optim_opts *o,
+                   nlopt_algorithm *alg, const char **why)
+{
+	int bounds_only;
+
+	c->d = *start;
+	if (collect(c, start) == 0) {
+		*why = "no free coordinates: use 'free POINT[.x|.y|.z] [+-RANGE | LO HI]'";
+		return -1;
+	}
+	*alg = pick(o->algo, &bounds_only);
+	if (*alg == NLOPT_NUM_ALGORITHMS) {
+		*why = "unknown algorithm; expected cobyla, slsqp, bobyqa or sbplx";
+		return -1;
+	}
+	if (bounds_only && (start->prob.ncons > 0 || start->prob.keep_tie_rod)) {
+		*why = "bobyqa and sbplx handle bounds only: use cobyla or slsqp with constraints";
+		return -1;
+	}
+	c->tie0 = v3_dist(start->g.pt[PT_B], start->g.pt[PT_B0]);
+	return 0;
+}
+
+int optim_run(const struct design *start, const struct optim_opts *o,
+              const struct optim_cb *cb, struct optim_result *out, const char **why)
+{
+	static struct ctx c;
+	double x0[VAR_MAX], t0 = now();
+	struct cost_result r0;
+	nlopt_algorithm alg;
+	nlopt_result res;
+
+	memset(&c, 0, sizeof c);
+	c.cb = cb;
+	if (prepare(&c, start, o, &alg, why) < 0)
+		return -1;
+	cost_eval(start, &r0);
+	if (!r0.ok) {
+		*why = r0.why ? r0.why : "the start design cannot be evaluated";
+		return -1;
+	}
+	for (int i = 0; i < c.n; i++)
+		x0[i] = (*coord(&c.d, c.pt[i], c.axis[i]) - c.lo[i]) / (c.hi[i] - c.lo[i]);
+	res = run_starts(&c, alg, o, x0);
+	memset(out, 0, sizeof *out);
+	out->nvar = c.n;
+	out->cost0 = r0.total;
+	out->evals = c.evals;
+	out->interrupted = c.stopped;
+	out->reason = reason_of(res, c.stopped);
+	out->best = c.have_best ? c.best_d : *start;
+	out->feasible = c.have_best;
+	out->cost = c.have_best ? c.best : r0.total;
+	c.d = out->best;
+	out->viol = violation(&c);
+	out->seconds = now() - t0;
+	report(&c, out->cost, out->viol, 1);
+	return 0;
+}

@@ -1,0 +1,51 @@
+/* optim.h - minimise the cost over the free coordinates (NLopt).
+ *
+ * The only file that includes NLopt is optim.c.  Local: COBYLA (default),
+ * SLSQP with central-difference gradients, BOBYQA or Sbplx (bounds only).
+ * Global: multi-start of the local method from the start design and
+ * pseudo-random points within the bounds.  Every declared constraint is an
+ * NLopt inequality; keep-tie-rod is an equality.  Grid poses that cannot be
+ * solved are penalised in the cost, so the result assembles over the whole
+ * travel x rack grid.  No I/O: progress and stop go through callbacks. */
+#ifndef HP_OPTIM_H
+#define HP_OPTIM_H
+
+#include "design.h"
+
+struct optim_opts {
+	int global;        /* multi-start */
+	int starts;        /* global: number of local runs */
+	long maxeval;      /* total evaluation budget */
+	double xtol;       /* mm: stop when every coordinate moves less */
+	double ftol;       /* relative cost change to stop at */
+	const char *algo;  /* "cobyla", "slsqp", "bobyqa", "sbplx" */
+};
+
+struct optim_progress { long evals; double cost, best, viol; int start; };
+
+struct optim_cb {
+	void (*progress)(void *ctx, const struct optim_progress *p);
+	int (*stop)(void *ctx);  /* nonzero: stop now, keep the best */
+	void *ctx;
+};
+
+struct optim_result {
+	int nvar;
+	double cost0, cost;     /* at the start, and of the result */
+	double viol;            /* largest constraint violation of the result */
+	long evals;
+	double seconds;
+	int feasible;           /* the result holds every constraint */
+	int interrupted;
+	const char *reason;     /* why the (last) local run stopped */
+	struct design best;     /* the result (the start if nothing better) */
+};
+
+void optim_opts_init(struct optim_opts *o);
+
+/* Run.  Returns 0, or -1 with a static reason in *why (no free coordinate,
+ * unknown algorithm, the start cannot be evaluated). */
+int optim_run(const struct design *start, const struct optim_opts *o,
+              const struct optim_cb *cb, struct optim_result *out, const char **why);
+
+#endif
