@@ -23,6 +23,7 @@ libcmd_a_SOURCES = \
 	src/report.h src/report.c src/save.h src/save.c src/script.h src/script.c \
 	src/strbuf.h src/strbuf.c src/preset.h src/preset.c
 # --- plot sources (libcmd) ---
+libcmd_a_SOURCES += src/plot.h src/plot.c src/cmd-plot.c
 # --- cost and optimizer sources (libcmd) ---
 libengine_a_SOURCES += src/cost.h src/cost.c
 libcmd_a_SOURCES += src/cost-cmd.h src/cmd-cost.c src/optim.h src/optim.c src/cmd-optim.c
@@ -37,7 +38,8 @@ libcmd_a_CFLAGS = $(AM_CFLAGS) $(NLOPT_CFLAGS)
 hardpoint_LDADD = libcmd.a libengine.a $(READLINE_LIBS) $(NCURSES_LIBS) $(NLOPT_LIBS)
 
 PRESETS = presets/peugeot405.hp presets/family-optimized.hp presets/sports.hp \
-	presets/suv.hp presets/suv-optimized.hp
+	presets/suv.hp presets/suv-optimized.hp presets/family-step1.hp presets/family-step2.hp \
+	presets/sports-study.hp presets/suv-study.hp
 presetsdir = $(pkgdatadir)/presets
 dist_presets_DATA = $(PRESETS)
 
@@ -74,6 +76,14 @@ EXTRA_DIST += tests/repl.sh
 # --- plot tests ---
 # --- tui tests ---
 # --- cost and optimizer tests ---
+check_PROGRAMS += tests/test-cost
+tests_test_cost_SOURCES = tests/test-cost.c tests/tap.h tests/presets-read.h
+tests_test_cost_LDADD = libengine.a
+TESTS += tests/test-cost
+check_PROGRAMS += tests/test-optim
+tests_test_optim_SOURCES = tests/test-optim.c tests/tap.h
+tests_test_optim_LDADD = libcmd.a libengine.a $(NLOPT_LIBS)
+TESTS += tests/test-optim
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 SH_LOG_DRIVER = $(LOG_DRIVER)

@@ -12,6 +12,10 @@ static const char *const export_words[] = { "csv", NULL };
 static const char *const target_words[] = { "ackermann", "anti", "parallel", "perfect", NULL };
 static const char *const weight_words[] = { "toe", "camber", "track", "caster", "kpi", "steer", "all", NULL };
 static const char *const steer_words[] = { "table", "lock", "bump", "inner", NULL };
+static const char *const plot_words[] = {
+	"camber", "toe", "steer", "track", "caster", "kpi", "scrub", "trail", "wc_x", "wc_y", "wc_z",
+	"strut", "strut_ratio", "wheelbase", "arm", "steering", "error", NULL };
+static const char *const term_words[] = { "dumb", "png", "svg", NULL };
 
 static const struct cmd table[] = {
 	{ .name = "preset", .usage = "preset [NAME]", .min_args = 0, .max_args = 1,
@@ -53,11 +57,19 @@ static const struct cmd table[] = {
 	  .min_args = 0, .max_args = 5, .summary = "both wheels over rack travel: angles, target, error, Ackermann %, lock",
 	  .run = cmd_steer, .complete = CMPL_WORDS, .words = steer_words },
 	/* --- plot commands (plot, replot, term) --- */
+	{ .name = "plot", .usage = "plot Y|steering|error [vs travel|rack|steer] [FROM TO STEP] [at rack|travel V,...] [with loaded|preset NAME|FILE]... [title TEXT] [points]",
+	  .min_args = 1, .max_args = -1, .summary = "plot a characteristic or the steering curve through gnuplot",
+	  .run = cmd_plot, .complete = CMPL_WORDS, .words = plot_words },
+	{ .name = "replot", .usage = "replot", .min_args = 0, .max_args = 0,
+	  .summary = "run the last plot again on the current design and terminal", .run = cmd_replot },
+	{ .name = "term", .usage = "term [dumb [W H] | png FILE [W H] | svg FILE [W H]]", .min_args = 0,
+	  .max_args = 4, .summary = "show or choose where plots go: text inline, a PNG or an SVG file",
+	  .run = cmd_term, .complete = CMPL_WORDS, .words = term_words },
 	/* --- cost and optimizer commands --- */
 	{ .name = "weight", .usage = "weight [NAME VALUE | NAME|all grid W1 ... W9]", .min_args = 0, .max_args = 11,
 	  .summary = "cost weights: toe camber track caster kpi steer, and their interval grids",
 	  .flags = CMD_CHANGES, .run = cmd_weight, .complete = CMPL_WORDS, .words = weight_words },
-	{ .name = "desired", .usage = "desired NAME [zero | gain G | table T1 V1 T2 V2 ...]", .min_args = 1, .max_args = 34,
+	{ .name = "desired", .usage = "desired NAME [zero | gain G | table T1 V1 T2 V2 ...]", .min_args = 1, .max_args = 66,
 	  .summary = "the desired change of a characteristic over wheel travel",
 	  .flags = CMD_CHANGES, .run = cmd_desired, .complete = CMPL_WORDS, .words = weight_words },
 	{ .name = "free", .usage = "free [POINT[.x|.y|.z] [+-RANGE | LO HI]]", .min_args = 0, .max_args = 3,

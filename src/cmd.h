@@ -65,6 +65,6 @@ int arg_choice(struct session *s, const char *what, const struct choice *c,
 int cmd_split(char *buf, char **argv, int max, const char **rest, const char **why);
 
 #define CMD_MAX_LINE 4096
-#define CMD_MAX_ARGS 64
+#define CMD_MAX_ARGS 80
 
 #endif

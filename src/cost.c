@@ -220,11 +220,13 @@ static void add_cell(const struct cost_spec *c, const struct grid *g, size_t i, 
 /* Node errors for every travel at rack node j (row[i][k]); bad[i] marks failures. */
 static void solve_row(const struct design *d, const struct rig *r, const struct grid *g,
                       const struct refs *rf, size_t j, double row[][CC_COUNT], int *bad,
-                      struct cost_result *out)
+                      struct solve_warm *first, struct cost_result *out)
 {
-	struct solve_warm w = { 0 };
+	struct solve_warm w = *first; /* the row starts where the last one did */
 	for (size_t i = 0; i < g->nt; i++) {
 		bad[i] = !node_errors(d, r, rf, g->t[i], g->r[j], j, &w, row[i]);
+		if (i == 0)
+			*first = w;
 		out->poses++;
 		out->failed += (size_t)bad[i];
 	}
@@ -236,12 +238,13 @@ static void travel_cost(const struct design *d, const struct rig *r, const struc
 	double rows[2][GRID_MAX][CC_COUNT];
 	int bad[2][GRID_MAX];
 	size_t nr = g->nr > 1 ? g->nr - 1 : 1;
+	struct solve_warm first = { 0 };
 
-	solve_row(d, r, g, rf, 0, rows[0], bad[0], out);
+	solve_row(d, r, g, rf, 0, rows[0], bad[0], &first, out);
 	for (size_t j = 0; j < nr; j++) {
 		int a = (int)(j & 1), b = 1 - a;
 		if (g->nr > 1)
-			solve_row(d, r, g, rf, j + 1, rows[b], bad[b], out);
+			solve_row(d, r, g, rf, j + 1, rows[b], bad[b], &first, out);
 		else
 			b = a;
 		for (size_t i = 0; i + 1 < g->nt; i++) {

@@ -17,7 +17,7 @@ enum cost_char { CC_TOE, CC_CAMBER, CC_TRACK, CC_CASTER, CC_KPI, CC_COUNT };
 enum cost_form { FORM_SQUARES, FORM_LITERAL };
 enum desired_kind { DESIRED_ZERO, DESIRED_GAIN, DESIRED_TABLE };
 
-#define DESIRED_MAX 16
+#define DESIRED_MAX 32
 #define CONSTRAINT_MAX 32
 
 struct desired {

@@ -27,9 +27,9 @@ void optim_opts_init(struct optim_opts *o)
 	o->global = 0;
 	o->starts = 8;
 	o->maxeval = 3000;
-	o->xtol = 1e-3;
+	o->xtol = 1e-2;
 	o->ftol = 1e-9;
-	o->algo = "cobyla";
+	o->algo = "slsqp";
 }
 
 static double now(void)
@@ -72,7 +72,13 @@ static void report(struct ctx *c, double cost, double viol, int force)
 	}
 }
 
-static double objective(unsigned n, const double *x, double *grad, void *data);
+static int inside(const struct ctx *c, const double *x)
+{
+	for (int i = 0; i < c->n; i++)
+		if (!(x[i] >= 0 && x[i] <= 1))
+			return 0;
+	return 1;
+}
 
 static double eval_at(struct ctx *c, const double *x)
 {
@@ -85,7 +91,7 @@ static double eval_at(struct ctx *c, const double *x)
 	if (!r.ok)
 		return 1e12;
 	viol = violation(c);
-	if (r.failed == 0 && viol <= FEAS_TOL && (!c->have_best || r.total < c->best)) {
+	if (r.failed == 0 && viol <= FEAS_TOL && inside(c, x) && (!c->have_best || r.total < c->best)) {
 		c->best = r.total;
 		c->best_d = c->d;
 		c->have_best = 1;
@@ -98,21 +104,23 @@ static double eval_at(struct ctx *c, const double *x)
 	return r.total;
 }
 
-/* Central differences in the scaled variables. */
+/* Central differences in the scaled variables, shifted inwards at a bound
+ * so that no evaluation leaves the box. */
 static void fd_grad(unsigned n, const double *x, double *grad, double (*f)(unsigned, const double *, double *, void *), void *data)
 {
 	double xs[VAR_MAX], h = 1e-5;
 	memcpy(xs, x, n * sizeof *x);
 	for (unsigned i = 0; i < n; i++) {
-		double fp, fm;
-		xs[i] = x[i] + h;
+		double a = fmax(0, x[i] - h), b = fmin(1, x[i] + h), fp, fm;
+		xs[i] = b;
 		fp = f(n, xs, NULL, data);
-		xs[i] = x[i] - h;
+		xs[i] = a;
 		fm = f(n, xs, NULL, data);
 		xs[i] = x[i];
-		grad[i] = (fp - fm) / (2 * h);
+		grad[i] = (fp - fm) / (b - a);
 	}
 }
+
 
 static double objective(unsigned n, const double *x, double *grad, void *data)
 {

@@ -1,7 +1,8 @@
 /* optim.h - minimise the cost over the free coordinates (NLopt).
  *
- * The only file that includes NLopt is optim.c.  Local: COBYLA (default),
- * SLSQP with central-difference gradients, BOBYQA or Sbplx (bounds only).
+ * The only file that includes NLopt is optim.c.  Local: SLSQP with
+ * central-difference gradients (default), COBYLA, BOBYQA or Sbplx (bounds
+ * only).
  * Global: multi-start of the local method from the start design and
  * pseudo-random points within the bounds.  Every declared constraint is an
  * NLopt inequality; keep-tie-rod is an equality.  Grid poses that cannot be
@@ -18,7 +19,7 @@ struct optim_opts {
 	long maxeval;      /* total evaluation budget */
 	double xtol;       /* mm: stop when every coordinate moves less */
 	double ftol;       /* relative cost change to stop at */
-	const char *algo;  /* "cobyla", "slsqp", "bobyqa", "sbplx" */
+	const char *algo;  /* "slsqp", "cobyla", "bobyqa", "sbplx" */
 };
 
 struct optim_progress { long evals; double cost, best, viol; int start; };

@@ -41,7 +41,7 @@ struct chain {
 	vec3 omega;      /* upright angular velocity per unit theta */
 	double dTz;      /* d(contact patch z)/dtheta */
 	double strut, dstrut; /* strut length C->C0 and d/dtheta (strut only) */
-	double upper;    /* upper-arm angle (wishbone only) */
+	double upper_co, upper_si; /* upper-arm rotation from design (wishbone) */
 };
 
 /* One topology, as a driver record (DESIGN.md section 2). */

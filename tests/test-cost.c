@@ -1,0 +1,159 @@
+/* test-cost.c - the cost function against hand computations (engine only).
+ *
+ * A double wishbone built as a parallelogram: horizontal arms of equal
+ * length L = 300 mm, a vertical upright carrying the wheel centre on the
+ * steering axis, a tie rod parallel to the arms.  The upright translates:
+ * camber, caster and KPI never change, the contact patch stays on the
+ * steering axis, so steering does not move it, and the track change is
+ * L (cos theta - 1) with travel L sin theta, at every rack travel.  The
+ * cost of track alone is then a one-dimensional trapezoid sum of that
+ * formula, computed here without the solver. */
+#include <math.h>
+#include <string.h>
+
+#include "cost.h"
+#include "design.h"
+#include "presets-read.h"
+#include "steer.h"
+#include "tap.h"
+
+#define L 300.0
+
+static void parallelogram(struct design *d)
+{
+	design_init(d);
+	d->g.kind = GEOM_WISHBONE;
+	d->g.frame.fwd = 1;
+	d->g.frame.out = 1;
+	d->g.frame.side = SIDE_LEFT;
+	d->g.centre_y = -1000;
+	d->g.radius = 100;
+	d->g.track = 2600;
+	geom_set_point(&d->g, PT_D, v3(-100, 0, 0));
+	geom_set_point(&d->g, PT_E, v3(100, 0, 0));
+	geom_set_point(&d->g, PT_A, v3(0, L, 0));
+	geom_set_point(&d->g, PT_C0, v3(0, 0, 200));
+	geom_set_point(&d->g, PT_C, v3(0, L, 200));
+	geom_set_point(&d->g, PT_P, v3(0, L, 100));
+	geom_set_point(&d->g, PT_B, v3(-100, L, 100));
+	geom_set_point(&d->g, PT_B0, v3(-100, 0, 100));
+	memset(d->cost.w, 0, sizeof d->cost.w);
+	d->cost.w[CC_TRACK] = 5;
+	d->cost.w_steer = 0;
+	d->rack = (struct range){ -30, 30, 10 };
+	for (int i = 0; i < 3; i++) /* travel rows weighted 1, 2, 3 (bump first) */
+		for (int j = 0; j < 3; j++)
+			d->cost.grid[CC_TRACK][i][j] = i + 1;
+}
+
+/* Track error (m) at travel t (mm): L (cos theta - 1), sin theta = t / L. */
+static double track_m(double t)
+{
+	return 1e-3 * L * (sqrt(1 - (t / L) * (t / L)) - 1);
+}
+
+/* Trapezoid over the travel nodes, rows weighted by interval; times the
+ * rack span (m), since the integrand does not depend on rack. */
+static double hand_cost(const struct design *d, double wfac)
+{
+	const struct cost_spec *c = &d->cost;
+	double J = 0, span = 1e-3 * (d->rack.to - d->rack.from);
+	for (double t = c->bounds[0]; t < c->bounds[3] - 1e-9; t += c->step) {
+		double mid = t + c->step / 2, W = mid >= c->bounds[2] ? 1 : mid >= c->bounds[1] ? 2 : 3;
+		double e0 = track_m(t), e1 = track_m(t + c->step);
+		J += W * wfac * 0.5 * (e0 * e0 + e1 * e1) * 1e-3 * c->step;
+	}
+	return J * span;
+}
+
+static void test_parallelogram(void)
+{
+	struct design d;
+	struct cost_result r;
+
+	parallelogram(&d);
+	cost_eval(&d, &r);
+	tap_ok(r.ok && r.failed == 0, "parallelogram: %zu grid poses, none failed", r.poses);
+	tap_near(r.total, hand_cost(&d, 5), 1e-12 + 1e-9 * hand_cost(&d, 5),
+	         "squares form: W w e^2 integrated by hand");
+	tap_near(r.by_char[CC_TRACK], r.total, 1e-15, "all of it is track");
+	tap_near(r.by_cell[0][1] + r.by_cell[1][1] + r.by_cell[2][1] + r.by_cell[0][0] + r.by_cell[0][2] +
+	         r.by_cell[1][0] + r.by_cell[1][2] + r.by_cell[2][0] + r.by_cell[2][2], r.total, 1e-15,
+	         "the interval breakdown sums to the total");
+	d.cost.form = FORM_LITERAL;
+	cost_eval(&d, &r);
+	tap_near(r.total, hand_cost(&d, 25), 1e-12 + 1e-9 * hand_cost(&d, 25),
+	         "literal form: W (w e)^2 integrated by hand");
+	d.cost.form = FORM_SQUARES;
+	d.cost.want[CC_TRACK].kind = DESIRED_TABLE;
+	d.cost.want[CC_TRACK].n = 0;
+	for (double t = -80; t <= 80; t += 10) { /* the exact curve: nothing left */
+		int n = d.cost.want[CC_TRACK].n++;
+		d.cost.want[CC_TRACK].t[n] = t;
+		d.cost.want[CC_TRACK].v[n] = 1e3 * track_m(t);
+	}
+	cost_eval(&d, &r);
+	tap_ok(r.total < 1e-20, "a desired table equal to the motion leaves no cost (%.1e)", r.total);
+}
+
+static void test_desired(void)
+{
+	struct desired w = { DESIRED_GAIN, -0.02, 0, { 0 }, { 0 } };
+	tap_near(desired_at(&w, 50), -1.0, 1e-15, "a gain of -0.02 per mm at 50 mm");
+	w.kind = DESIRED_TABLE;
+	w.n = 3;
+	w.t[0] = -80; w.t[1] = 0; w.t[2] = 80;
+	w.v[0] = 1; w.v[1] = 0; w.v[2] = -2;
+	tap_near(desired_at(&w, 40), -1.0, 1e-15, "a table interpolates linearly");
+	tap_near(desired_at(&w, 100), -2.0, 1e-15, "and holds its end values");
+}
+
+static void test_steer_part(void)
+{
+	struct design d;
+	struct cost_result r;
+	struct steer_rig sr;
+	double J = 0, prev = 0;
+
+	design_init(&d);
+	preset_read("peugeot405", &d.g);
+	memset(d.cost.w, 0, sizeof d.cost.w);
+	d.cost.w_steer = 90;
+	d.rack = (struct range){ -60, 60, 10 };
+	cost_eval(&d, &r);
+	steer_setup(&sr, &d.g, &d.steer, NULL);
+	for (int j = 0; j <= 12; j++) { /* trapezoid of (d_out - target)^2 in rad, rack in m */
+		struct steer_pose p;
+		double e;
+		steer_solve(&sr, 0, -60 + 10 * j, NULL, &p);
+		e = (p.inner < 0 ? 0 : p.d_out - p.target_out) * M_PI / 180;
+		if (j)
+			J += 0.5 * 0.01 * (prev * prev + e * e);
+		prev = e;
+	}
+	tap_near(r.steer_part, 90 * J, 1e-12, "steering part: W_s times the trapezoid of the squared error");
+	tap_near(r.travel_part, 0, 1e-18, "with the characteristic weights at zero, only steering counts");
+}
+
+static void test_constraints(void)
+{
+	struct design d;
+	struct constraint c = { { OPD_COORD, PT_A, 1, 0, 0 }, { OPD_COORD, PT_P, 1, 0, 0 }, 1 };
+	design_init(&d);
+	preset_read("peugeot405", &d.g);
+	tap_near(constraint_violation(&d, &c), 687.25 - 748.94, 1e-12, "A.y < P.y holds by 61.69 mm");
+	c.lhs = (struct operand){ OPD_STATIC, 0, 0, 0, ST_CASTER };
+	c.rhs = (struct operand){ OPD_NUMBER, 0, 0, 2, 0 };
+	c.less = 0;
+	tap_near(constraint_violation(&d, &c), 2 - atan2(534.42 - 503.46, 868.4 - 191.5) * 180 / M_PI, 1e-9,
+	         "caster > 2 holds by the hand-computed caster");
+}
+
+int main(void)
+{
+	test_parallelogram();
+	test_desired();
+	test_steer_part();
+	test_constraints();
+	return tap_done();
+}
