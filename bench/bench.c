@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "cmd.h"
+#include "optim.h"
 #include "preset.h"
 #include "script.h"
 #include "session.h"
@@ -62,6 +63,26 @@ static void bench_preset(const char *name)
 	session_free(&s);
 }
 
+static void bench_study(const char *name)
+{
+	struct session s;
+	struct optim_opts o;
+	static struct optim_result r;
+	const char *why;
+
+	session_init(&s);
+	s.sink.out = s.sink.err = quiet;
+	script_run_text(&s, preset_find(name)->text, name);
+	optim_opts_init(&o);
+	if (optim_run(&s.d, &o, NULL, &r, &why) != 0) {
+		printf("%-14s optimize failed: %s\n", name, why);
+	} else {
+		printf("%-14s optimize: %5.2f s, %5ld evaluations, %6.0f evaluations/s, cost %.4g -> %.4g (%s)\n",
+		       name, r.seconds, r.evals, r.evals / r.seconds, r.cost0, r.cost, r.reason);
+	}
+	session_free(&s);
+}
+
 int main(void)
 {
 	printf("hardpoint benchmark: one core, poses with all characteristics (target >= 2 M/s)\n");
@@ -69,5 +90,10 @@ int main(void)
 	bench_preset("sports");
 	bench_preset("suv");
 	bench_preset("suv-optimized");
+	printf("case studies (target: each converges in under 1 s):\n");
+	bench_study("family-step1");
+	bench_study("family-step2");
+	bench_study("sports-study");
+	bench_study("suv-study");
 	return 0;
 }

@@ -33,7 +33,7 @@ static const int cc_charac[CC_COUNT] = { CH_TOE, CH_CAMBER, CH_TRACK, CH_CASTER,
 /* to SI: degrees to radians, millimetres to metres */
 #define RAD_PER_DEG (M_PI / 180.0)
 static const double cc_si[CC_COUNT] = { RAD_PER_DEG, RAD_PER_DEG, 1e-3, RAD_PER_DEG, RAD_PER_DEG };
-static const char *const st_names[ST_COUNT] = { "caster", "kpi", "scrub", "trail", "tie-rod" };
+static const char *const st_names[ST_COUNT] = { "caster", "kpi", "scrub", "trail", "tie-rod", "lock-rack" };
 
 const char *cost_char_name(int c) { return c >= 0 && c < CC_COUNT ? cc_names[c] : "?"; }
 const char *static_name(enum static_id id) { return id < ST_COUNT ? st_names[id] : "?"; }
@@ -71,6 +71,7 @@ void cost_spec_init(struct cost_spec *c)
 	c->bounds[3] = 80;
 	c->split = 1.0 / 3.0;
 	c->step = 10;
+	c->nodes = 13;
 	c->form = FORM_SQUARES;
 }
 
@@ -102,6 +103,7 @@ double desired_at(const struct desired *w, double t)
 struct grid {
 	size_t nt, nr;
 	double t[GRID_MAX], r[GRID_MAX];
+	double lock;   /* rack travel of full left lock, mm */
 	double sigma;  /* +1: the modelled wheel is inner for positive steer */
 	double umax[2]; /* largest inner (0) and outer (1) steer at zero travel */
 	double u[GRID_MAX]; /* signed inner-ness of each rack node */
@@ -119,20 +121,29 @@ static int steer_interval(const struct cost_spec *c, const struct grid *g, doubl
 	return -u >= c->split * g->umax[1] && g->umax[1] > 0 ? 2 : 1;
 }
 
-static int make_grid(const struct design *d, struct grid *g)
+/* Travel nodes over the interval bounds; rack nodes evenly from right to
+ * left full lock (eq. 4-19 or 4-21 from the turning radius), found for
+ * this geometry.  The steering measure is s = rack / lock rack, in
+ * [-1, 1], so a change of steering ratio neither helps nor hurts. */
+static const char *make_grid(const struct design *d, const struct steer_rig *sr, struct grid *g)
 {
 	const struct cost_spec *c = &d->cost;
 	struct range tr = { c->bounds[0], c->bounds[3], c->step };
+	double din, dout;
 
 	g->nt = sweep_count(&tr);
-	g->nr = sweep_count(&d->rack);
-	if (g->nt < 2 || g->nt > GRID_MAX || g->nr < 1 || g->nr > GRID_MAX)
-		return -1;
+	g->nr = (size_t)c->nodes;
+	if (g->nt < 2 || g->nt > GRID_MAX || g->nr < 3 || g->nr > GRID_MAX)
+		return "the cost grid is not valid (cost-bounds, cost-step, cost-nodes)";
+	if (steer_lock_angles(sr, &din, &dout) != 0)
+		return "turn-radius is too small for this track, wheelbase and rear-cg";
+	if (steer_rack_for_inner(sr, 0, 1, din, &g->lock) != SOLVE_OK)
+		return "the full-lock inner angle cannot be reached";
 	for (size_t i = 0; i < g->nt; i++)
 		g->t[i] = sweep_at(&tr, i);
 	for (size_t j = 0; j < g->nr; j++)
-		g->r[j] = sweep_at(&d->rack, j);
-	return 0;
+		g->r[j] = g->lock * (-1.0 + 2.0 * (double)j / (double)(g->nr - 1));
+	return NULL;
 }
 
 /* Reference values and steering errors at zero travel, per rack node. */
@@ -195,9 +206,9 @@ static void node_terms(const struct cost_spec *c, int ti, int si, const double e
 static void add_cell(const struct cost_spec *c, const struct grid *g, size_t i, size_t j,
                      double e[4][CC_COUNT], struct cost_result *out)
 {
-	double area = 1e-6 * (g->t[i + 1] - g->t[i]) * (g->nr > 1 ? fabs(g->r[j + 1] - g->r[j]) : 1e3);
+	double area = 1e-3 * (g->t[i + 1] - g->t[i]) * fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock);
 	int ti = travel_interval(c, 0.5 * (g->t[i] + g->t[i + 1]));
-	int si = steer_interval(c, g, g->nr > 1 ? 0.5 * (g->u[j] + g->u[j + 1]) : g->u[j]);
+	int si = steer_interval(c, g, 0.5 * (g->u[j] + g->u[j + 1]));
 	double acc[CC_COUNT + 1] = { 0 }, cell;
 
 	for (int q = 0; q < 4; q++) {
@@ -237,16 +248,13 @@ static void travel_cost(const struct design *d, const struct rig *r, const struc
 {
 	double rows[2][GRID_MAX][CC_COUNT];
 	int bad[2][GRID_MAX];
-	size_t nr = g->nr > 1 ? g->nr - 1 : 1;
+	size_t nr = g->nr - 1;
 	struct solve_warm first = { 0 };
 
 	solve_row(d, r, g, rf, 0, rows[0], bad[0], &first, out);
 	for (size_t j = 0; j < nr; j++) {
 		int a = (int)(j & 1), b = 1 - a;
-		if (g->nr > 1)
-			solve_row(d, r, g, rf, j + 1, rows[b], bad[b], &first, out);
-		else
-			b = a;
+		solve_row(d, r, g, rf, j + 1, rows[b], bad[b], &first, out);
 		for (size_t i = 0; i + 1 < g->nt; i++) {
 			double e[4][CC_COUNT];
 			if (bad[a][i] || bad[a][i + 1] || bad[b][i] || bad[b][i + 1])
@@ -266,28 +274,27 @@ static void steer_cost(const struct design *d, const struct grid *g, const struc
 	double J = 0;
 	for (size_t j = 0; j + 1 < g->nr; j++)
 		if (rf->ok[j] && rf->ok[j + 1])
-			J += 0.5e-3 * fabs(g->r[j + 1] - g->r[j]) *
+			J += 0.5 * fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock) *
 			     (rf->err[j] * rf->err[j] + rf->err[j + 1] * rf->err[j + 1]);
 	out->steer_part = d->cost.w_steer * J * RAD_PER_DEG * RAD_PER_DEG;
 }
 
 void cost_eval(const struct design *d, struct cost_result *out)
 {
-	struct refs rf;
+	struct refs rf = { { { 0 } }, { 0 }, { 0 } };
 	struct grid g;
 	struct steer_rig sr;
 	int mod = d->g.frame.side == SIDE_LEFT ? WHEEL_LEFT : WHEEL_RIGHT;
 
 	memset(out, 0, sizeof *out);
-	if (make_grid(d, &g) < 0) {
-		out->why = "the cost grid is not valid (cost-bounds, cost-step and rack range)";
-		return;
-	}
 	if (steer_setup(&sr, &d->g, &d->steer, &out->why) != SOLVE_OK) {
 		if (!out->why)
 			out->why = "the design cannot be solved";
 		return;
 	}
+	if ((out->why = make_grid(d, &sr, &g)) != NULL)
+		return;
+	out->lock = g.lock;
 	g.sigma = mod == WHEEL_LEFT ? 1 : -1;
 	zero_travel(d, &sr, mod, &g, &rf, out);
 	travel_cost(d, &sr.wheel[mod], &g, &rf, out);
@@ -297,22 +304,38 @@ void cost_eval(const struct design *d, struct cost_result *out)
 	out->ok = 1;
 }
 
-static double static_value(const struct design *d, enum static_id id)
+/* Rack travel (mm, > 0) that turns the inner wheel of a left turn to full
+ * lock; NaN if it cannot. */
+static double lock_rack(const struct design *d)
+{
+	struct steer_rig sr;
+	double din, dout, q;
+
+	if (steer_setup(&sr, &d->g, &d->steer, NULL) != SOLVE_OK || steer_lock_angles(&sr, &din, &dout) != 0 ||
+	    steer_rack_for_inner(&sr, 0, 1, din, &q) != SOLVE_OK)
+		return NAN;
+	return fabs(q);
+}
+
+void cost_statics(const struct design *d, double out[ST_COUNT])
 {
 	struct rig r;
 	struct pose p;
 	struct charac c;
 	static const int ch[] = { CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL };
 
-	if (id == ST_TIE_ROD)
-		return v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]);
-	if (solve_setup(&r, &d->g, NULL) != SOLVE_OK || solve_pose(&r, 0, 0, NULL, &p) != SOLVE_OK)
-		return NAN;
-	charac_compute(&r, &p, &c);
-	return c.v[ch[id]];
+	for (int i = 0; i < 4; i++)
+		out[i] = NAN;
+	if (solve_setup(&r, &d->g, NULL) == SOLVE_OK && solve_pose(&r, 0, 0, NULL, &p) == SOLVE_OK) {
+		charac_compute(&r, &p, &c);
+		for (int i = 0; i < 4; i++)
+			out[i] = c.v[ch[i]];
+	}
+	out[ST_TIE_ROD] = v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]);
+	out[ST_LOCK_RACK] = lock_rack(d);
 }
 
-double operand_value(const struct design *d, const struct operand *o)
+static double value_at(const struct design *d, const struct operand *o, const double *st)
 {
 	switch (o->kind) {
 	case OPD_NUMBER: return o->value;
@@ -320,15 +343,37 @@ double operand_value(const struct design *d, const struct operand *o)
 		vec3 v = d->g.pt[o->pt];
 		return o->axis == 0 ? v.x : o->axis == 1 ? v.y : v.z;
 	}
-	case OPD_STATIC: return static_value(d, o->id);
+	case OPD_STATIC: return st[o->id];
 	}
 	return NAN;
 }
 
-double constraint_violation(const struct design *d, const struct constraint *c)
+double constraint_violation_at(const struct design *d, const struct constraint *c,
+                               const double statics[ST_COUNT])
 {
-	double a = operand_value(d, &c->lhs), b = operand_value(d, &c->rhs);
+	double a = value_at(d, &c->lhs, statics), b = value_at(d, &c->rhs, statics);
 	if (isnan(a) || isnan(b))
 		return 1e6;
 	return c->less ? a - b : b - a;
+}
+
+static int needs_statics(const struct constraint *c)
+{
+	return c->lhs.kind == OPD_STATIC || c->rhs.kind == OPD_STATIC;
+}
+
+double operand_value(const struct design *d, const struct operand *o)
+{
+	double st[ST_COUNT] = { 0 };
+	if (o->kind == OPD_STATIC)
+		cost_statics(d, st);
+	return value_at(d, o, st);
+}
+
+double constraint_violation(const struct design *d, const struct constraint *c)
+{
+	double st[ST_COUNT] = { 0 };
+	if (needs_statics(c))
+		cost_statics(d, st);
+	return constraint_violation_at(d, c, st);
 }

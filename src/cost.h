@@ -1,8 +1,8 @@
 /* cost.h - the weighted cost of a design (thesis eqs. 5-1..5-8), and the
  * optimizer's problem statement: free coordinates, bounds, constraints.
  *
- * The cost integrates, with the trapezoid rule over a wheel-travel x rack
- * grid, the weighted squared errors of toe, camber, track, caster and KPI
+ * The cost integrates, with the trapezoid rule over a grid of wheel travel
+ * x rack travel from right to left full lock, the weighted squared errors of toe, camber, track, caster and KPI
  * against their desired curves, each cell weighted by its interval of the
  * weight grid (Tables 3, 6, 7), plus the weighted squared steering error
  * against the target (eq. 5-7).  No I/O. */
@@ -34,13 +34,14 @@ struct cost_spec {
 	double bounds[4];            /* travel interval bounds, mm: -80 -40 40 80 */
 	double split;                /* steer interval split, fraction of lock (1/3) */
 	double step;                 /* travel grid step, mm */
+	int nodes;                   /* rack nodes from right to left full lock */
 	enum cost_form form;
 	struct desired want[CC_COUNT];
 };
 
 /* An operand of a constraint: a coordinate, a number, or a design static. */
 enum operand_kind { OPD_COORD, OPD_NUMBER, OPD_STATIC };
-enum static_id { ST_CASTER, ST_KPI, ST_SCRUB, ST_TRAIL, ST_TIE_ROD, ST_COUNT };
+enum static_id { ST_CASTER, ST_KPI, ST_SCRUB, ST_TRAIL, ST_TIE_ROD, ST_LOCK_RACK, ST_COUNT };
 
 struct operand {
 	enum operand_kind kind;
@@ -65,6 +66,7 @@ struct cost_result {
 	double by_char[CC_COUNT];    /* squares form; literal: each alone */
 	double by_cell[3][3];        /* travel interval x steer interval */
 	size_t poses, failed;        /* grid poses solved, and those that failed */
+	double lock;                 /* rack travel of full left lock, mm */
 	double penalty;
 	int ok;                      /* 0: the design itself cannot be solved */
 	const char *why;
@@ -87,6 +89,12 @@ double desired_at(const struct desired *w, double t);
 double operand_value(const struct design *d, const struct operand *o);
 /* Violation of a constraint, <= 0 when it holds. */
 double constraint_violation(const struct design *d, const struct constraint *c);
+
+/* Every design static at once (NaN where it cannot be computed), and a
+ * violation that takes them from there instead of solving again. */
+void cost_statics(const struct design *d, double out[ST_COUNT]);
+double constraint_violation_at(const struct design *d, const struct constraint *c,
+                               const double statics[ST_COUNT]);
 
 const char *cost_char_name(int c);
 int cost_char_find(const char *name);

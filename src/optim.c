@@ -20,6 +20,8 @@ struct ctx {
 	int have_best, start, stopped;
 	struct design best_d;
 	nlopt_opt opt;
+	double cache_x[VAR_MAX], statics[ST_COUNT]; /* statics of the design at cache_x */
+	int cache_ok;
 };
 
 void optim_opts_init(struct optim_opts *o)
@@ -52,11 +54,25 @@ static void apply(struct ctx *c, const double *x)
 		*coord(&c->d, c->pt[i], c->axis[i]) = c->lo[i] + x[i] * (c->hi[i] - c->lo[i]);
 }
 
-static double violation(struct ctx *c)
+/* The design statics at x, computed once for all the constraints there. */
+static const double *statics_at(struct ctx *c, const double *x)
 {
+	if (!c->cache_ok || memcmp(x, c->cache_x, (size_t)c->n * sizeof *x) != 0) {
+		apply(c, x);
+		cost_statics(&c->d, c->statics);
+		memcpy(c->cache_x, x, (size_t)c->n * sizeof *x);
+		c->cache_ok = 1;
+	}
+	return c->statics;
+}
+
+static double violation(struct ctx *c, const double *x)
+{
+	const double *st = statics_at(c, x);
 	double v = 0;
+	apply(c, x);
 	for (int i = 0; i < c->d.prob.ncons; i++)
-		v = fmax(v, constraint_violation(&c->d, &c->d.prob.cons[i]));
+		v = fmax(v, constraint_violation_at(&c->d, &c->d.prob.cons[i], st));
 	if (c->d.prob.keep_tie_rod)
 		v = fmax(v, fabs(v3_dist(c->d.g.pt[PT_B], c->d.g.pt[PT_B0]) - c->tie0));
 	return v;
@@ -90,7 +106,7 @@ static double eval_at(struct ctx *c, const double *x)
 	c->evals++;
 	if (!r.ok)
 		return 1e12;
-	viol = violation(c);
+	viol = violation(c, x);
 	if (r.failed == 0 && viol <= FEAS_TOL && inside(c, x) && (!c->have_best || r.total < c->best)) {
 		c->best = r.total;
 		c->best_d = c->d;
@@ -129,15 +145,35 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
 	return eval_at(data, x);
 }
 
-struct cons_data { struct ctx *c; int index; };
-
-static double cons_fn(unsigned n, const double *x, double *grad, void *data)
+/* All declared constraints at once (NLopt mconstraint): the statics are
+ * computed once per point, gradients by central differences. */
+static void cons_values(struct ctx *c, const double *x, double *out)
 {
-	struct cons_data *cd = data;
-	if (grad)
-		fd_grad(n, x, grad, cons_fn, data);
-	apply(cd->c, x);
-	return constraint_violation(&cd->c->d, &cd->c->d.prob.cons[cd->index]);
+	const double *st = statics_at(c, x);
+	apply(c, x);
+	for (int i = 0; i < c->d.prob.ncons; i++)
+		out[i] = constraint_violation_at(&c->d, &c->d.prob.cons[i], st);
+}
+
+static void cons_all(unsigned m, double *result, unsigned n, const double *x, double *grad, void *data)
+{
+	struct ctx *c = data;
+	double xs[VAR_MAX], fp[CONSTRAINT_MAX], fm[CONSTRAINT_MAX];
+
+	if (grad) {
+		memcpy(xs, x, n * sizeof *x);
+		for (unsigned i = 0; i < n; i++) {
+			double lo = fmax(0, x[i] - 1e-5), hi = fmin(1, x[i] + 1e-5);
+			xs[i] = hi;
+			cons_values(c, xs, fp);
+			xs[i] = lo;
+			cons_values(c, xs, fm);
+			xs[i] = x[i];
+			for (unsigned j = 0; j < m; j++)
+				grad[j * n + i] = (fp[j] - fm[j]) / (hi - lo);
+		}
+	}
+	cons_values(c, x, result);
 }
 
 static double tie_fn(unsigned n, const double *x, double *grad, void *data)
@@ -194,8 +230,6 @@ static const char *reason_of(nlopt_result r, int stopped)
 	}
 }
 
-static struct cons_data cons_store[CONSTRAINT_MAX];
-
 static nlopt_opt make_opt(struct ctx *c, nlopt_algorithm alg, const struct optim_opts *o, long budget)
 {
 	nlopt_opt opt = nlopt_create(alg, (unsigned)c->n);
@@ -214,9 +248,11 @@ static nlopt_opt make_opt(struct ctx *c, nlopt_algorithm alg, const struct optim
 	nlopt_set_maxeval(opt, (int)budget);
 	nlopt_set_initial_step(opt, step);
 	nlopt_set_min_objective(opt, objective, c);
-	for (int i = 0; i < c->d.prob.ncons; i++) {
-		cons_store[i] = (struct cons_data){ c, i };
-		nlopt_add_inequality_constraint(opt, cons_fn, &cons_store[i], FEAS_TOL / 10);
+	if (c->d.prob.ncons > 0) {
+		double tol[CONSTRAINT_MAX];
+		for (int i = 0; i < c->d.prob.ncons; i++)
+			tol[i] = FEAS_TOL / 10;
+		nlopt_add_inequality_mconstraint(opt, (unsigned)c->d.prob.ncons, cons_all, c, tol);
 	}
 	if (c->d.prob.keep_tie_rod)
 		nlopt_add_equality_constraint(opt, tie_fn, c, FEAS_TOL / 10);
@@ -307,7 +343,10 @@ int optim_run(const struct design *start, const struct optim_opts *o,
 	out->feasible = c.have_best;
 	out->cost = c.have_best ? c.best : r0.total;
 	c.d = out->best;
-	out->viol = violation(&c);
+	for (int i = 0; i < c.n; i++)
+		x0[i] = (*coord(&c.d, c.pt[i], c.axis[i]) - c.lo[i]) / (c.hi[i] - c.lo[i]);
+	c.cache_ok = 0;
+	out->viol = violation(&c, x0);
 	out->seconds = now() - t0;
 	report(&c, out->cost, out->viol, 1);
 	return 0;

@@ -32,6 +32,7 @@ static const struct param params[] = {
 	{ "cost-bounds", P_BOUNDS, "mm", -500, 500, D(cost.bounds), "wheel-travel interval bounds of the cost: LOW MID1 MID2 HIGH" },
 	{ "cost-split", P_NUMBER, "", 0.01, 0.99, D(cost.split), "steering intervals split at this fraction of each lock (1/3)" },
 	{ "cost-step", P_NUMBER, "mm", 0.5, 100, D(cost.step), "wheel-travel step of the cost grid" },
+	{ "cost-nodes", P_INT, "", 3, 255, D(cost.nodes), "rack nodes of the cost grid, from right to left full lock" },
 	{ "keep-tie-rod", P_BOOL, "", 0, 0, D(prob.keep_tie_rod), "optimizer keeps the tie-rod length (eq. 5-14): on or off" },
 };
 
@@ -177,6 +178,16 @@ const char *param_set(const struct param *p, struct design *d, int argc, char **
 		return NULL;
 	case P_BOUNDS:
 		return set_bounds(p, f, argv);
+	case P_INT: {
+		double v;
+		const char *why = number(argv[0], p->lo, p->hi, &v);
+		if (why)
+			return why;
+		if (v != floor(v))
+			return "expected a whole number";
+		*(int *)f = (int)v;
+		return NULL;
+	}
 	case P_TARGET: {
 		int t = steer_target_find(argv[0]);
 		if (t < 0)
@@ -207,6 +218,7 @@ void param_format(const struct param *p, const struct design *d, struct strbuf *
 	case P_TARGET: sb_add(b, steer_target_name(*(const enum steer_target *)f)); break;
 	case P_FORM: sb_add(b, *(const enum cost_form *)f == FORM_LITERAL ? "literal" : "squares"); break;
 	case P_BOOL: sb_add(b, *(const int *)f ? "on" : "off"); break;
+	case P_INT: sb_printf(b, "%d", *(const int *)f); break;
 	case P_BOUNDS:
 		for (int i = 0; i < 4; i++) {
 			if (i)

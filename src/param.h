@@ -11,7 +11,7 @@
 #include "design.h"
 #include "strbuf.h"
 
-enum param_kind { P_NUMBER, P_TRACK, P_XSIGN, P_YSIGN, P_SIDE, P_RANGE, P_TARGET, P_FORM, P_BOUNDS, P_BOOL };
+enum param_kind { P_NUMBER, P_TRACK, P_XSIGN, P_YSIGN, P_SIDE, P_RANGE, P_TARGET, P_FORM, P_BOUNDS, P_BOOL, P_INT };
 
 struct param {
 	const char *name;

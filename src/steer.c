@@ -157,6 +157,32 @@ static double inner_at(const struct steer_rig *s, double travel, int dir, double
 	return dir > 0 ? p.wheel[WHEEL_LEFT].v[CH_STEER] : -p.wheel[WHEEL_RIGHT].v[CH_STEER];
 }
 
+/* Secant from rack 0; fast when the angle grows smoothly with the rack.
+ * Returns 1 with *rack on success, 0 to fall back to bracketing. */
+static int secant(const struct steer_rig *s, double travel, int dir, double sgn,
+                  double d_in, double f0, double *rack)
+{
+	double qa = 0, fa = f0, qb = 15, fb;
+	enum solve_status st;
+
+	fb = inner_at(s, travel, dir, sgn * qb, &st) - d_in;
+	for (int it = 0; it < 30 && st == SOLVE_OK; it++) {
+		double q;
+		if (fabs(fb) < 1e-11) {
+			*rack = sgn * qb;
+			return 1;
+		}
+		if (fb == fa)
+			return 0;
+		q = qb - fb * (qb - qa) / (fb - fa);
+		if (!(q > 0 && q < 400))
+			return 0;
+		qa = qb; fa = fb; qb = q;
+		fb = inner_at(s, travel, dir, sgn * qb, &st) - d_in;
+	}
+	return 0;
+}
+
 enum solve_status steer_rack_for_inner(const struct steer_rig *s, double travel, int dir,
                                        double d_in, double *rack)
 {
@@ -166,6 +192,8 @@ enum solve_status steer_rack_for_inner(const struct steer_rig *s, double travel,
 	flo = inner_at(s, travel, dir, 0, &st) - d_in;
 	if (st != SOLVE_OK)
 		return st;
+	if (secant(s, travel, dir, sgn, d_in, flo, rack))
+		return SOLVE_OK;
 	for (hi = 5; hi <= 400; hi += 5) { /* bracket the angle */
 		fhi = inner_at(s, travel, dir, sgn * hi, &st) - d_in;
 		if (st != SOLVE_OK)

@@ -40,7 +40,6 @@ static void parallelogram(struct design *d)
 	memset(d->cost.w, 0, sizeof d->cost.w);
 	d->cost.w[CC_TRACK] = 5;
 	d->cost.w_steer = 0;
-	d->rack = (struct range){ -30, 30, 10 };
 	for (int i = 0; i < 3; i++) /* travel rows weighted 1, 2, 3 (bump first) */
 		for (int j = 0; j < 3; j++)
 			d->cost.grid[CC_TRACK][i][j] = i + 1;
@@ -53,11 +52,12 @@ static double track_m(double t)
 }
 
 /* Trapezoid over the travel nodes, rows weighted by interval; times the
- * rack span (m), since the integrand does not depend on rack. */
+ * span 2 of the steering measure (rack over lock rack, -1 to 1), since the
+ * integrand does not depend on rack. */
 static double hand_cost(const struct design *d, double wfac)
 {
 	const struct cost_spec *c = &d->cost;
-	double J = 0, span = 1e-3 * (d->rack.to - d->rack.from);
+	double J = 0, span = 2;
 	for (double t = c->bounds[0]; t < c->bounds[3] - 1e-9; t += c->step) {
 		double mid = t + c->step / 2, W = mid >= c->bounds[2] ? 1 : mid >= c->bounds[1] ? 2 : 3;
 		double e0 = track_m(t), e1 = track_m(t + c->step);
@@ -113,22 +113,26 @@ static void test_steer_part(void)
 	struct design d;
 	struct cost_result r;
 	struct steer_rig sr;
-	double J = 0, prev = 0;
+	double J = 0, prev = 0, lock, r1 = sqrt(5500.0 * 5500 - 1500.0 * 1500);
 
 	design_init(&d);
 	preset_read("peugeot405", &d.g);
+	d.g.turn_radius = 5500;
+	d.g.rear_to_cg = 1500;
 	memset(d.cost.w, 0, sizeof d.cost.w);
 	d.cost.w_steer = 90;
-	d.rack = (struct range){ -60, 60, 10 };
 	cost_eval(&d, &r);
 	steer_setup(&sr, &d.g, &d.steer, NULL);
-	for (int j = 0; j <= 12; j++) { /* trapezoid of (d_out - target)^2 in rad, rack in m */
+	/* full lock: the inner angle of eq. 4-19 */
+	steer_rack_for_inner(&sr, 0, 1, atan(2500 / (r1 - 1714.5 / 2)) * 180 / M_PI, &lock);
+	tap_near(r.lock, lock, 1e-9, "the steering grid ends at the eq. 4-19 lock");
+	for (int j = 0; j <= 12; j++) { /* trapezoid of (d_out - target)^2 in rad over s = rack/lock */
 		struct steer_pose p;
 		double e;
-		steer_solve(&sr, 0, -60 + 10 * j, NULL, &p);
+		steer_solve(&sr, 0, lock * (-1 + j / 6.0), NULL, &p);
 		e = (p.inner < 0 ? 0 : p.d_out - p.target_out) * M_PI / 180;
 		if (j)
-			J += 0.5 * 0.01 * (prev * prev + e * e);
+			J += 0.5 * (1 / 6.0) * (prev * prev + e * e);
 		prev = e;
 	}
 	tap_near(r.steer_part, 90 * J, 1e-12, "steering part: W_s times the trapezoid of the squared error");

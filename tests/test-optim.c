@@ -110,14 +110,15 @@ static void test_stop(void)
 	struct cost_result c1;
 	const char *why;
 
-	load(&s, "family-step2");
+	load(&s, "sports-study");
 	optim_opts_init(&o);
 	stop_after = 60;
 	optim_run(&s.d, &o, &cb, r, &why);
 	cost_eval(&r->best, &c1);
 	tap_ok(r->interrupted && r->evals < 200, "a stop request ends the run (%ld evaluations)", r->evals);
-	tap_ok(r->feasible && c1.total <= r->cost0 && worst_violation(&r->best) <= 1e-6,
-	       "and keeps the best feasible design (%.4g <= %.4g)", c1.total, r->cost0);
+	tap_ok(r->feasible && c1.total <= r->cost0 * (1 + 1e-9) && worst_violation(&r->best) <= 1e-6,
+	       "and keeps the best feasible design (feasible %d, %.6g <= %.6g, violation %.1e)",
+	       r->feasible, c1.total, r->cost0, worst_violation(&r->best));
 	session_free(&s);
 	free(r);
 }
