@@ -164,6 +164,13 @@ static void zero_travel(const struct design *d, const struct steer_rig *sr, int 
 		}
 		for (int k = 0; k < CC_COUNT; k++)
 			rf->v[j][k] = p.wheel[mod].v[cc_charac[k]];
+		if (g->r[j] == 0) { /* the design pose */
+			out->statics[ST_CASTER] = p.wheel[mod].v[CH_CASTER];
+			out->statics[ST_KPI] = p.wheel[mod].v[CH_KPI];
+			out->statics[ST_SCRUB] = p.wheel[mod].v[CH_SCRUB];
+			out->statics[ST_TRAIL] = p.wheel[mod].v[CH_TRAIL];
+			out->have_statics = 1;
+		}
 		rf->err[j] = p.inner < 0 ? 0 : p.error;
 		g->u[j] = g->sigma * p.wheel[mod].v[CH_STEER];
 		if (g->u[j] > g->umax[0]) g->umax[0] = g->u[j];
@@ -295,6 +302,8 @@ void cost_eval(const struct design *d, struct cost_result *out)
 	if ((out->why = make_grid(d, &sr, &g)) != NULL)
 		return;
 	out->lock = g.lock;
+	out->statics[ST_TIE_ROD] = v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]);
+	out->statics[ST_LOCK_RACK] = fabs(g.lock);
 	g.sigma = mod == WHEEL_LEFT ? 1 : -1;
 	zero_travel(d, &sr, mod, &g, &rf, out);
 	travel_cost(d, &sr.wheel[mod], &g, &rf, out);

@@ -67,6 +67,8 @@ struct cost_result {
 	double by_cell[3][3];        /* travel interval x steer interval */
 	size_t poses, failed;        /* grid poses solved, and those that failed */
 	double lock;                 /* rack travel of full left lock, mm */
+	double statics[ST_COUNT];    /* the design statics, as cost_statics gives */
+	int have_statics;            /* statics[] is filled (odd cost-nodes) */
 	double penalty;
 	int ok;                      /* 0: the design itself cannot be solved */
 	const char *why;

@@ -8,6 +8,8 @@
 
 #define VAR_MAX (PT_COUNT * 3)
 #define FEAS_TOL 1e-6
+#define CACHE 64
+#define FD_STEP 1e-6   /* forward-difference step, scaled units (0.2 um on 200 mm) */
 
 struct ctx {
 	const struct optim_cb *cb;
@@ -20,8 +22,8 @@ struct ctx {
 	int have_best, start, stopped;
 	struct design best_d;
 	nlopt_opt opt;
-	double cache_x[VAR_MAX], statics[ST_COUNT]; /* statics of the design at cache_x */
-	int cache_ok;
+	struct { double x[VAR_MAX], st[ST_COUNT]; } cache[CACHE]; /* statics at recent points */
+	int ncache, next;
 };
 
 void optim_opts_init(struct optim_opts *o)
@@ -54,16 +56,28 @@ static void apply(struct ctx *c, const double *x)
 		*coord(&c->d, c->pt[i], c->axis[i]) = c->lo[i] + x[i] * (c->hi[i] - c->lo[i]);
 }
 
-/* The design statics at x, computed once for all the constraints there. */
+static double *cache_put(struct ctx *c, const double *x)
+{
+	int k = c->next;
+	c->next = (c->next + 1) % CACHE;
+	if (c->ncache < CACHE)
+		c->ncache++;
+	memcpy(c->cache[k].x, x, (size_t)c->n * sizeof *x);
+	return c->cache[k].st;
+}
+
+/* The design statics at x: from the cost evaluation there if it ran (the
+ * constraints are asked at the same points as the cost), else computed. */
 static const double *statics_at(struct ctx *c, const double *x)
 {
-	if (!c->cache_ok || memcmp(x, c->cache_x, (size_t)c->n * sizeof *x) != 0) {
-		apply(c, x);
-		cost_statics(&c->d, c->statics);
-		memcpy(c->cache_x, x, (size_t)c->n * sizeof *x);
-		c->cache_ok = 1;
-	}
-	return c->statics;
+	double *st;
+	for (int i = 0; i < c->ncache; i++)
+		if (memcmp(x, c->cache[i].x, (size_t)c->n * sizeof *x) == 0)
+			return c->cache[i].st;
+	st = cache_put(c, x);
+	apply(c, x);
+	cost_statics(&c->d, st);
+	return st;
 }
 
 static double violation(struct ctx *c, const double *x)
@@ -106,6 +120,8 @@ static double eval_at(struct ctx *c, const double *x)
 	c->evals++;
 	if (!r.ok)
 		return 1e12;
+	if (r.have_statics)
+		memcpy(cache_put(c, x), r.statics, sizeof r.statics);
 	viol = violation(c, x);
 	if (r.failed == 0 && viol <= FEAS_TOL && inside(c, x) && (!c->have_best || r.total < c->best)) {
 		c->best = r.total;
@@ -138,11 +154,20 @@ static void fd_grad(unsigned n, const double *x, double *grad, double (*f)(unsig
 }
 
 
+/* Forward differences of the cost: n + 1 evaluations per gradient. */
 static double objective(unsigned n, const double *x, double *grad, void *data)
 {
-	if (grad)
-		fd_grad(n, x, grad, objective, data);
-	return eval_at(data, x);
+	double f0 = eval_at(data, x), xs[VAR_MAX];
+	if (grad) {
+		memcpy(xs, x, n * sizeof *x);
+		for (unsigned i = 0; i < n; i++) {
+			double h = x[i] + FD_STEP <= 1 ? FD_STEP : -FD_STEP;
+			xs[i] = x[i] + h;
+			grad[i] = (eval_at(data, xs) - f0) / h;
+			xs[i] = x[i];
+		}
+	}
+	return f0;
 }
 
 /* All declared constraints at once (NLopt mconstraint): the statics are
@@ -160,20 +185,19 @@ static void cons_all(unsigned m, double *result, unsigned n, const double *x, do
 	struct ctx *c = data;
 	double xs[VAR_MAX], fp[CONSTRAINT_MAX], fm[CONSTRAINT_MAX];
 
-	if (grad) {
+	cons_values(c, x, fm);
+	if (grad) { /* forward differences at the cost's own points */
 		memcpy(xs, x, n * sizeof *x);
 		for (unsigned i = 0; i < n; i++) {
-			double lo = fmax(0, x[i] - 1e-5), hi = fmin(1, x[i] + 1e-5);
-			xs[i] = hi;
+			double h = x[i] + FD_STEP <= 1 ? FD_STEP : -FD_STEP;
+			xs[i] = x[i] + h;
 			cons_values(c, xs, fp);
-			xs[i] = lo;
-			cons_values(c, xs, fm);
 			xs[i] = x[i];
 			for (unsigned j = 0; j < m; j++)
-				grad[j * n + i] = (fp[j] - fm[j]) / (hi - lo);
+				grad[j * n + i] = (fp[j] - fm[j]) / h;
 		}
 	}
-	cons_values(c, x, result);
+	memcpy(result, fm, m * sizeof *result);
 }
 
 static double tie_fn(unsigned n, const double *x, double *grad, void *data)
@@ -345,7 +369,7 @@ int optim_run(const struct design *start, const struct optim_opts *o,
 	c.d = out->best;
 	for (int i = 0; i < c.n; i++)
 		x0[i] = (*coord(&c.d, c.pt[i], c.axis[i]) - c.lo[i]) / (c.hi[i] - c.lo[i]);
-	c.cache_ok = 0;
+	c.ncache = 0;
 	out->viol = violation(&c, x0);
 	out->seconds = now() - t0;
 	report(&c, out->cost, out->viol, 1);
