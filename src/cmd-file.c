@@ -114,19 +114,26 @@ static size_t key_len(const char *line, size_t len)
 	return sp2 ? (size_t)(sp2 - line) : len;
 }
 
-/* The line of text with the same key as line[0..len), or NULL. */
+/* The line of text equal to line[0..len), else the first with the same
+ * key (several lines may share one: "weight toe 10", "weight toe grid"),
+ * or NULL. */
 static const char *find_key(const char *text, const char *line, size_t len, size_t *flen)
 {
 	size_t k = key_len(line, len);
+	const char *hit = NULL;
 	while (*text) {
 		size_t l = strcspn(text, "\n");
-		if (key_len(text, l) == k && strncmp(text, line, k) == 0) {
+		if (l == len && strncmp(text, line, len) == 0) {
 			*flen = l;
 			return text;
 		}
+		if (!hit && key_len(text, l) == k && strncmp(text, line, k) == 0) {
+			hit = text;
+			*flen = l;
+		}
 		text += l + (text[l] == '\n');
 	}
-	return NULL;
+	return hit;
 }
 
 /* Print what changes from saved form a to saved form b, keyed by setting. */

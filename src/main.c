@@ -16,6 +16,7 @@
 #include "repl.h"
 #include "script.h"
 #include "session.h"
+#include "tui.h"
 
 enum { EXIT_CMD = 1, EXIT_USAGE = 2 };
 
@@ -40,6 +41,8 @@ static void usage(FILE *f)
 	        "  -c, --command=CMDS    run CMDS (';' separates commands)\n"
 	        "  -k, --keep-going      in batch mode, go on after a failed command\n"
 	        "  -q, --quiet           no start-up banner\n"
+	        "      --tui             after start-up (and any FILE, -f, -c), open the\n"
+	        "                        full-screen view; leaving it quits\n"
 	        "  -h, --help            show this help and exit\n"
 	        "  -V, --version         show the version and exit\n"
 	        "\n"
@@ -51,7 +54,7 @@ struct job { char kind; const char *arg; }; /* 'c' command, 'f' file */
 
 struct opts {
 	struct job *jobs;
-	int njobs, quiet, keep_going;
+	int njobs, quiet, keep_going, tui;
 };
 
 static int parse_args(int argc, char **argv, struct opts *o)
@@ -60,6 +63,7 @@ static int parse_args(int argc, char **argv, struct opts *o)
 		{ "file", required_argument, NULL, 'f' }, { "command", required_argument, NULL, 'c' },
 		{ "keep-going", no_argument, NULL, 'k' }, { "quiet", no_argument, NULL, 'q' },
 		{ "help", no_argument, NULL, 'h' }, { "version", no_argument, NULL, 'V' },
+		{ "tui", no_argument, NULL, 'T' },
 		{ NULL, 0, NULL, 0 },
 	};
 	int c;
@@ -72,6 +76,7 @@ static int parse_args(int argc, char **argv, struct opts *o)
 		case 'f': case 'c': o->jobs[o->njobs++] = (struct job){ (char)c, optarg }; break;
 		case 'k': o->keep_going = 1; break;
 		case 'q': o->quiet = 1; break;
+		case 'T': o->tui = 1; break;
 		case 'h': usage(stdout); exit(0);
 		case 'V': printf("hardpoint %s\n", PACKAGE_VERSION); exit(0);
 		default: usage(stderr); return EXIT_USAGE;
@@ -124,21 +129,26 @@ int main(int argc, char **argv)
 	struct opts o = { 0 };
 	int rc = parse_args(argc, argv, &o);
 
-	if (rc)
+	if (rc) {
+		free(o.jobs);
 		return rc;
+	}
 	signal(SIGPIPE, SIG_IGN);
 	session_init(&s);
 	s.sink.out = out_stdout;
 	s.sink.err = err_stderr;
 	s.keep_going = o.keep_going;
+	s.fe.tui = tui_run;
 	if (load_default(&s) != 0)
 		return EXIT_CMD;
 	if (o.njobs)
 		rc = run_jobs(&s, &o);
-	else if (isatty(STDIN_FILENO))
+	else if (isatty(STDIN_FILENO) && !o.tui)
 		rc = repl_run(&s, o.quiet);
-	else
+	else if (!o.tui)
 		rc = script_run_stream(&s, stdin, "<stdin>") ? EXIT_CMD : 0;
+	if (o.tui && rc == 0 && !s.quit)
+		rc = tui_main(&s) ? EXIT_CMD : 0;
 	fflush(stdout);
 	session_free(&s);
 	free(o.jobs);

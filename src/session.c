@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "plot.h"
 #include "save.h"
 #include "strbuf.h"
 #include "xalloc.h"
@@ -24,8 +25,10 @@ void session_free(struct session *s)
 	free(s->steer_rows);
 	free(s->hist);
 	free(s->file);
+	plot_state_free(s->plot);
 	s->hist = NULL;
 	s->file = NULL;
+	s->plot = NULL;
 }
 
 void session_vout(struct session *s, const char *fmt, va_list ap)
@@ -176,8 +179,9 @@ int session_dirty(const struct session *s)
 void session_set_base(struct session *s, const char *file)
 {
 	s->base = s->d;
-	if (file) {
+	if (file) { /* file may be s->file itself: copy before freeing */
+		char *copy = xstrdup(file);
 		free(s->file);
-		s->file = xstrdup(file);
+		s->file = copy;
 	}
 }

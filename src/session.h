@@ -15,6 +15,7 @@
 #include "sweep.h"
 
 struct session;
+struct plot_state;
 
 /* What the front end offers beyond text: the full-screen view.  NULL when
  * the program has none (tests, batch). */
@@ -69,6 +70,7 @@ struct session {
 	int quit;                 /* set by quit; the front end leaves */
 	volatile int interrupted; /* set by SIGINT; long commands poll it */
 	int depth;                /* source nesting */
+	struct plot_state *plot;  /* plot, replot, term: gnuplot and its terminal (plot.h) */
 };
 
 void session_init(struct session *s);

@@ -1,0 +1,721 @@
+/* cmd-plot.c - plot, replot and term: curves of the design through gnuplot.
+ *
+ * `plot` reads a request (which characteristic against which input, at
+ * which fixed values, against which other designs), loads the other
+ * designs in sessions of their own, computes the curves with the engine
+ * (sweep_run for characteristics, steer_solve for the steering curve) into
+ * a figure with its titles and labels, and has plot-figure.c write it as
+ * one gnuplot script and plot.c, the only place that talks to gnuplot,
+ * run it.  `term` chooses where the picture goes: inline as text (dumb,
+ * the default) or a PNG or SVG file; `replot` runs the last plot again on
+ * the current design and terminal. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "cmd.h"
+#include "handlers.h"
+#include "plot.h"
+#include "plot-figure.h"
+#include "preset.h"
+#include "script.h"
+#include "strbuf.h"
+#include "xalloc.h"
+
+#define MAX_AT 8        /* fixed values per plot (at rack ...) */
+#define MAX_WITH 4      /* designs overlaid on the current one */
+#define MAX_POINTS 100000   /* per curve */
+#define MAX_TOTAL 200000    /* per figure: what gnuplot draws in well under its timeout */
+#define DEFAULT_INTERVALS 80 /* a default range is drawn with 81 points or more */
+#define REF_POINTS 101
+
+/* ---- the request ---- */
+
+enum { Y_STEERING = CH_COUNT, Y_ERROR };
+enum xaxis { X_TRAVEL, X_RACK, X_STEER, X_INNER };
+enum with_kind { WITH_LOADED, WITH_PRESET, WITH_FILE };
+enum keyword { K_VS, K_AT, K_WITH, K_TITLE, K_POINTS };
+
+struct with { enum with_kind kind; const char *arg; };
+
+struct request {
+	int y;                    /* a charac id, Y_STEERING or Y_ERROR */
+	enum xaxis x;
+	struct range range;
+	int have_range;
+	int at_travel;            /* the fixed values are wheel travel (else rack) */
+	double at[MAX_AT];
+	int nat;
+	struct with with[MAX_WITH];
+	int nwith;
+	const char *title;        /* NULL: made from the request */
+	int points;
+};
+
+static const struct choice x_words[] = {
+	{ "travel", X_TRAVEL }, { "rack", X_RACK }, { "steer", X_STEER }, { "inner", X_INNER },
+	{ NULL, 0 },
+};
+static const struct choice keywords[] = {
+	{ "vs", K_VS }, { "at", K_AT }, { "with", K_WITH }, { "title", K_TITLE },
+	{ "points", K_POINTS }, { NULL, 0 },
+};
+static const struct choice at_words[] = { { "rack", 0 }, { "travel", 1 }, { NULL, 0 } };
+
+/* The x axes: the characteristic read for x, label, unit and sign. */
+static const struct { int id; const char *label; } x_axes[] = {
+	[X_TRAVEL] = { CH_TRAVEL, "wheel travel [mm], + bump" },
+	[X_RACK] = { CH_RACK, "rack travel [mm], + B0 along +y" },
+	[X_STEER] = { CH_STEER, "steer angle [deg], + turning left" },
+	[X_INNER] = { -1, "inner road-wheel angle [deg]" },
+};
+
+static int is_number(const char *t)
+{
+	char *end;
+	strtod(t, &end);
+	return end != t && *end == '\0';
+}
+
+static int steering_y(int y) { return y == Y_STEERING || y == Y_ERROR; }
+
+static int parse_y(struct session *s, const char *w, struct request *q)
+{
+	int id = charac_find(w);
+
+	if (strcasecmp(w, "steering") == 0 || strcasecmp(w, "outer") == 0)
+		id = Y_STEERING;
+	else if (strcasecmp(w, "error") == 0)
+		id = Y_ERROR;
+	else if (id < 0 || id == CH_TRAVEL || id == CH_RACK)
+		return session_err(s, "cannot plot '%.40s': expected a characteristic (camber, toe, "
+		                   "... 'help characteristics'), steering or error", w);
+	q->y = id;
+	q->x = steering_y(id) ? X_INNER : X_TRAVEL;
+	return 0;
+}
+
+static int parse_range(struct session *s, int argc, char **argv, int *i, struct request *q)
+{
+	struct range *r = &q->range;
+
+	if (q->have_range)
+		return session_err(s, "only one range FROM TO STEP, got another at '%.40s'", argv[*i]);
+	if (*i + 3 > argc || !is_number(argv[*i + 1]) || !is_number(argv[*i + 2]))
+		return session_err(s, "a range is three numbers FROM TO STEP, at '%.40s'", argv[*i]);
+	if (arg_number(s, "FROM", argv[*i], &r->from) || arg_number(s, "TO", argv[*i + 1], &r->to) ||
+	    arg_number(s, "STEP", argv[*i + 2], &r->step))
+		return -1;
+	if (sweep_count(r) < 2 || sweep_count(r) > MAX_POINTS)
+		return session_err(s, "range %s %s %s: STEP must be > 0 and give 2 to %d points",
+		                   argv[*i], argv[*i + 1], argv[*i + 2], MAX_POINTS);
+	q->have_range = 1;
+	*i += 3;
+	return 0;
+}
+
+/* V,V,... after "at rack|travel": one word, or several while a word ends
+ * with a comma ("-50, 0, 50"), so a range after it stays a range. */
+static int parse_at(struct session *s, int argc, char **argv, int *i, struct request *q)
+{
+	int kind, more = 1;
+
+	if (*i >= argc)
+		return session_err(s, "expected 'at rack|travel V[,V...]'");
+	if (arg_choice(s, "at", at_words, argv[(*i)++], &kind) < 0)
+		return -1;
+	q->at_travel = kind;
+	q->nat = 0;
+	while (more && *i < argc) {
+		size_t len = strlen(argv[*i]);
+		char *buf = xstrdup(argv[(*i)++]), *save = NULL;
+		int rc = 0;
+		more = len && buf[len - 1] == ',';
+		for (char *t = strtok_r(buf, ",", &save); t && rc == 0; t = strtok_r(NULL, ",", &save))
+			rc = q->nat == MAX_AT ? session_err(s, "at most %d values after 'at'", MAX_AT)
+			     : arg_number(s, kind ? "travel" : "rack", t, &q->at[q->nat++]);
+		free(buf);
+		if (rc < 0)
+			return -1;
+	}
+	if (q->nat == 0)
+		return session_err(s, "expected values after 'at %s', such as -50,0,50", argv[*i - 1]);
+	return 0;
+}
+
+static int parse_with(struct session *s, int argc, char **argv, int *i, struct request *q)
+{
+	struct with *w = &q->with[q->nwith];
+	const char *word = *i < argc ? argv[*i] : NULL;
+
+	if (!word)
+		return session_err(s, "expected 'with loaded', 'with preset NAME' or 'with FILE'");
+	if (q->nwith == MAX_WITH)
+		return session_err(s, "at most %d designs after 'with'", MAX_WITH);
+	(*i)++;
+	w->kind = strcasecmp(word, "loaded") == 0 ? WITH_LOADED :
+	          strcasecmp(word, "preset") == 0 ? WITH_PRESET : WITH_FILE;
+	w->arg = word;
+	if (w->kind == WITH_PRESET || strcasecmp(word, "file") == 0) {
+		if (*i >= argc)
+			return session_err(s, "expected a name after 'with %s'", word);
+		w->arg = argv[(*i)++];
+	}
+	q->nwith++;
+	return 0;
+}
+
+static int parse_keyword(struct session *s, int argc, char **argv, int *i, struct request *q)
+{
+	int k, x;
+
+	if ((k = choice_find(keywords, argv[(*i)++])) < 0)
+		return session_err(s, "unknown word '%.40s'; expected FROM TO STEP, vs, at, with, title"
+		                   " or points", argv[*i - 1]);
+	switch (k) {
+	case K_VS:
+		if (*i >= argc)
+			return session_err(s, "expected 'vs travel|rack|steer'");
+		if (arg_choice(s, "vs", x_words, argv[(*i)++], &x) < 0)
+			return -1;
+		q->x = (enum xaxis)x;
+		return 0;
+	case K_AT: return parse_at(s, argc, argv, i, q);
+	case K_WITH: return parse_with(s, argc, argv, i, q);
+	case K_TITLE:
+		if (*i >= argc)
+			return session_err(s, "expected the title after 'title'");
+		q->title = argv[(*i)++];
+		return 0;
+	default:
+		q->points = 1;
+		return 0;
+	}
+}
+
+static int check_request(struct session *s, struct request *q)
+{
+	if (steering_y(q->y) != (q->x == X_INNER))
+		return session_err(s, steering_y(q->y) ? "steering and error are plotted against the inner"
+		                   " wheel angle only" : "'vs inner' is for steering and error only");
+	if (q->x == X_STEER && q->y == CH_STEER)
+		return session_err(s, "steer against itself is a straight line; choose another characteristic");
+	if (q->nat && q->at_travel != (q->x != X_TRAVEL))
+		return session_err(s, q->x == X_TRAVEL ? "a plot against wheel travel is at fixed rack values:"
+		                   " use 'at rack V,...'" : "this plot sweeps the rack: use 'at travel V,...'");
+	if (q->nat == 0) {
+		q->nat = 1;
+		q->at[0] = 0;
+		q->at_travel = q->x != X_TRAVEL;
+	}
+	return 0;
+}
+
+static int parse_request(struct session *s, int argc, char **argv, struct request *q)
+{
+	int i = 2;
+
+	memset(q, 0, sizeof *q);
+	if (parse_y(s, argv[1], q) < 0)
+		return -1;
+	while (i < argc) {
+		int rc = is_number(argv[i]) ? parse_range(s, argc, argv, &i, q)
+		                            : parse_keyword(s, argc, argv, &i, q);
+		if (rc < 0)
+			return -1;
+	}
+	return check_request(s, q);
+}
+
+/* The swept range: given, or the design's setting drawn finely. */
+static struct range sweep_range(const struct session *s, const struct request *q)
+{
+	struct range r = q->x == X_TRAVEL ? s->d.travel : s->d.rack;
+	double span = fabs(r.to - r.from);
+
+	if (q->have_range)
+		return q->range;
+	if (span > 0 && r.step > span / DEFAULT_INTERVALS)
+		r.step = span / DEFAULT_INTERVALS;
+	return r;
+}
+
+/* ---- the designs plotted ---- */
+
+struct subject {
+	struct design d;
+	char name[160];
+};
+
+/* Build a design from a preset's text or a design file, in a session of
+ * its own; errors (with file:line) go to s's sink. */
+static int build_design(struct session *s, const struct preset *p, const char *path,
+                        struct design *out)
+{
+	struct session o;
+	char name[96];
+	int rc;
+
+	session_init(&o);
+	o.sink = s->sink;
+	o.loc = s->loc;
+	design_init(&o.d);
+	o.depth++;
+	if (p) {
+		snprintf(name, sizeof name, "preset %s", p->name);
+		rc = script_run_text(&o, p->text, name);
+	} else {
+		rc = script_run_file(&o, path);
+	}
+	*out = o.d;
+	session_free(&o);
+	return rc;
+}
+
+/* A name for the design as loaded: its file, the preset it equals, or
+ * "design". */
+static void base_name(struct session *s, char *buf, size_t size)
+{
+	size_t n;
+	const struct preset *p = preset_table(&n);
+	struct sink quiet = s->sink;
+
+	snprintf(buf, size, "%s", s->file ? s->file : "design");
+	if (s->file)
+		return;
+	s->sink = (struct sink){ 0 };
+	for (size_t i = 0; i < n; i++) {
+		struct design d;
+		if (build_design(s, &p[i], NULL, &d) == 0 && design_equal(&d, &s->base)) {
+			snprintf(buf, size, "%s", p[i].name);
+			break;
+		}
+	}
+	s->sink = quiet;
+}
+
+static int load_with(struct session *s, const struct with *w, const char *base, struct subject *sj)
+{
+	const struct preset *p = NULL;
+
+	if (w->kind == WITH_LOADED) {
+		sj->d = s->base;
+		snprintf(sj->name, sizeof sj->name, "%s (as loaded)", base);
+		return 0;
+	}
+	if (w->kind == WITH_PRESET && !(p = preset_find(w->arg)))
+		return session_err(s, "unknown preset '%.40s' (type 'preset' for the list)", w->arg);
+	if (build_design(s, p, w->arg, &sj->d) != 0)
+		return -1; /* build_design's script reported why, with file:line */
+	snprintf(sj->name, sizeof sj->name, "%s", p ? p->name : w->arg);
+	return 0;
+}
+
+/* subjects[0] is the live design, then one per 'with'. */
+static int load_subjects(struct session *s, const struct request *q, struct subject *sj)
+{
+	char base[120];
+
+	base_name(s, base, sizeof base);
+	sj[0].d = s->d;
+	snprintf(sj[0].name, sizeof sj[0].name, "%s%s", base, session_dirty(s) ? " (modified)" : "");
+	for (int i = 0; i < q->nwith; i++)
+		if (load_with(s, &q->with[i], base, &sj[i + 1]) < 0)
+			return -1;
+	return 0;
+}
+
+/* ---- curves ---- */
+
+/* "rack -50 mm" / "travel 20 mm" for the fixed value a. */
+static void at_text(const struct request *q, int a, char *buf, size_t size)
+{
+	snprintf(buf, size, "%s %g mm", q->at_travel ? "travel" : "rack", q->at[a]);
+}
+
+/* The curve's legend: the design, the fixed value, or both. */
+static void curve_title(const struct request *q, const struct subject *sj, int a,
+                        char *buf, size_t size)
+{
+	char at[48];
+
+	at_text(q, a, at, sizeof at);
+	if (q->nat > 1 && q->nwith > 0)
+		snprintf(buf, size, "%s, %s", sj->name, at);
+	else
+		snprintf(buf, size, "%s", q->nat > 1 ? at : sj->name);
+}
+
+/* Colour by fixed value when there are several, else by design; dash by design. */
+static void curve_style(struct figure_curve *c, const struct request *q, int di, int a)
+{
+	c->rgb = figure_colour((size_t)(q->nat > 1 ? a : di));
+	c->dash = di;
+}
+
+static int empty_curve(struct session *s, const struct subject *sj, const struct table *t, int y)
+{
+	if (table_failures(t) == t->n)
+		return session_err(s, "no pose of %s could be solved over this range (%s)", sj->name,
+		                   solve_reason(t->row[0].status));
+	return session_err(s, "%s is not defined for %s (a %s design)", charac_info(y)->name,
+	                   sj->name, geom_kind_name(sj->d.g.kind));
+}
+
+/* One characteristic over the sweep at the a-th fixed value. */
+static int charac_curve(struct session *s, const struct request *q, const struct subject *sj,
+                        int di, int a, struct figure *f)
+{
+	struct sweep_spec sp = { .kind = q->x == X_TRAVEL ? SWEEP_TRAVEL : SWEEP_RACK };
+	struct range r = sweep_range(s, q), fixed = { q->at[a], q->at[a], 1 };
+	struct table t;
+	struct rig rig;
+	const char *why = NULL;
+	enum solve_status st = solve_setup(&rig, &sj->d.g, &why);
+	char title[240];
+	struct figure_curve *c;
+	int rc = 0;
+
+	if (st != SOLVE_OK)
+		return session_err(s, "%s cannot be solved: %s", sj->name, why ? why : solve_reason(st));
+	sp.travel = q->x == X_TRAVEL ? r : fixed;
+	sp.rack = q->x == X_TRAVEL ? fixed : r;
+	table_init(&t);
+	if (sweep_run(&rig, &sp, &t, &why) < 0) {
+		table_free(&t);
+		return session_err(s, "%s", why);
+	}
+	curve_title(q, sj, a, title, sizeof title);
+	c = figure_add_curve(f, title);
+	curve_style(c, q, di, a);
+	for (size_t i = 0; i < t.n; i++)
+		figure_add_point(c, t.row[i].v[x_axes[q->x].id], t.row[i].v[q->y]);
+	if (figure_count_points(c) == 0)
+		rc = empty_curve(s, sj, &t, q->y);
+	table_free(&t);
+	return rc;
+}
+
+/* ---- the steering curve ---- */
+
+static int by_inner(const void *a, const void *b)
+{
+	const double *p = a, *q = b;
+	return (p[0] > q[0]) - (p[0] < q[0]);
+}
+
+/* Outer angle (or steering error) against inner angle over the rack
+ * sweep.  The two wheels are mirror images, so a left turn at rack q is
+ * the right turn at -q: both turns lie on one curve, sorted by inner angle. */
+static int steer_curve(struct session *s, const struct request *q, const struct subject *sj,
+                       int di, int a, struct figure *f)
+{
+	struct steer_rig sr;
+	struct range r = sweep_range(s, q);
+	size_t n = sweep_count(&r), k = 0;
+	double *pts = xmalloc(2 * n * sizeof *pts);
+	struct solve_warm w[2] = { { 0 }, { 0 } };
+	const char *why = NULL;
+	enum solve_status st = steer_setup(&sr, &sj->d.g, &s->d.steer, &why); /* one target */
+	char title[240];
+	struct figure_curve *c;
+
+	if (st != SOLVE_OK) {
+		free(pts);
+		return session_err(s, "%s cannot be solved: %s", sj->name, why ? why : solve_reason(st));
+	}
+	for (size_t i = 0; i < n; i++) {
+		struct steer_pose p;
+		if (steer_solve(&sr, q->at[a], sweep_at(&r, i), w, &p) != SOLVE_OK)
+			continue;
+		pts[2 * k] = p.d_in;
+		pts[2 * k + 1] = q->y == Y_ERROR ? p.error : p.d_out;
+		k++;
+	}
+	qsort(pts, k, 2 * sizeof *pts, by_inner);
+	curve_title(q, sj, a, title, sizeof title);
+	c = figure_add_curve(f, title);
+	curve_style(c, q, di, a);
+	for (size_t i = 0; i < k; i++)
+		figure_add_point(c, pts[2 * i], pts[2 * i + 1]);
+	free(pts);
+	if (k == 0)
+		return session_err(s, "no pose of %s could be solved over this rack range", sj->name);
+	return 0;
+}
+
+static void ref_curve(struct figure *f, const char *title, const struct steer_spec *sp,
+                      double w, double l, double top, const char *rgb, int dash)
+{
+	struct figure_curve *c = figure_add_curve(f, title);
+
+	c->rgb = rgb;
+	c->dash = dash;
+	c->width = 1.5;
+	for (int i = 0; i < REF_POINTS; i++) {
+		double d = top * i / (REF_POINTS - 1);
+		figure_add_point(c, d, steer_target_outer(sp, w, l, d));
+	}
+}
+
+/* The target of the live design (black), and the Ackermann, anti-Ackermann
+ * and parallel references (grey; thesis Figures 34, 46, 53) but the one
+ * that is the target. */
+static void steer_refs(const struct design *d, struct figure *f)
+{
+	static const struct { enum steer_target t; const char *title; int dash; } refs[] = {
+		{ TARGET_ACKERMANN, "Ackermann", 1 }, { TARGET_ANTI, "anti-Ackermann", 3 },
+		{ TARGET_PARALLEL, "parallel", 2 },
+	};
+	double w = geom_track(&d->g), l = d->g.wheelbase, top = figure_max_x(f);
+	const struct steer_spec *sp = &d->steer;
+	char title[120];
+
+	snprintf(title, sizeof title, "target: perfect, blend %g-%g deg", sp->blend_lo, sp->blend_hi);
+	for (size_t i = 0; i < sizeof refs / sizeof refs[0]; i++)
+		if (refs[i].t == sp->target)
+			snprintf(title, sizeof title, "target: %s", refs[i].title);
+	ref_curve(f, title, sp, w, l, top, "#000000", 0);
+	for (size_t i = 0; i < sizeof refs / sizeof refs[0]; i++) {
+		struct steer_spec other = *sp;
+		if (refs[i].t == sp->target)
+			continue;
+		other.target = refs[i].t;
+		ref_curve(f, refs[i].title, &other, w, l, top, "#666666", refs[i].dash);
+	}
+}
+
+/* ---- labels ---- */
+
+static void cat(char *buf, size_t size, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void cat(char *buf, size_t size, const char *fmt, ...)
+{
+	size_t n = strlen(buf);
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(buf + n, size - n, fmt, ap);
+	va_end(ap);
+}
+
+/* "...: peugeot405 vs sports": every design plotted, the live one first. */
+static void title_names(const struct request *q, const struct subject *sj, struct figure *f)
+{
+	cat(f->title, sizeof f->title, ": %s", sj[0].name);
+	for (int i = 1; i <= q->nwith; i++)
+		cat(f->title, sizeof f->title, " vs %s", sj[i].name);
+}
+
+static void labels(const struct request *q, const struct subject *sj, struct figure *f)
+{
+	const struct charac_info *in = q->y < CH_COUNT ? charac_info(q->y) : NULL;
+	const struct design *d = &sj[0].d;
+	char at[48];
+
+	snprintf(f->xlabel, sizeof f->xlabel, "%s", x_axes[q->x].label);
+	if (q->y == Y_STEERING) {
+		snprintf(f->ylabel, sizeof f->ylabel, "outer road-wheel angle [deg]");
+		snprintf(f->title, sizeof f->title, "steering: outer vs inner wheel angle");
+	} else if (q->y == Y_ERROR) {
+		snprintf(f->ylabel, sizeof f->ylabel, "steering error [deg], outer - target");
+		snprintf(f->title, sizeof f->title, "steering error vs inner wheel angle");
+	} else {
+		snprintf(f->ylabel, sizeof f->ylabel, *in->unit ? "%s [%s]" : "%s", in->name, in->unit);
+		snprintf(f->title, sizeof f->title, "%s vs %s", in->name,
+		         q->x == X_TRAVEL ? "wheel travel" : q->x == X_RACK ? "rack travel" : "steer angle");
+	}
+	if (q->nat == 1) {
+		at_text(q, 0, at, sizeof at);
+		cat(f->title, sizeof f->title, " at %s", at);
+	}
+	title_names(q, sj, f);
+	if (in)
+		snprintf(f->subtitle, sizeof f->subtitle, "%s", in->summary);
+	else
+		snprintf(f->subtitle, sizeof f->subtitle, "target %s; track %.1f mm, wheelbase %.1f mm",
+		         steer_target_name(d->steer.target), geom_track(&d->g), d->g.wheelbase);
+	if (q->title)
+		snprintf(f->title, sizeof f->title, "%s", q->title);
+}
+
+static int build_figure(struct session *s, const struct request *q, struct figure *f)
+{
+	struct range r = sweep_range(s, q);
+	size_t total = sweep_count(&r) * (size_t)q->nat * (size_t)(q->nwith + 1);
+	struct subject *sj;
+	int rc;
+
+	memset(f, 0, sizeof *f);
+	if (sweep_count(&r) < 2 || total > MAX_TOTAL)
+		return session_err(s, "a plot needs 2 to %d points per curve and at most %d in all;"
+		                   " range %g %g %g gives %zu in all", MAX_POINTS, MAX_TOTAL, r.from,
+		                   r.to, r.step, total);
+	sj = xcalloc((size_t)q->nwith + 1, sizeof *sj);
+	rc = load_subjects(s, q, sj);
+	f->points = q->points;
+	f->from_zero = q->y == Y_STEERING ? 2 : q->y == Y_ERROR;
+	for (int di = 0; rc == 0 && di <= q->nwith; di++)
+		for (int a = 0; rc == 0 && a < q->nat; a++)
+			rc = steering_y(q->y) ? steer_curve(s, q, &sj[di], di, a, f)
+			                      : charac_curve(s, q, &sj[di], di, a, f);
+	if (rc == 0 && q->y == Y_STEERING)
+		steer_refs(&s->d, f);
+	if (rc == 0)
+		labels(q, sj, f);
+	free(sj);
+	return rc;
+}
+
+/* ---- the commands ---- */
+
+static struct plot_state *state(struct session *s)
+{
+	if (!s->plot)
+		s->plot = plot_state_new();
+	return s->plot;
+}
+
+/* The dumb picture without its form feed and trailing blank lines. */
+static void show_text(struct session *s, const char *text)
+{
+	size_t n;
+
+	text += strspn(text, "\f");
+	n = strlen(text);
+	while (n && strchr(" \t\r\n", text[n - 1]))
+		n--;
+	if (n)
+		session_out(s, "%.*s\n", (int)n, text);
+}
+
+static int send_figure(struct session *s, const struct figure *f)
+{
+	struct plot_state *ps = state(s);
+	struct strbuf script, out, why;
+	const char *bad;
+	int rc = 0;
+
+	sb_init(&script);
+	sb_init(&out);
+	sb_init(&why);
+	ps->proc.stop = &s->interrupted;
+	if (figure_script(f, &ps->term, &script, &bad) < 0)
+		rc = session_err(s, "'%.80s': %s", ps->term.file, bad);
+	if (rc == 0 && (rc = plot_exec(&ps->proc, sb_str(&script), &out, &why)) < 0)
+		rc = rc == PLOT_EGNUPLOT && ps->term.file
+		     ? session_err(s, "%s, writing '%.200s'", sb_str(&why), ps->term.file)
+		     : session_err(s, "%s", sb_str(&why));
+	else if (rc == 0 && ps->term.kind == PLOT_DUMB)
+		show_text(s, sb_str(&out));
+	else if (rc == 0 && s->interactive)
+		session_out(s, "wrote %s\n", ps->term.file);
+	sb_free(&script);
+	sb_free(&out);
+	sb_free(&why);
+	return rc;
+}
+
+/* Keep a copy of the words for replot (argv may be the old copy). */
+static void remember(struct plot_state *ps, int argc, char **argv)
+{
+	char **words = xcalloc((size_t)argc, sizeof *words);
+
+	for (int i = 0; i < argc; i++)
+		words[i] = xstrdup(argv[i]);
+	for (int i = 0; i < ps->nlast; i++)
+		free(ps->last[i]);
+	free(ps->last);
+	ps->last = words;
+	ps->nlast = argc;
+}
+
+int cmd_plot(struct session *s, int argc, char **argv)
+{
+	struct request q;
+	struct figure f;
+	int rc;
+
+	if (parse_request(s, argc, argv, &q) < 0)
+		return -1;
+	rc = build_figure(s, &q, &f);
+	if (rc == 0)
+		rc = send_figure(s, &f);
+	figure_free(&f);
+	remember(state(s), argc, argv);
+	return rc;
+}
+
+int cmd_replot(struct session *s, int argc, char **argv)
+{
+	struct plot_state *ps = state(s);
+	char *words[CMD_MAX_ARGS];
+
+	(void)argc;
+	(void)argv;
+	if (ps->nlast == 0)
+		return session_err(s, "nothing to replot: run plot first");
+	for (int i = 0; i < ps->nlast && i < CMD_MAX_ARGS; i++)
+		words[i] = ps->last[i];
+	return cmd_plot(s, ps->nlast < CMD_MAX_ARGS ? ps->nlast : CMD_MAX_ARGS, words);
+}
+
+static const struct choice term_kinds[] = {
+	{ "dumb", PLOT_DUMB }, { "png", PLOT_PNG }, { "svg", PLOT_SVG }, { NULL, 0 },
+};
+
+static void show_term(struct session *s, const struct plot_term *t)
+{
+	int w, h;
+
+	if (t->kind == PLOT_DUMB && !t->w) {
+		plot_window_size(&w, &h);
+		session_out(s, "term dumb (text, inline; sized to the window: %d %d)\n", w, h);
+	} else if (t->kind == PLOT_DUMB) {
+		session_out(s, "term dumb %d %d\n", t->w, t->h);
+	} else {
+		session_out(s, "term %s %s %d %d\n", t->kind == PLOT_PNG ? "png" : "svg", t->file,
+		            t->w ? t->w : 900, t->h ? t->h : 600);
+	}
+}
+
+/* W H: characters for dumb, pixels for png and svg. */
+static int term_size(struct session *s, int kind, char **wh, int *w, int *h)
+{
+	long lo = kind == PLOT_DUMB ? 20 : 100, hi = kind == PLOT_DUMB ? 1000 : 10000, x, y;
+
+	if (arg_count(s, "W", wh[0], lo, hi, &x) || arg_count(s, "H", wh[1], kind == PLOT_DUMB ? 10 : lo, hi, &y))
+		return -1;
+	*w = (int)x;
+	*h = (int)y;
+	return 0;
+}
+
+int cmd_term(struct session *s, int argc, char **argv)
+{
+	struct plot_term *t = &state(s)->term;
+	int kind, w = 0, h = 0, nfile;
+	const char *why;
+
+	if (argc == 1) {
+		show_term(s, t);
+		return 0;
+	}
+	if (arg_choice(s, "terminal", term_kinds, argv[1], &kind) < 0)
+		return -1;
+	nfile = kind != PLOT_DUMB;
+	if (argc != 2 + nfile && argc != 4 + nfile)
+		return session_err(s, "usage: %s", nfile ? "term png|svg FILE [W H]" : "term dumb [W H]");
+	if (nfile && plot_path_check(argv[2], &why) < 0)
+		return session_err(s, "'%.80s': %s", argv[2], why);
+	if (argc == 4 + nfile && term_size(s, kind, argv + 2 + nfile, &w, &h) < 0)
+		return -1;
+	free(t->file);
+	t->file = nfile ? xstrdup(argv[2]) : NULL;
+	t->kind = (enum plot_term_kind)kind;
+	t->w = w;
+	t->h = h;
+	return 0;
+}

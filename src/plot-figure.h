@@ -1,0 +1,50 @@
+/* plot-figure.h - a figure: curves, titles and axis labels, and the one
+ * gnuplot script that draws it.
+ *
+ * cmd-plot.c fills a figure from the engine; figure_script writes it for a
+ * terminal with the data inline (a datablock) and every piece of text
+ * quoted by plot_quote.  Building text only: running gnuplot is plot.c's. */
+#ifndef HP_PLOT_FIGURE_H
+#define HP_PLOT_FIGURE_H
+
+#include <stddef.h>
+
+#include "plot.h"
+#include "strbuf.h"
+
+struct figure_curve {
+	char title[240];          /* the legend entry */
+	const char *rgb;          /* line colour, "#rrggbb" (a constant) */
+	int dash;                 /* dash pattern: 0 solid, 1.. others */
+	double width;             /* line width */
+	size_t n, cap;
+	double *x, *y;            /* a NaN pair breaks the line */
+};
+
+struct figure {
+	char title[320], subtitle[200], xlabel[120], ylabel[120];
+	struct figure_curve *c;
+	size_t nc, cap;
+	int points;               /* mark the points */
+	int from_zero;            /* 1: x starts at 0; 2: x and y do */
+};
+
+/* A new curve at the end of f: solid, first colour, width 2. */
+struct figure_curve *figure_add_curve(struct figure *f, const char *title);
+/* A point; a non-finite x or y adds a break instead. */
+void figure_add_point(struct figure_curve *c, double x, double y);
+size_t figure_count_points(const struct figure_curve *c);
+/* The largest x of all curves, or 0. */
+double figure_max_x(const struct figure *f);
+void figure_free(struct figure *f);
+
+/* The i-th colour of the palette (cycles). */
+const char *figure_colour(size_t i);
+
+/* The whole script for terminal t (dumb: sized to the window when t has
+ * no size).  Returns 0, or -1 with a static reason if t's file name
+ * cannot be used.  Curves without points are left out. */
+int figure_script(const struct figure *f, const struct plot_term *t, struct strbuf *b,
+                  const char **why);
+
+#endif

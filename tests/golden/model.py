@@ -1,0 +1,255 @@
+"""model.py - an independent kinematic model, to check the golden files.
+
+NOT part of `make check` (the committed tests need no python).  It is the
+hand computation behind the expected outputs in tests/golden/*.out: the
+design-pose statics in closed form, and every other pose by a Gauss-Newton
+solve on the upright's six pose coordinates (rotation vector and position),
+with the joint constraints written directly from the mechanism:
+
+  MacPherson: |A-D|, |A-E| fixed (lower arm revolute about D-E), the strut
+    axis (rigid in the upright) passes through C0, |B-B0| fixed, and the
+    contact patch rises by the requested travel.
+  Double wishbone: |A-D|, |A-E| fixed, C on its circle about the upper arm
+    axis through C0 parallel to D-E, |B-B0| fixed, travel.
+
+No code is shared with the C solver, which uses a closed-form chain with a
+scalar Newton iteration on the lower-arm angle instead.  Characteristics
+follow ISO 8855 as README.md states them.
+"""
+import math
+import re
+
+
+def sub(a, b): return [a[i] - b[i] for i in range(3)]
+def add(a, b): return [a[i] + b[i] for i in range(3)]
+def scale(a, k): return [a[i] * k for i in range(3)]
+def dot(a, b): return sum(a[i] * b[i] for i in range(3))
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+def norm(a): return math.sqrt(dot(a, a))
+def unit(a): return scale(a, 1.0 / norm(a))
+def dist(a, b): return norm(sub(a, b))
+
+
+def rodrigues(w):
+    th = norm(w)
+    if th < 1e-300:
+        return [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    k = scale(w, 1 / th)
+    c, s, v = math.cos(th), math.sin(th), 1 - math.cos(th)
+    x, y, z = k
+    return [[c + x * x * v, x * y * v - z * s, x * z * v + y * s],
+            [y * x * v + z * s, c + y * y * v, y * z * v - x * s],
+            [z * x * v - y * s, z * y * v + x * s, c + z * z * v]]
+
+
+def mat_mul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def apply(m, v): return [sum(m[i][k] * v[k] for k in range(3)) for i in range(3)]
+
+
+def solve_linear(a, b):
+    """Gaussian elimination with partial pivoting; a is n x n."""
+    n = len(b)
+    m = [row[:] + [b[i]] for i, row in enumerate(a)]
+    for c in range(n):
+        p = max(range(c, n), key=lambda r: abs(m[r][c]))
+        if abs(m[p][c]) < 1e-300:
+            raise ZeroDivisionError("singular")
+        m[c], m[p] = m[p], m[c]
+        for r in range(c + 1, n):
+            f = m[r][c] / m[c][c]
+            for k in range(c, n + 1):
+                m[r][k] -= f * m[c][k]
+    x = [0.0] * n
+    for r in range(n - 1, -1, -1):
+        x[r] = (m[r][n] - sum(m[r][k] * x[k] for k in range(r + 1, n))) / m[r][r]
+    return x
+
+
+class Design:
+    """A design as a preset file builds it (the commands the presets use)."""
+
+    def __init__(self):
+        self.kind = "macpherson"
+        self.pt = {}
+        self.radius = 300.0
+        self.camber0 = self.toe0 = 0.0
+        self.fwd, self.out, self.side = -1, 1, "right"
+        self.track, self.centre = 0.0, 0.0
+        self.settings = {}
+
+    @staticmethod
+    def preset(path):
+        d = Design()
+        for line in open(path):
+            w = line.split("#")[0].split()
+            if not w:
+                continue
+            if w[0] == "type":
+                d.kind = w[1]
+            elif w[0] == "point":
+                d.pt[w[1]] = [float(x) for x in w[2:5]]
+            elif w[0] == "set":
+                d.set(w[1], w[2])
+        return d
+
+    def set(self, name, value):
+        self.settings[name] = value
+        if name == "forward": self.fwd = 1 if value == "+x" else -1
+        elif name == "outward": self.out = 1 if value == "+y" else -1
+        elif name == "side": self.side = value
+        elif name == "radius": self.radius = float(value)
+        elif name == "static-camber": self.camber0 = float(value)
+        elif name == "static-toe": self.toe0 = float(value)
+        elif name == "track": self.track = 0.0 if value == "auto" else float(value)
+        elif name == "centre": self.centre = float(value)
+
+    def copy(self):
+        d = Design()
+        d.__dict__.update({k: (dict(v) if isinstance(v, dict) else v) for k, v in self.__dict__.items()})
+        return d
+
+    def track_value(self):
+        return self.track if self.track > 0 else 2 * abs(self.pt["P"][1] - self.centre)
+
+    def fwd_v(self): return [self.fwd, 0, 0]
+    def out_v(self): return [0, self.out, 0]
+
+
+class Model:
+    def __init__(self, d):
+        self.d = d
+        p = d.pt
+        self.A = p["A"]
+        self.dAD, self.dAE = dist(p["A"], p["D"]), dist(p["A"], p["E"])
+        self.ltie = dist(p["B"], p["B0"])
+        t, c = math.radians(d.toe0), math.radians(d.camber0)
+        h = add(scale(d.out_v(), math.cos(t)), scale(d.fwd_v(), math.sin(t)))
+        self.spin0 = add(scale(h, math.cos(c)), [0, 0, -math.sin(c)])
+        if d.kind == "macpherson":
+            self.u0 = unit(sub(p["C0"], p["C"]))
+        else:
+            self.n = unit(sub(p["E"], p["D"]))
+            rc = sub(p["C"], p["C0"])
+            self.c_along = dot(rc, self.n)
+            self.c_rad = norm(sub(rc, scale(self.n, self.c_along)))
+        self.T0 = self.patch(p["P"], self.spin0)
+        self.x = [0.0] * 6          # continuation state
+        self.R = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+
+    def patch(self, P, s):
+        m = add([0, 0, -1], scale(s, s[2]))
+        return add(P, scale(unit(m), self.d.radius))
+
+    def place(self, x):
+        """Upright points for pose coordinates x = (rotation vector, A)."""
+        R = mat_mul(rodrigues(x[:3]), self.R)
+        A = add(self.A, x[3:])
+        q = {n: add(A, apply(R, sub(v, self.A))) for n, v in self.d.pt.items()
+             if n in ("A", "B", "C", "P")}
+        q["spin"] = apply(R, self.spin0)
+        q["R"] = R
+        return q
+
+    def residual(self, x, travel, rack):
+        p, q = self.d.pt, self.place(x)
+        A = q["A"]
+        B0 = add(p["B0"], [0, rack, 0])
+        r = [dist(A, p["D"]) - self.dAD, dist(A, p["E"]) - self.dAE]
+        if self.d.kind == "macpherson":
+            u = apply(q["R"], self.u0)
+            r += cross(sub(p["C0"], q["C"]), u)
+        else:
+            rc = sub(q["C"], p["C0"])
+            al = dot(rc, self.n)
+            r += [al - self.c_along, norm(sub(rc, scale(self.n, al))) - self.c_rad]
+        r.append(dist(q["B"], B0) - self.ltie)
+        r.append(self.patch(q["P"], q["spin"])[2] - self.T0[2] - travel)
+        return r
+
+    def newton(self, x, travel, rack):
+        for _ in range(50):
+            r = self.residual(x, travel, rack)
+            if max(abs(v) for v in r) < 1e-11:
+                return x
+            J = []
+            for j in range(6):
+                h = 1e-7
+                xp, xm = x[:], x[:]
+                xp[j] += h
+                xm[j] -= h
+                rp, rm = self.residual(xp, travel, rack), self.residual(xm, travel, rack)
+                J.append([(rp[i] - rm[i]) / (2 * h) for i in range(len(r))])
+            JT = J                                   # J[j][i] = dr_i/dx_j
+            N = [[sum(JT[a][i] * JT[b][i] for i in range(len(r))) for b in range(6)] for a in range(6)]
+            g = [-sum(JT[a][i] * r[i] for i in range(len(r))) for a in range(6)]
+            dx = solve_linear(N, g)
+            x = [x[i] + dx[i] for i in range(6)]
+        raise ArithmeticError("no convergence at travel %g rack %g" % (travel, rack))
+
+    def solve(self, travel, rack, steps=None):
+        """Continuation from the design pose in small steps (stays on the
+        design's assembly branch)."""
+        n = steps or max(1, int(math.ceil(max(abs(travel), abs(rack)) / 2.0)))
+        x = [0.0] * 6
+        for i in range(1, n + 1):
+            x = self.newton(x, travel * i / n, rack * i / n)
+        return x
+
+    def charac(self, travel, rack):
+        d, p = self.d, self.d.pt
+        x = self.solve(travel, rack)
+        q = self.place(x)
+        s = q["spin"]
+        fwd, out = d.fwd_v(), d.out_v()
+        Q = p["C0"] if d.kind == "macpherson" else q["C"]
+        k = unit(sub(Q, q["A"]))
+        T = self.patch(q["P"], s)
+        v = {"travel": travel, "rack": rack}
+        v["camber"] = math.degrees(math.asin(-s[2]))
+        v["toe"] = math.degrees(math.atan2(dot(s, fwd), dot(s, out)))
+        v["steer"] = (v["toe"] - d.toe0) * (-1 if d.side == "left" else 1)
+        v["track"] = dot(sub(T, self.T0), out)
+        v["caster"] = math.degrees(math.atan2(-dot(k, fwd), k[2]))
+        v["kpi"] = math.degrees(math.atan2(-dot(k, out), k[2]))
+        # where the steering axis meets the ground (the patch's height)
+        g = add(q["A"], scale(k, (T[2] - q["A"][2]) / k[2]))
+        dd = sub(T, g)
+        lat = unit([s[0], s[1], 0])                  # wheel's outward, level
+        head = unit(cross(s, [0, 0, 1]))             # wheel's heading, level
+        if dot(head, fwd) < 0:
+            head = scale(head, -1)
+        v["scrub"] = dot(dd, lat)
+        v["trail"] = -dot(dd, head)
+        dp = sub(q["P"], p["P"])
+        v["wc_x"], v["wc_y"], v["wc_z"] = dp
+        v["wheelbase"] = dot(dp, fwd)
+        # lower-arm angle about D->E
+        uDE = unit(sub(p["E"], p["D"]))
+        A0 = add(p["D"], scale(uDE, dot(sub(p["A"], p["D"]), uDE)))
+        r1, r = sub(p["A"], A0), sub(q["A"], A0)
+        v["arm"] = math.degrees(math.atan2(dot(cross(r1, r), uDE), dot(r1, r)))
+        if d.kind == "macpherson":
+            v["strut"] = dot(sub(p["C0"], q["C"]), apply(q["R"], self.u0))
+        v["points"] = {"A": q["A"], "B": q["B"], "C": q["C"], "P": q["P"],
+                       "B0": add(p["B0"], [0, rack, 0]), "patch": T}
+        return v
+
+    def strut_ratio(self, travel, rack, h=1e-3):
+        a, b = self.charac(travel + h, rack), self.charac(travel - h, rack)
+        return (a["strut"] - b["strut"]) / (2 * h)
+
+    def arm_rate(self, h=1e-3):
+        """d(patch z)/d(arm angle) at design, mm/rad."""
+        a, b = self.charac(h, 0), self.charac(-h, 0)
+        return 2 * h / math.radians(a["arm"] - b["arm"])
+
+
+NUM = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def nums(text):
+    return [float(t) for t in NUM.findall(text)]
