@@ -1,0 +1,76 @@
+/* tui-frame.c - the full-screen view's frame time: "tui frame: N ms".
+ *
+ * Opens the view's screen on a virtual xterm of 120x40 (curses writing to
+ * /dev/null), then edits A.z up and down through the command layer, as the
+ * + and - keys do, and times what the view does after every edit:
+ * recompute the sweeps, statics, Ackermann and cost, resample the curve,
+ * draw every panel and send the update.  Figures only; the budget is one
+ * frame (16 ms at 60 Hz) for the default sweep. */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cmd.h"
+#include "preset.h"
+#include "script.h"
+#include "session.h"
+#include "tui-int.h"
+
+#define EDITS 400
+
+static int by_value(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+static void quiet(void *ctx, const char *text) { (void)ctx; (void)text; }
+
+static int start(struct session *s)
+{
+	const struct preset *p = preset_find(PRESET_DEFAULT);
+
+	session_init(s);
+	s->sink.out = s->sink.err = quiet;
+	if (!p || script_run_text(s, p->text, p->name) != 0)
+		return -1;
+	s->base = s->d;
+	return 0;
+}
+
+int main(void)
+{
+	struct session s;
+	struct tui t;
+	FILE *out = fopen("/dev/null", "w"), *in = fopen("/dev/null", "r");
+	char why[160];
+	double sum = 0, compute = 0, ms[EDITS];
+
+	if (!out || !in || start(&s) != 0) {
+		fprintf(stderr, "tui-frame: cannot set up the session\n");
+		return 1;
+	}
+	tui_init(&t, &s, 0);
+	if (screen_open(&t, out, in, "xterm", why, sizeof why) != 0) {
+		fprintf(stderr, "tui-frame: %s\n", why);
+		return 1;
+	}
+	screen_set_size(120, 40);
+	tui_frame(&t, TUI_LAYOUT | TUI_DESIGN | TUI_DRAW);
+	for (int i = 0; i < EDITS; i++) {
+		cmd_run_line(&s, i % 2 ? "move A 0 0 -1" : "move A 0 0 1");
+		tui_frame(&t, TUI_DESIGN | TUI_DRAW);
+		ms[i] = t.frame_ms;
+		sum += t.frame_ms;
+		compute += t.m.compute_ms;
+	}
+	screen_close();
+	qsort(ms, EDITS, sizeof ms[0], by_value);
+	printf("tui frame: %.3f ms (mean of %d edits of A.z at 120x40 on %s, %zu-pose travel sweep,"
+	       " model %.3f ms of it; median %.3f, worst %.3f ms)\n", sum / EDITS, EDITS,
+	       PRESET_DEFAULT, t.m.sweep.n, compute / EDITS, ms[EDITS / 2], ms[EDITS - 1]);
+	tui_free(&t);
+	session_free(&s);
+	fclose(out);
+	fclose(in);
+	return 0;
+}

@@ -1,0 +1,113 @@
+/* tui-model.h - what the full-screen view shows, computed without a
+ * terminal: the numbers of every panel, the curve samples, the text plot
+ * and the panel layout.
+ *
+ * Everything here is plain C over the session and the engine; no curses
+ * (only tui-screen.c includes it).  The model reads the design and never
+ * writes it: edits go through the command layer in tui-keys.c. */
+#ifndef HP_TUI_MODEL_H
+#define HP_TUI_MODEL_H
+
+#include <stddef.h>
+
+#include "charac.h"
+#include "session.h"
+#include "strbuf.h"
+#include "sweep.h"
+
+/* The characteristics the curve panel cycles through, and the x axes. */
+int tui_curve_count(void);
+int tui_curve_id(int i);             /* enum charac_id of curve i */
+enum tui_axis { AXIS_TRAVEL, AXIS_RACK, AXIS_COUNT };
+const char *tui_axis_name(int axis);
+
+/* Whether coordinate axis (0 x, 1 y, 2 z) of point pt is free for the
+ * optimizer (1) or fixed (0). */
+int tui_point_free(const struct session *s, int pt, int axis);
+
+/* The inner road-wheel angle (deg, left turn, travel 0) where the
+ * Ackermann percentage is measured. */
+#define TUI_ACK_INNER 20.0
+
+#define TUI_COST_LINES 8
+
+struct tui_model {
+	unsigned long gen;          /* s->gen this was computed for; 0: never */
+	int rig_ok;                 /* 0: the design cannot be solved at all */
+	char why[160];              /* ... and why */
+
+	struct charac at_design;    /* travel 0, rack 0 */
+	struct table sweep;         /* over s->d.travel at rack 0 */
+	double lo[CH_COUNT], hi[CH_COUNT]; /* over the solved rows; NaN if none */
+	size_t nfail;               /* rows not solved */
+	enum solve_status fail_status; /* the first failed row's status */
+	double fail_travel;
+
+	enum solve_status ack_status; /* of the Ackermann measurement */
+	const char *ack_why;        /* reason when ack_status is not OK */
+	double ack_rack, ack_pct, ack_out, ack_err;
+
+	int have_cost;              /* a `cost` command exists */
+	int cost_failed;            /* it reported an error */
+	char cost[TUI_COST_LINES][160]; /* its output (or error), line by line */
+	int ncost;
+
+	int curve, axis;            /* what the curve samples are of */
+	size_t ncurve, curve_cap;
+	double *cx, *cy;            /* samples (cy NaN where not solved) */
+	size_t curve_fail;          /* samples not solved */
+	enum solve_status curve_status; /* the first failed sample's status */
+
+	double compute_ms;          /* time of the last full computation */
+};
+
+void tui_model_init(struct tui_model *m);
+void tui_model_free(struct tui_model *m);
+
+/* Recompute everything that depends on the design: statics, ranges,
+ * Ackermann, cost (by running the cost command: not while another command
+ * runs).  Never reports to the session's sink. */
+void tui_model_analyse(struct tui_model *m, struct session *s);
+
+/* Sample curve (index into the curve list) over axis at n points. */
+void tui_model_curve(struct tui_model *m, struct session *s, int curve, int axis, size_t n);
+
+/* ---- the built-in text plot ---- */
+
+enum tui_cell { CELL_BLANK, CELL_AXIS, CELL_LABEL, CELL_ZERO, CELL_CURVE, CELL_FAIL };
+
+struct tui_plot {
+	int w, h;
+	char *ch;                   /* w*h characters, row by row */
+	unsigned char *cls;         /* enum tui_cell of each */
+};
+
+/* Draw y over x (n samples, x ascending or descending, NaN y = not
+ * solved) into a w x h grid with tick labels.  Failed samples are marked
+ * on the x axis.  A grid too small for a plot says so in its text. */
+void tui_plot_draw(struct tui_plot *p, int w, int h, const double *x, const double *y, size_t n);
+void tui_plot_free(struct tui_plot *p);
+
+/* The same picture from gnuplot's dumb terminal, if gnuplot is in PATH.
+ * Returns 0 with w x h text lines in out, or -1 with a reason in why. */
+int tui_gnuplot_draw(int w, int h, const double *x, const double *y, size_t n,
+                     const char *xlabel, const char *ylabel, struct strbuf *out,
+                     char *why, size_t whysize);
+int tui_gnuplot_found(void);
+
+/* ---- layout ---- */
+
+#define TUI_MIN_W 80
+#define TUI_MIN_H 24
+
+struct tui_rect { int y, x, h, w; };
+
+struct tui_layout {
+	int w, h, too_small;
+	struct tui_rect title, points, info, curve, message, status;
+};
+
+/* Panels of a w x h screen; too_small when below TUI_MIN_W x TUI_MIN_H. */
+void tui_layout(int w, int h, struct tui_layout *l);
+
+#endif

@@ -1,0 +1,301 @@
+#!/bin/sh
+# tui.sh - the full-screen view in a real pseudo-terminal (tmux), TAP.
+#
+# Runs hardpoint in a shell in a private tmux server (120x40, TERM=xterm)
+# and reads the screen with capture-pane, polling in 0.1 s steps for at
+# most 5 s.  Checks: the numbers shown are the design's (the preset file)
+# and the characteristic ranges are those of the `sweep travel` table
+# (min and max worked out here with awk); + changes A.z and the ranges,
+# u restores them; t shows wishbone (with its unreachable poses) and back;
+# ? shows the key help; : runs commands (one line, error, pager); an
+# unsolvable design shows its reason; a 30x10 window asks to be enlarged;
+# s asks for a file name and saves; q asks about unsaved changes; NO_COLOR
+# and a monochrome terminal mean no colour; leaving restores the normal screen and the shell; from
+# the REPL, q returns to the prompt with the edit kept.
+# Needs TMUX_BIN (tmux's path; empty: skip) and HARDPOINT.
+
+if [ -z "$TMUX_BIN" ] || [ ! -x "$TMUX_BIN" ]; then
+	echo "1..0 # SKIP tmux not found"
+	exit 0
+fi
+: "${HARDPOINT:?HARDPOINT must name the program}"
+unset TMUX  # our own server, even when make check runs inside tmux
+srcdir=${srcdir:-.}
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/hp-tui.XXXXXX") || exit 1
+sock=hp-tui-$$
+tm() { "$TMUX_BIN" -L "$sock" -f /dev/null "$@"; }
+cleanup() { tm kill-server >/dev/null 2>&1; rm -rf "$tmp"; }
+trap cleanup EXIT
+trap 'exit 1' INT TERM HUP
+
+n=0
+failed=0
+ok() {
+	n=$((n + 1))
+	if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; failed=$((failed + 1)); fi
+}
+
+esc=$(printf '\033')
+colour_re="$esc\\[([0-9]+;)*(3[0-7]|4[0-7]|38|48|9[0-7]|10[0-7])(;[0-9]+)*m"
+
+snap() { tm capture-pane -p -t hp > "$tmp/screen" 2>/dev/null; }
+# wait_for ERE: the screen shows a line matching it within 5 s.
+wait_for() {
+	i=0
+	while :; do
+		snap
+		grep -Eq -- "$1" "$tmp/screen" && return 0
+		i=$((i + 1))
+		[ $i -ge 50 ] && return 1
+		sleep 0.1
+	done
+}
+# wait_gone ERE: no line matches any more within 5 s.
+wait_gone() {
+	i=0
+	while :; do
+		snap
+		grep -Eq -- "$1" "$tmp/screen" || return 0
+		i=$((i + 1))
+		[ $i -ge 50 ] && return 1
+		sleep 0.1
+	done
+}
+alt_off() {
+	i=0
+	while [ "$(tm display -p -t hp '#{alternate_on}')" != 0 ]; do
+		i=$((i + 1))
+		[ $i -ge 50 ] && return 1
+		sleep 0.1
+	done
+}
+# shell_back: the pane's foreground program is the shell again (10 s), so
+# what is typed next goes to it and not to a hardpoint still exiting.
+shell_back() {
+	i=0
+	while [ "$(tm display -p -t hp '#{pane_current_command}')" != sh ]; do
+		i=$((i + 1))
+		[ $i -ge 100 ] && return 1
+		sleep 0.1
+	done
+}
+keys() { tm send-keys -t hp "$@"; }
+type_line() { tm send-keys -t hp -l "$1"; tm send-keys -t hp Enter; }
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { exit !(a - b <= t && b - a <= t) }'; }
+re() { printf '%s' "$1" | sed 's/[.[\*^$()+?{|]/\\&/g'; }
+
+# The camber range the view shows (lo hi), from the last snapshot.
+shown_camber() {
+	awk '{ for (i = 1; i + 3 <= NF; i++) if ($i == "camber" && $(i + 2) == "..") { print $(i + 1), $(i + 3); exit } }' "$tmp/screen"
+}
+# min and max of the camber column of `sweep travel` after commands $1.
+batch_camber() {
+	"$HARDPOINT" -c "$1; sweep travel" |
+		awk '$NF == "ok" { v = $3 + 0; if (k++ == 0 || v < lo) lo = v; if (k == 1 || v > hi) hi = v }
+		     END { print lo, hi }'
+}
+camber_is() { # expected "lo hi"
+	set -- $1 $(shown_camber)
+	[ $# -eq 4 ] && near "$1" "$3" 0.0011 && near "$2" "$4" 0.0011
+}
+
+# The preset's own numbers for A.
+az=$(awk '$1 == "point" && $2 == "A" { print $5 }' "$srcdir/presets/peugeot405.hp")
+ax=$(awk '$1 == "point" && $2 == "A" { printf "%.3f", $3 }' "$srcdir/presets/peugeot405.hp")
+ay=$(awk '$1 == "point" && $2 == "A" { printf "%.3f", $4 }' "$srcdir/presets/peugeot405.hp")
+a_row() { echo "^ A +$(re "$ax") +$(re "$ay") +$(re "$(awk -v z="$az" -v d="$1" 'BEGIN { printf "%.3f", z + d }')") "; }
+
+mkdir -p "$tmp/state"
+tm new-session -d -s hp -x 120 -y 40 \
+	"env -i PATH='$PATH' HOME='$tmp' XDG_STATE_HOME='$tmp/state' TERM=xterm HARDPOINT_DATADIR='${HARDPOINT_DATADIR:-}' PS1='$ ' sh" ||
+	{ echo "1..0 # SKIP tmux cannot start a server"; exit 0; }
+shell_back
+type_line "cd '$tmp' && '$HARDPOINT' --tui"
+
+# --- the view opens on the default design ---
+wait_for 'Hard points'
+ok $? "hardpoint --tui opens the full-screen view"
+wait_for "$(a_row 0)"
+ok $? "the A row shows the preset's A ($ax $ay $az)"
+wait_for ' A\.z = '"$(re "$(printf %.3f "$az")")"' mm'
+ok $? "A.z is the selected coordinate"
+before=$(batch_camber "echo")
+camber_is "$before"
+ok $? "camber range shown ($(shown_camber)) is min..max of 'sweep travel' ($before)"
+tm capture-pane -e -p -t hp | grep -Eq -- "$colour_re"
+ok $? "with colours allowed, the screen uses colours"
+grep -q 'cost' "$tmp/screen"
+ok $? "the cost line is shown"
+
+# --- an edit changes the numbers, undo restores them ---
+keys + + +
+wait_for "$(a_row 3)"
+ok $? "+ three times raises A.z by 3 mm (step 1 mm)"
+after=$(batch_camber "move A 0 0 3")
+camber_is "$after"
+ok $? "camber range follows the edit ($(shown_camber); sweep says $after)"
+[ "$before" != "$after" ] && ! camber_is "$before"
+ok $? "the camber range shown changed"
+grep -q '\[modified\]' "$tmp/screen"
+ok $? "the title says the design is modified"
+keys u
+wait_for "$(a_row 2)"
+ok $? "u undoes one nudge"
+keys u u
+wait_for "$(a_row 0)" && camber_is "$before"
+ok $? "u u restores A.z and the camber range"
+! grep -q '\[modified\]' "$tmp/screen"
+ok $? "after undoing every edit the design is not modified"
+keys u
+wait_for 'nothing to undo'
+ok $? "u with nothing to undo says so"
+
+# --- t toggles the topology; the wishbone cannot reach every pose ---
+fails=$("$HARDPOINT" -c 'type wishbone; sweep travel' |
+	awk '$1 ~ /^-?[0-9.]+$/ && $2 ~ /^-?[0-9.]+$/ && $NF != "ok" { k++ } END { print k + 0 }')
+keys t
+wait_for '^ hardpoint .*\| wishbone \|'
+ok $? "t switches to the double wishbone"
+[ "$fails" -gt 0 ] && grep -Eq "^.* $fails not solved, first at" "$tmp/screen"
+ok $? "the unreachable poses are counted as the sweep's status column has them ($fails)"
+keys t
+wait_for '^ hardpoint .*\| macpherson \|'
+ok $? "t again switches back to MacPherson"
+
+# --- key help ---
+keys '?'
+wait_for 'Keys of the full-screen view'
+ok $? "? opens the key help"
+for k in '+' 'u' 't' 'q' ':' '?'; do
+	grep -Eq "^  $(re "$k") +[a-z]" "$tmp/screen" || { ok 1 "the help lists key $k"; continue; }
+	ok 0 "the help lists key $k"
+done
+key_rows() { grep -E '^  ([^ ]|Ctrl-L|Up|Down|Left|Right|Enter) {2,}[a-z]' "$1" | sed 's/ *$//' | sort; }
+key_rows "$tmp/screen" > "$tmp/keys-view"
+key_rows "$srcdir/help/tui.txt" > "$tmp/keys-topic"
+[ -s "$tmp/keys-view" ] && cmp -s "$tmp/keys-view" "$tmp/keys-topic"
+ok $? "help/tui.txt lists the keys exactly as ? shows them ($(wc -l < "$tmp/keys-view") keys)"
+keys q
+wait_for 'Hard points'
+ok $? "q closes the help"
+
+# --- the command line ---
+keys :
+wait_for '^:'
+type_line 'echo hello-from-tui'
+wait_for '^hello-from-tui'
+ok $? ": runs a command, its one line of output in the message line"
+keys :
+type_line 'point Q 1 2 3'
+wait_for "unknown point 'Q'"
+ok $? ": shows a command's error in the message line"
+keys :
+type_line 'show points'
+wait_for 'lines 1-[0-9]+ of [0-9]+'
+ok $? ": shows longer output in a pager"
+keys q
+wait_for 'Hard points'
+ok $? "q closes the pager"
+
+# --- a design that cannot be solved at all ---
+keys :
+type_line "point C $ax $ay $az"
+wait_for 'the design cannot be solved: points A and C coincide'
+ok $? "an unsolvable design shows its reason"
+grep -Eq '^.* caster +- deg' "$tmp/screen"
+ok $? "... and '-' for its values"
+keys u
+wait_gone 'cannot be solved'
+ok $? "u brings the solvable design back"
+
+# --- a small window ---
+tm resize-window -t hp -x 30 -y 10
+wait_for 'enlarge the window'
+ok $? "a 30x10 window shows the enlarge message"
+grep -q '80x24' "$tmp/screen"
+ok $? "... with the size needed"
+tm resize-window -t hp -x 120 -y 40
+wait_for 'Hard points'
+ok $? "back at 120x40 the panels return"
+
+# --- save asks for a name ---
+keys +
+wait_for "$(a_row 1)"
+keys s
+wait_for '^save as:'
+ok $? "s asks for a file name when the design has none"
+type_line 'saved.hp'
+wait_for '^saved saved\.hp'
+ok $? "s saves and says so"
+grep -qx "point A $(awk '$1 == "point" && $2 == "A" { print $3, $4 }' "$srcdir/presets/peugeot405.hp") $(awk -v z="$az" 'BEGIN { print z + 1 }')" "$tmp/saved.hp"
+ok $? "the saved file has the edited A"
+wait_gone '\[modified\]'
+ok $? "after saving the design is not modified"
+
+# --- quit asks about unsaved changes ---
+keys +
+wait_for "$(a_row 2)"
+keys q
+wait_for 'unsaved changes'
+ok $? "q asks first when the design is unsaved"
+keys n
+wait_gone 'unsaved changes'
+grep -q 'Hard points' "$tmp/screen"
+ok $? "answering n stays in the view"
+keys q
+wait_for 'unsaved changes'
+keys y
+alt_off
+ok $? "answering y leaves the alternate screen"
+shell_back
+type_line 'echo ok-'$$'-$?'
+wait_for "^ok-$$-0\$"
+ok $? "the shell works after the view, and hardpoint exited 0"
+
+# --- NO_COLOR ---
+type_line "NO_COLOR=1 '$HARDPOINT' --tui"
+wait_for 'Hard points'
+ok $? "NO_COLOR=1 hardpoint --tui opens the view"
+tm capture-pane -e -p -t hp > "$tmp/escaped"
+! grep -Eq -- "$colour_re" "$tmp/escaped"
+ok $? "with NO_COLOR set, no colour on the screen"
+grep -q "$esc\\[[0-9;]*7m" "$tmp/escaped"
+ok $? "... but reverse video for the bars"
+keys q
+alt_off
+ok $? "q on an unchanged design leaves at once"
+shell_back
+
+# --- a terminal without colours ---
+type_line "TERM=xterm-mono '$HARDPOINT' --tui"
+wait_for 'Hard points'
+tm capture-pane -e -p -t hp > "$tmp/escaped"
+! grep -Eq -- "$colour_re" "$tmp/escaped" && grep -q "$esc\\[[0-9;]*7m" "$tmp/escaped"
+ok $? "on a monochrome terminal (xterm-mono): no colour, reverse video for the bars"
+keys q
+alt_off
+shell_back
+
+# --- from the REPL ---
+type_line "'$HARDPOINT' -q"
+wait_for '^hardpoint> '
+type_line 'tui'
+wait_for 'Hard points'
+ok $? "the tui command opens the view from the REPL"
+keys +
+wait_for "$(a_row 1)"
+keys q
+alt_off
+ok $? "q leaves the view without asking"
+type_line 'point A'
+wait_for "^A +$(re "$ax") +$(re "$ay") +$(re "$(awk -v z="$az" 'BEGIN { printf "%.3f", z + 1 }')")\$"
+ok $? "back at the prompt, the edit made in the view is kept"
+type_line 'quit force'
+shell_back
+type_line 'echo done-'$$
+wait_for "^done-$$\$"
+ok $? "the REPL quits normally afterwards"
+
+echo "1..$n"
+[ "$failed" -eq 0 ]
