@@ -240,11 +240,7 @@ static unsigned axis(struct tui *t) { t->axis = (t->axis + 1) % AXIS_COUNT; retu
 
 static unsigned gnuplot(struct tui *t)
 {
-	if (!t->gnuplot && !tui_gnuplot_found()) {
-		tui_message(t, 1, "gnuplot is not in PATH: the built-in plot stays");
-		return TUI_DRAW;
-	}
-	t->gnuplot = !t->gnuplot;
+	t->gnuplot = !t->gnuplot; /* a missing gnuplot reports at the first draw */
 	tui_message(t, 0, "curve drawn by %s", t->gnuplot ? "gnuplot (dumb terminal)" : "the built-in plot");
 	return TUI_DRAW | TUI_CURVE;
 }

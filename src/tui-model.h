@@ -88,12 +88,12 @@ struct tui_plot {
 void tui_plot_draw(struct tui_plot *p, int w, int h, const double *x, const double *y, size_t n);
 void tui_plot_free(struct tui_plot *p);
 
-/* The same picture from gnuplot's dumb terminal, if gnuplot is in PATH.
- * Returns 0 with w x h text lines in out, or -1 with a reason in why. */
-int tui_gnuplot_draw(int w, int h, const double *x, const double *y, size_t n,
+/* The same picture from gnuplot's dumb terminal, through the session's
+ * gnuplot (plot.c).  Returns 0 with w x h text lines in out, or -1 with a
+ * one-line reason in why (gnuplot missing, dead, slow). */
+int tui_gnuplot_draw(struct session *s, int w, int h, const double *x, const double *y, size_t n,
                      const char *xlabel, const char *ylabel, struct strbuf *out,
                      char *why, size_t whysize);
-int tui_gnuplot_found(void);
 
 /* ---- layout ---- */
 

@@ -86,7 +86,7 @@ static void curve_picture(struct tui *t, int resample)
 	t->gplot.n = 0;
 	if (t->gplot.p)
 		t->gplot.p[0] = '\0';
-	if (tui_gnuplot_draw(c->w, c->h - 1, t->m.cx, t->m.cy, t->m.ncurve, xl, yl, &t->gplot,
+	if (tui_gnuplot_draw(t->s, c->w, c->h - 1, t->m.cx, t->m.cy, t->m.ncurve, xl, yl, &t->gplot,
 	                     why, sizeof why) != 0) {
 		t->gnuplot = 0;
 		tui_message(t, 1, "%s: back to the built-in plot", why);
