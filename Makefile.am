@@ -23,7 +23,7 @@ libcmd_a_SOURCES = \
 	src/report.h src/report.c src/save.h src/save.c src/script.h src/script.c \
 	src/strbuf.h src/strbuf.c src/preset.h src/preset.c
 # --- plot sources (libcmd) ---
-libcmd_a_SOURCES += src/plot.h src/plot.c src/cmd-plot.c
+libcmd_a_SOURCES += src/plot.h src/plot.c src/plot-figure.h src/plot-figure.c src/cmd-plot.c
 # --- cost and optimizer sources (libcmd) ---
 libengine_a_SOURCES += src/cost.h src/cost.c
 libcmd_a_SOURCES += src/cost-cmd.h src/cmd-cost.c src/optim.h src/optim.c src/cmd-optim.c
@@ -33,6 +33,15 @@ nodist_libcmd_a_SOURCES = src/presets-data.c
 bin_PROGRAMS = hardpoint
 hardpoint_SOURCES = src/main.c src/repl.h src/repl.c
 # --- tui sources (front end) ---
+libcmd_a_SOURCES += src/cmd-tui.c
+TUI_SOURCES = src/tui.h src/tui-int.h src/tui-model.h src/tui.c src/tui-keys.c \
+	src/tui-model.c src/tui-plot.c src/tui-gnuplot.c src/tui-screen.c
+hardpoint_SOURCES += $(TUI_SOURCES)
+# The frame time of the view on a virtual screen: ./bench/tui-frame
+EXTRA_PROGRAMS = bench/tui-frame
+bench_tui_frame_SOURCES = bench/tui-frame.c $(TUI_SOURCES)
+bench_tui_frame_CFLAGS = $(AM_CFLAGS) -O2 $(NCURSES_CFLAGS)
+bench_tui_frame_LDADD = libcmd.a libengine.a $(NCURSES_LIBS) $(NLOPT_LIBS)
 hardpoint_CFLAGS = $(AM_CFLAGS) $(READLINE_CFLAGS) $(NCURSES_CFLAGS)
 libcmd_a_CFLAGS = $(AM_CFLAGS) $(NLOPT_CFLAGS)
 hardpoint_LDADD = libcmd.a libengine.a $(READLINE_LIBS) $(NCURSES_LIBS) $(NLOPT_LIBS)
@@ -70,11 +79,19 @@ tests_test_help_LDADD = libcmd.a libengine.a $(NLOPT_LIBS)
 TESTS += tests/test-help tests/man.sh
 EXTRA_DIST += tests/man.sh
 # --- golden and bad-input tests ---
+TESTS += tests/golden.sh tests/bad.sh tests/files.sh tests/asan.sh
+EXTRA_DIST += tests/golden tests/bad tests/numdiff.awk tests/golden.sh \
+	tests/bad.sh tests/files.sh tests/asan.sh
 # --- REPL tests ---
 TESTS += tests/repl.sh
 EXTRA_DIST += tests/repl.sh
 # --- plot tests ---
+TESTS += tests/plot.sh
+EXTRA_DIST += tests/plot.sh
 # --- tui tests ---
+TESTS += tests/tui.sh
+EXTRA_DIST += tests/tui.sh
+CLEANFILES += bench/tui-frame$(EXEEXT)
 # --- cost and optimizer tests ---
 check_PROGRAMS += tests/test-cost
 tests_test_cost_SOURCES = tests/test-cost.c tests/tap.h tests/presets-read.h
@@ -93,7 +110,7 @@ AM_TESTS_ENVIRONMENT = HARDPOINT=$(abs_top_builddir)/hardpoint$(EXEEXT) \
 	GNUPLOT='$(GNUPLOT)' TMUX_BIN='$(TMUX)'; export HARDPOINT HARDPOINT_DATADIR srcdir GNUPLOT TMUX_BIN;
 
 # Benchmark: figures, not pass/fail.
-EXTRA_PROGRAMS = bench/bench
+EXTRA_PROGRAMS += bench/bench
 bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libcmd.a libengine.a $(NLOPT_LIBS)
 bench_bench_CFLAGS = $(AM_CFLAGS) -O2

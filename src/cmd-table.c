@@ -90,6 +90,9 @@ static const struct cmd table[] = {
 	  .min_args = 0, .max_args = 9, .summary = "move the free coordinates to minimise the cost",
 	  .flags = CMD_CHANGES, .run = cmd_optimize },
 	/* --- full-screen view (tui) --- */
+	{ .name = "tui", .usage = "tui", .min_args = 0, .max_args = 0,
+	  .summary = "open the full-screen view: points, statics, characteristics, cost, curve",
+	  .flags = CMD_TTY, .run = cmd_tui },
 	{ .name = "undo", .usage = "undo", .min_args = 0, .max_args = 0,
 	  .summary = "undo the last change of the design", .run = cmd_undo },
 	{ .name = "redo", .usage = "redo", .min_args = 0, .max_args = 0,

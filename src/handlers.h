@@ -24,6 +24,9 @@ HANDLER(export);
 HANDLER(target);
 HANDLER(steer);
 /* --- plot handlers --- */
+HANDLER(plot);
+HANDLER(replot);
+HANDLER(term);
 /* --- cost and optimizer handlers --- */
 HANDLER(weight);
 HANDLER(desired);
@@ -34,6 +37,7 @@ HANDLER(unconstrain);
 HANDLER(cost);
 HANDLER(optimize);
 /* --- tui handler --- */
+HANDLER(tui);
 HANDLER(undo);
 HANDLER(redo);
 HANDLER(source);
