@@ -7,6 +7,8 @@ AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src -I$(top_builddir)/src \
 
 # The engine: plain C over plain structs, no readline/curses/NLopt/gnuplot.
 noinst_LIBRARIES = libengine.a
+# The engine never reads errno from libm, so sqrt and friends may inline.
+libengine_a_CFLAGS = $(AM_CFLAGS) -fno-math-errno
 libengine_a_SOURCES = \
 	src/vec3.h src/xalloc.h src/xalloc.c src/geom.h src/geom.c \
 	src/solve.h src/solve.c src/kind-macpherson.c src/kind-wishbone.c \
@@ -62,7 +64,8 @@ dist_help_DATA = $(wildcard $(srcdir)/help/*.txt)
 
 dist_man_MANS = man/hardpoint.1 man/hardpoint.5
 
-EXTRA_DIST = bootstrap presets/embed.sh README.md .ci/run
+EXTRA_DIST = bootstrap presets/embed.sh README.md .ci/run docs/DESIGN.md docs/case-studies.md \
+	studies/family.hp studies/sports.hp studies/suv.hp
 
 # Tests: unit tests link the engine alone; the rest drive the program.
 check_PROGRAMS = tests/test-solve tests/test-steer
@@ -115,6 +118,7 @@ bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libcmd.a libengine.a $(NLOPT_LIBS)
 bench_bench_CFLAGS = $(AM_CFLAGS) -O2
 .PHONY: bench
-bench: bench/bench$(EXEEXT)
+bench: bench/bench$(EXEEXT) bench/tui-frame$(EXEEXT)
 	./bench/bench$(EXEEXT)
+	./bench/tui-frame$(EXEEXT)
 CLEANFILES += bench/bench$(EXEEXT)

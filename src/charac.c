@@ -69,7 +69,7 @@ static void wheel_terms(const struct rig *r, const struct chain *c, double *v)
 	vec3 s = c->spin, dp = v3_sub(c->P, g->pt[PT_P]);
 	double toe = atan2(v3_dot(s, r->fwd), v3_dot(s, r->out)) * DEG;
 
-	v[CH_CAMBER] = atan2(-s.z, hypot(s.x, s.y)) * DEG;
+	v[CH_CAMBER] = atan2(-s.z, sqrt(s.x * s.x + s.y * s.y)) * DEG;
 	v[CH_TOE] = toe;
 	v[CH_STEER] = (toe - g->toe0) * (g->frame.side == SIDE_LEFT ? -1 : 1);
 	v[CH_TRACK] = v3_dot(v3_sub(c->T, r->T0), r->out);

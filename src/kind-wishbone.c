@@ -86,7 +86,7 @@ static double dw_residual(const struct rig *r, const struct chain *c)
 	double e1 = fabs(v3_dist(c->C, c->A) - sqrt(w->lac2));
 	double e2 = fabs(v3_norm(rad) - v3_norm(w->r1));
 	double e3 = fabs(v3_dot(rad, w->n));
-	return fmax(e1, fmax(e2, e3));
+	return dmax(e1, dmax(e2, e3));
 }
 
 const struct kind_ops kind_wishbone = {

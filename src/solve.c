@@ -15,6 +15,7 @@
 #define MAX_INPUT  1e4     /* mm: travel and rack beyond this are refused */
 #define THETA_MAX  1.5     /* rad: the lower arm stops short of +-86 deg */
 #define MAX_STEP   0.1     /* rad: largest Newton step */
+#define LINEAR_STEP 1e-7   /* rad: a last step this small moves the pose to first order */
 
 static const struct { const char *code, *reason; } status_text[SOLVE_NSTATUS] = {
 	[SOLVE_OK] = { "ok", "solved" },
@@ -122,7 +123,8 @@ static void patch_rate(const struct rig *r, struct chain *c, vec3 n, double mlen
 	vec3 ds = v3_cross(c->omega, c->spin);
 	vec3 dm = v3_add(v3_scale(c->spin, ds.z), v3_scale(ds, c->spin.z));
 	vec3 dn = v3_scale(v3_axpy(dm, -v3_dot(n, dm), n), 1.0 / mlen);
-	c->dTz = dP.z + r->g.radius * dn.z;
+	c->dT = v3_axpy(dP, r->g.radius, dn);
+	c->dTz = c->dT.z;
 }
 
 enum solve_status solve_chain(const struct rig *r, double theta, double rack,
@@ -148,6 +150,36 @@ enum solve_status solve_chain(const struct rig *r, double theta, double rack,
 		return SOLVE_SINGULAR;
 	patch_rate(r, c, n, mlen);
 	return SOLVE_OK;
+}
+
+/* Move a solved chain by a tiny lower-arm rotation d along its own
+ * velocities.  The error is of order d^2 times the link lengths: below
+ * 1e-12 mm for |d| < LINEAR_STEP, far under the self-check's tolerance,
+ * and it saves the last chain evaluation of most poses in a sweep. */
+static void chain_advance(const struct rig *r, struct chain *c, double d)
+{
+	vec3 w = v3_scale(c->omega, d), a0 = c->A;
+	double ct, st;
+
+	c->theta += d;
+	ct = cos(c->theta);
+	st = sin(c->theta);
+	c->A = v3_add(r->A0, v3_add(v3_scale(r->rA1, ct), v3_scale(r->rA2, st)));
+	c->dA = v3_sub(v3_scale(r->rA2, ct), v3_scale(r->rA1, st));
+#define MOVE(X) (X) = v3_add(v3_add((X), v3_sub(c->A, a0)), v3_cross(w, v3_sub((X), a0)))
+	MOVE(c->B);
+	MOVE(c->C);
+	MOVE(c->P);
+#undef MOVE
+	c->spin = v3_add(c->spin, v3_cross(w, c->spin));
+	c->M.c0 = v3_add(c->M.c0, v3_cross(w, c->M.c0));
+	c->M.c1 = v3_add(c->M.c1, v3_cross(w, c->M.c1));
+	c->M.c2 = v3_add(c->M.c2, v3_cross(w, c->M.c2));
+	c->T = v3_axpy(c->T, d, c->dT);
+	c->strut += d * c->dstrut;
+	if (r->g.kind == GEOM_WISHBONE)
+		c->Q = c->C;
+	c->k = v3_unit(v3_sub(c->Q, c->A));
 }
 
 /* Spin axis at design: outward, turned by static toe (in) and camber. */
@@ -197,7 +229,7 @@ static enum solve_status pick_branch(struct rig *r, const char **why)
 		if (!solve_cos_sin(abc[0], abc[1], abc[2], i ? -1 : 1, &co[i], &si))
 			co[i] = -2;
 	r->sig_tie = co[0] >= co[1] ? 1 : -1;
-	if (fmax(co[0], co[1]) < 1 - 1e-9) {
+	if (dmax(co[0], co[1]) < 1 - 1e-9) {
 		*why = "the tie rod does not close at design";
 		return SOLVE_BAD_GEOM;
 	}
@@ -252,10 +284,10 @@ static double link_err(vec3 a, vec3 b, double len)
 static enum solve_status self_check(const struct rig *r, const struct chain *c, double travel)
 {
 	double e = link_err(c->A, r->g.pt[PT_D], r->dAD);
-	e = fmax(e, link_err(c->A, r->g.pt[PT_E], r->dAE));
-	e = fmax(e, link_err(c->B, c->B0, sqrt(r->l_tie2)));
-	e = fmax(e, r->ops->residual(r, c));
-	e = fmax(e, fabs(c->T.z - r->T0.z - travel));
+	e = dmax(e, link_err(c->A, r->g.pt[PT_E], r->dAE));
+	e = dmax(e, link_err(c->B, c->B0, sqrt(r->l_tie2)));
+	e = dmax(e, r->ops->residual(r, c));
+	e = dmax(e, fabs(c->T.z - r->T0.z - travel));
 	return e <= TOL_CHECK ? SOLVE_OK : SOLVE_CHECK;
 }
 
@@ -284,7 +316,11 @@ static enum solve_status newton(const struct rig *r, double travel, double rack,
 		if (fabs(f) <= TOL_TRAVEL)
 			return SOLVE_OK;
 		step = -f / c->dTz;
-		step = fmax(-MAX_STEP, fmin(MAX_STEP, step));
+		if (fabs(step) < LINEAR_STEP) {
+			chain_advance(r, c, step);
+			return SOLVE_OK;
+		}
+		step = dmax(-MAX_STEP, dmin(MAX_STEP, step));
 		last = theta;
 		have_last = 1;
 		theta += step;
@@ -346,20 +382,27 @@ static enum solve_status scan(const struct rig *r, double travel, double rack,
 	return SOLVE_LOCKUP;
 }
 
-/* The starting angle: from the last solution along its slope, bent
- * through the one before it (a Hermite quadratic) when the rack is the same. */
+/* The starting angle: the cubic Hermite through the last two solutions
+ * and their slopes, extrapolated, when the rack is the same (then Newton
+ * usually starts within the tolerance); else along the last slope. */
 static double guess_theta(const struct rig *r, double travel, double rack,
                           const struct solve_warm *w)
 {
-	double d, d2, c = 0;
+	double h, u;
 
 	if (!w || !w->valid)
 		return travel / r->k0;
-	d = travel - w->travel;
-	d2 = w->travel2 - w->travel;
-	if (w->valid == 2 && rack == w->rack && fabs(d2) > 1e-9 && fabs(d) < 4 * fabs(d2))
-		c = (w->theta2 - w->theta - w->slope * d2) / (d2 * d2);
-	return w->theta + d * (w->slope + c * d);
+	h = w->travel - w->travel2;
+	if (w->valid < 2 || rack != w->rack || !(fabs(h) > 1e-9) ||
+	    fabs(travel - w->travel) > 4 * fabs(h))
+		return w->theta + (travel - w->travel) * w->slope;
+	u = (travel - w->travel2) / h; /* 1 at the last point */
+	{
+		double u2 = u * u, u3 = u2 * u;
+		double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u;
+		double h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+		return h00 * w->theta2 + h10 * h * w->slope2 + h01 * w->theta + h11 * h * w->slope;
+	}
 }
 
 static void keep_warm(struct solve_warm *w, const struct pose *p)
@@ -367,6 +410,7 @@ static void keep_warm(struct solve_warm *w, const struct pose *p)
 	if (w->valid && w->rack == p->rack && w->travel != p->travel) {
 		w->theta2 = w->theta;
 		w->travel2 = w->travel;
+		w->slope2 = w->slope;
 		w->valid = 2;
 	} else {
 		w->valid = 1;

@@ -39,7 +39,8 @@ struct chain {
 	vec3 B0;         /* tie-rod inner point, moved with the rack */
 	vec3 B, C, P, spin, T;
 	vec3 omega;      /* upright angular velocity per unit theta */
-	double dTz;      /* d(contact patch z)/dtheta */
+	vec3 dT;         /* d(contact patch)/dtheta */
+	double dTz;      /* its z component */
 	double strut, dstrut; /* strut length C->C0 and d/dtheta (strut only) */
 	double upper_co, upper_si; /* upper-arm rotation from design (wishbone) */
 };
@@ -84,7 +85,7 @@ struct pose {
 struct solve_warm {
 	int valid;         /* 1: the last solution; 2: and the one before */
 	double theta, travel, rack, slope; /* slope: dtheta/dtravel there */
-	double theta2, travel2;            /* the solution before it */
+	double theta2, travel2, slope2;    /* the solution before it */
 };
 
 /* Prepare g for solving.  Returns SOLVE_OK, or a status whose reason is

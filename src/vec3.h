@@ -24,6 +24,10 @@ static inline double v3_norm2(vec3 a) { return v3_dot(a, a); }
 static inline double v3_norm(vec3 a) { return sqrt(v3_dot(a, a)); }
 static inline double v3_dist(vec3 a, vec3 b) { return v3_norm(v3_sub(a, b)); }
 static inline vec3 v3_unit(vec3 a) { return v3_scale(a, 1.0 / v3_norm(a)); }
+/* max and min without a libm call; a NaN in either argument wins, so a
+ * check built on dmax cannot lose one */
+static inline double dmax(double a, double b) { return a > b || a != a ? a : b; }
+static inline double dmin(double a, double b) { return a < b || a != a ? a : b; }
 static inline int v3_finite(vec3 a) { return isfinite(a.x) && isfinite(a.y) && isfinite(a.z); }
 
 static inline vec3 m3_apply(mat3 m, vec3 v)

@@ -111,6 +111,31 @@ static void test_random_poses(void)
 	}
 }
 
+/* Warm-started poses along a fine sweep (where the last Newton step is
+ * taken to first order) hold every constraint just as cold ones do. */
+static void test_warm_sweep(void)
+{
+	for (size_t k = 0; k < NPRESETS; k++) {
+		struct geom g;
+		struct rig r = load_rig(all_presets[k], &g);
+		double worst = 0;
+		int bad = 0;
+		for (double q = -40; q <= 40; q += 20) {
+			struct solve_warm w = { 0 };
+			for (double t = -80; t <= 80; t += 0.5) {
+				struct pose p;
+				if (solve_pose(&r, t, q, &w, &p) != SOLVE_OK) {
+					bad++;
+					continue;
+				}
+				worst = fmax(worst, violation(&g, &r, &p));
+			}
+		}
+		tap_ok(!bad && worst <= 1e-9, "%s: warm-started fine sweeps are exact too (worst %.2e mm)",
+		       all_presets[k], worst);
+	}
+}
+
 static void test_design_pose(void)
 {
 	for (size_t k = 0; k < NPRESETS; k++) {
@@ -457,6 +482,7 @@ int main(void)
 {
 	srand(12345);
 	test_random_poses();
+	test_warm_sweep();
 	test_design_pose();
 	test_mirror();
 	test_independent_solve();
