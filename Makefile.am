@@ -82,9 +82,9 @@ tests_test_help_LDADD = libcmd.a libengine.a $(NLOPT_LIBS)
 TESTS += tests/test-help tests/man.sh
 EXTRA_DIST += tests/man.sh
 # --- golden and bad-input tests ---
-TESTS += tests/golden.sh tests/bad.sh tests/files.sh tests/asan.sh
-EXTRA_DIST += tests/golden tests/bad tests/numdiff.awk tests/golden.sh \
-	tests/bad.sh tests/files.sh tests/asan.sh
+TESTS += tests/check-golden.sh tests/check-bad.sh tests/files.sh tests/asan.sh
+EXTRA_DIST += tests/golden tests/bad tests/numdiff.awk tests/check-golden.sh \
+	tests/check-bad.sh tests/files.sh tests/asan.sh
 # --- REPL tests ---
 TESTS += tests/repl.sh
 EXTRA_DIST += tests/repl.sh

@@ -3,7 +3,7 @@
 #
 # Builds every src/*.c (and the build's generated src/presets-data.c) into
 # a scratch directory with -fsanitize=address,undefined, then runs
-# golden.sh, bad.sh and files.sh with HARDPOINT pointing at that copy.
+# check-golden.sh, check-bad.sh and files.sh with HARDPOINT pointing at that copy.
 # Sanitizer reports go to log files (so they cannot disturb the one-line
 # stderr checks); any report fails, as does any failing inner test.  Skips
 # when no compiler here can build with the sanitizers.
@@ -86,11 +86,11 @@ if ! "$tmp/hardpoint" -c 'show all' >/dev/null 2>&1; then
 fi
 
 # The three suites side by side: they use scratch directories of their own.
-for t in golden bad files; do
+for t in check-golden check-bad files; do
 	HARDPOINT=$tmp/hardpoint sh "$srcdir/tests/$t.sh" >"$tmp/$t.tap" 2>"$tmp/$t.err" &
 done
 wait
-for t in golden bad files; do
+for t in check-golden check-bad files; do
 	! grep -q '^not ok' "$tmp/$t.tap" && grep -q '^1\.\.[1-9]' "$tmp/$t.tap"
 	st=$?
 	ok $st "$t.sh passes on the sanitized program ($(grep -c '^ok' "$tmp/$t.tap") tests)"

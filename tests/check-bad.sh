@@ -1,5 +1,5 @@
 #!/bin/sh
-# bad.sh - the bad-input corpus, as TAP.
+# check-bad.sh - the bad-input corpus, as TAP.
 #
 # Each tests/bad/NAME.hp holds one bad thing between `echo before` and
 # `echo after`.  Its first comment lines say what the one-line error must

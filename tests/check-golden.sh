@@ -1,5 +1,5 @@
 #!/bin/sh
-# golden.sh - golden command-file tests (jq's layout), as TAP.
+# check-golden.sh - golden command-file tests (jq's layout), as TAP.
 #
 # Every tests/golden/NAME.hp runs as `hardpoint -f NAME.hp` in a scratch
 # directory; it must exit 0 with nothing on stderr, and its standard output
