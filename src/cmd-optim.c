@@ -87,10 +87,13 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 	if (s->sink.progress)
 		s->sink.progress(s->sink.ctx, NULL);
 	print_table(s, &s->d, &r.best);
-	session_out(s, "cost %.6g -> %.6g (%s); %ld evaluations in %.2f s (%.0f /s), %d free coordinates, %s%s\n",
+	session_out(s, "cost %.6g -> %.6g (%s); %ld evaluations in %.2f s (%.0f /s), %d free coordinates, ",
 	            r.cost0, r.cost, r.feasible ? "feasible" : "NO feasible design found, kept the start",
-	            r.evals, r.seconds, r.evals / (r.seconds > 0 ? r.seconds : 1), r.nvar,
-	            o.global ? "global multi-start: " : "local: ", r.reason);
+	            r.evals, r.seconds, r.evals / (r.seconds > 0 ? r.seconds : 1), r.nvar);
+	if (o.global)
+		session_out(s, "global: best of %d starts from start %d, %s\n", r.starts, r.best_start, r.reason);
+	else
+		session_out(s, "local: %s\n", r.reason);
 	if (r.viol > 1e-6)
 		session_out(s, "largest constraint violation %.4g\n", r.viol);
 	if (r.feasible)

@@ -19,7 +19,7 @@ struct ctx {
 	double tie0;
 	long evals;
 	double best, last_report;
-	int have_best, start, stopped;
+	int have_best, start, stopped, best_start, nstarts;
 	struct design best_d;
 	nlopt_opt opt;
 	struct { double x[VAR_MAX], st[ST_COUNT]; } cache[CACHE]; /* statics at recent points */
@@ -127,6 +127,7 @@ static double eval_at(struct ctx *c, const double *x)
 		c->best = r.total;
 		c->best_d = c->d;
 		c->have_best = 1;
+		c->best_start = c->start;
 	}
 	report(c, r.total, viol, 0);
 	if (c->cb && c->cb->stop && c->cb->stop(c->cb->ctx)) {
@@ -283,12 +284,17 @@ static nlopt_opt make_opt(struct ctx *c, nlopt_algorithm alg, const struct optim
 	return opt;
 }
 
-/* A deterministic pseudo-random start in [0, 1]^n. */
-static void random_start(double *x, int n, unsigned *seed)
+/* A deterministic pseudo-random start around x0: start k moves each
+ * variable by up to +-10 k % of its range (at most +-50 %), so the first
+ * starts stay near the (usually feasible) design and later ones roam. */
+static void random_start(double *x, const double *x0, int n, int k, unsigned *seed)
 {
+	double spread = k < 5 ? 0.1 * k : 0.5;
 	for (int i = 0; i < n; i++) {
+		double u;
 		*seed = *seed * 1103515245u + 12345u;
-		x[i] = ((*seed >> 8) & 0xffff) / 65535.0;
+		u = ((*seed >> 8) & 0xffff) / 65535.0;
+		x[i] = dmin(1, dmax(0, x0[i] + spread * (2 * u - 1)));
 	}
 }
 
@@ -298,19 +304,23 @@ static nlopt_result run_starts(struct ctx *c, nlopt_algorithm alg, const struct 
 	int starts = o->global ? (o->starts > 0 ? o->starts : 1) : 1;
 	long budget = o->maxeval / starts > 20 ? o->maxeval / starts : 20;
 	unsigned seed = 1;
-	nlopt_result r = NLOPT_SUCCESS;
+	nlopt_result best_r = NLOPT_SUCCESS;
 
 	for (c->start = 0; c->start < starts && !c->stopped; c->start++) {
 		double x[VAR_MAX], f;
+		nlopt_result r;
 		if (c->start == 0)
 			memcpy(x, x0, (size_t)c->n * sizeof *x);
 		else
-			random_start(x, c->n, &seed);
+			random_start(x, x0, c->n, c->start, &seed);
 		c->opt = make_opt(c, alg, o, budget);
 		r = nlopt_optimize(c->opt, x, &f);
 		nlopt_destroy(c->opt);
+		if (c->start == 0 || c->best_start == c->start)
+			best_r = r; /* the reason of the run that found the best */
 	}
-	return r;
+	c->nstarts = c->start;
+	return best_r;
 }
 
 static int prepare(struct ctx *c, const struct design *start, const struct optim_opts *o,
@@ -363,6 +373,8 @@ int optim_run(const struct design *start, const struct optim_opts *o,
 	out->evals = c.evals;
 	out->interrupted = c.stopped;
 	out->reason = reason_of(res, c.stopped);
+	out->starts = c.nstarts;
+	out->best_start = c.best_start + 1;
 	out->best = c.have_best ? c.best_d : *start;
 	out->feasible = c.have_best;
 	out->cost = c.have_best ? c.best : r0.total;

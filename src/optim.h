@@ -4,7 +4,8 @@
  * central-difference gradients (default), COBYLA, BOBYQA or Sbplx (bounds
  * only).
  * Global: multi-start of the local method from the start design and
- * pseudo-random points within the bounds.  Every declared constraint is an
+ * pseudo-random points around it, spreading wider with each start, within
+ * the bounds.  Every declared constraint is an
  * NLopt inequality; keep-tie-rod is an equality.  Grid poses that cannot be
  * solved are penalised in the cost, so the result assembles over the whole
  * travel x rack grid.  No I/O: progress and stop go through callbacks. */
@@ -38,7 +39,8 @@ struct optim_result {
 	double seconds;
 	int feasible;           /* the result holds every constraint */
 	int interrupted;
-	const char *reason;     /* why the (last) local run stopped */
+	const char *reason;     /* why the local run that found the result stopped */
+	int starts, best_start; /* local runs made, and which found the result (1-based) */
 	struct design best;     /* the result (the start if nothing better) */
 };
 

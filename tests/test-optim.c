@@ -123,6 +123,31 @@ static void test_stop(void)
 	free(r);
 }
 
+/* Multi-start includes the local run from the start, so with the same
+ * budget per start it can only do as well or better. */
+static void test_global(void)
+{
+	struct session s;
+	struct optim_opts o;
+	struct optim_result *a = malloc(sizeof *a), *b = malloc(sizeof *b);
+	const char *why;
+
+	load(&s, "family-step2");
+	optim_opts_init(&o);
+	o.maxeval = 4000;
+	optim_run(&s.d, &o, NULL, a, &why);
+	o.global = 1;
+	o.starts = 3;
+	o.maxeval = 12000;
+	optim_run(&s.d, &o, NULL, b, &why);
+	tap_ok(b->feasible && b->starts == 3 && b->cost <= a->cost * (1 + 1e-9),
+	       "global (3 starts, best from start %d) %.6g <= local %.6g", b->best_start, b->cost, a->cost);
+	tap_ok(worst_violation(&b->best) <= 1e-6, "the global result holds every constraint and bound");
+	session_free(&s);
+	free(a);
+	free(b);
+}
+
 int main(void)
 {
 	test_study("family-step1");
@@ -130,5 +155,6 @@ int main(void)
 	test_study("sports-study");
 	test_study("suv-study");
 	test_stop();
+	test_global();
 	return tap_done();
 }

@@ -59,6 +59,20 @@ static vec3 point_of(const struct chain *c, int pt)
 	}
 }
 
+/* The upper arm's pivot axis as the test reads the design: F-G when both
+ * are given, else through C0 parallel to D-E (the thesis's assumption). */
+static void upper_axis(const struct geom *g, vec3 *o, vec3 *n)
+{
+	const vec3 *d = g->pt;
+	if (geom_has(g, PT_F) && geom_has(g, PT_G)) {
+		*o = d[PT_F];
+		*n = v3_unit(v3_sub(d[PT_G], d[PT_F]));
+	} else {
+		*o = d[PT_C0];
+		*n = v3_unit(v3_sub(d[PT_E], d[PT_D]));
+	}
+}
+
 /* The largest violation of every constraint, rebuilt from the points. */
 static double violation(const struct geom *g, const struct rig *r, const struct pose *p)
 {
@@ -80,9 +94,13 @@ static double violation(const struct geom *g, const struct rig *r, const struct 
 		vec3 u = m3_apply(rot, v3_unit(v3_sub(d[PT_C0], d[PT_C])));
 		e = fmax(e, v3_norm(v3_cross(v3_sub(d[PT_C0], c->C), u)));
 	} else {
-		vec3 n = v3_unit(v3_sub(d[PT_E], d[PT_D]));
-		vec3 w0 = v3_sub(d[PT_C], d[PT_C0]), w1 = v3_sub(c->C, d[PT_C0]);
-		double r0 = v3_norm(v3_cross(w0, n)), r1 = v3_norm(v3_cross(w1, n));
+		vec3 o, n, w0, w1;
+		double r0, r1;
+		upper_axis(g, &o, &n);
+		w0 = v3_sub(d[PT_C], o);
+		w1 = v3_sub(c->C, o);
+		r0 = v3_norm(v3_cross(w0, n));
+		r1 = v3_norm(v3_cross(w1, n));
 		e = fmax(e, fmax(fabs(r1 - r0), fabs(v3_dot(v3_sub(c->C, d[PT_C]), n))));
 	}
 	m = v3_axpy(v3(0, 0, -1), spin.z, spin);
@@ -218,9 +236,9 @@ static int residuals(const struct gn *s, const vec3 *x, double *f)
 		vec3 u = v3_unit(combine(x, s->cu)), e = v3_cross(v3_sub(d[PT_C0], x[2]), u);
 		f[n++] = e.x; f[n++] = e.y; f[n++] = e.z;
 	} else {
-		vec3 ax = v3_unit(v3_sub(d[PT_E], d[PT_D]));
-		f[n++] = v3_norm(v3_cross(v3_sub(x[2], d[PT_C0]), ax)) -
-		         v3_norm(v3_cross(v3_sub(d[PT_C], d[PT_C0]), ax));
+		vec3 o, ax;
+		upper_axis(s->g, &o, &ax);
+		f[n++] = v3_norm(v3_cross(v3_sub(x[2], o), ax)) - v3_norm(v3_cross(v3_sub(d[PT_C], o), ax));
 		f[n++] = v3_dot(v3_sub(x[2], d[PT_C]), ax);
 	}
 	return n;
@@ -310,6 +328,56 @@ static void test_independent_solve(void)
 		tap_ok(e <= 1e-9, "%s: Gauss-Newton on point coordinates agrees (%.2e mm)",
 		       all_presets[k], e);
 	}
+}
+
+/* An explicit F-G axis along the implied one changes nothing; a tilted
+ * one is solved exactly and agrees with the independent solve. */
+static void test_upper_axis(void)
+{
+	struct geom g, h;
+	struct rig r = load_rig("suv", &g), rh;
+	vec3 n = v3_unit(v3_sub(g.pt[PT_E], g.pt[PT_D]));
+	double e = 0, v = 0, gn = 0;
+
+	h = g;
+	geom_set_point(&h, PT_F, v3_axpy(g.pt[PT_C0], -150, n));
+	geom_set_point(&h, PT_G, v3_axpy(g.pt[PT_C0], 250, n));
+	solve_setup(&rh, &h, NULL);
+	for (int i = 0; i < 100; i++) {
+		double t = urand(-80, 80), q = urand(-40, 40);
+		struct pose a, b;
+		solve_pose(&r, t, q, NULL, &a);
+		solve_pose(&rh, t, q, NULL, &b);
+		for (int j = 0; j < 4; j++)
+			e = fmax(e, v3_dist(point_of(&a.c, body[j]), point_of(&b.c, body[j])));
+	}
+	tap_ok(e <= 1e-9, "F-G along the implied axis gives the C0-only poses (%.1e mm)", e);
+	h.pt[PT_G].z += 40; /* an inclined upper axis */
+	h.pt[PT_F].y -= 25;
+	solve_setup(&rh, &h, NULL);
+	for (int i = 0; i < 100; i++) {
+		struct pose p;
+		if (solve_pose(&rh, urand(-80, 80), urand(-40, 40), NULL, &p) == SOLVE_OK)
+			v = fmax(v, violation(&h, &rh, &p));
+		else
+			v = 1;
+	}
+	tap_ok(v <= 1e-9, "an inclined F-G axis: every joint holds (%.1e mm)", v);
+	{
+		struct gn s = { &h, &rh, 0, 0, { 0 }, { 0 } };
+		vec3 x[4] = { h.pt[PT_A], h.pt[PT_B], h.pt[PT_C], h.pt[PT_P] };
+		struct pose p;
+		body_coeffs(h.pt, rh.spin0, s.cs);
+		for (int step = 1; step <= 8; step++) {
+			s.travel = 60.0 * step / 8;
+			s.rack = -25.0 * step / 8;
+			gauss_newton(&s, x);
+		}
+		solve_pose(&rh, 60, -25, NULL, &p);
+		for (int j = 0; j < 4; j++)
+			gn = fmax(gn, v3_dist(x[j], point_of(&p.c, body[j])));
+	}
+	tap_ok(gn <= 1e-9, "and the independent solve agrees (%.1e mm)", gn);
 }
 
 /* ---- statics by hand ---- */
@@ -486,6 +554,7 @@ int main(void)
 	test_design_pose();
 	test_mirror();
 	test_independent_solve();
+	test_upper_axis();
 	test_statics_peugeot();
 	test_statics_suv();
 	test_static_settings();
