@@ -81,7 +81,6 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 	optim_opts_init(&o);
 	if (parse_opts(s, argc, argv, &o) < 0)
 		return -1;
-	s->interrupted = 0;
 	if (optim_run(&s->d, &o, &cb, &r, &why) < 0)
 		return session_err(s, "%s", why);
 	if (s->sink.progress)
@@ -98,6 +97,5 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 		session_out(s, "largest constraint violation %.4g\n", r.viol);
 	if (r.feasible)
 		s->d = r.best;
-	s->interrupted = 0;
 	return 0;
 }

@@ -57,6 +57,19 @@ struct opts {
 	int njobs, quiet, keep_going, tui;
 };
 
+/* One line for a bad command line (getopt's own messages are off). */
+static int bad_option(char **argv)
+{
+	if (optopt == 'f' || optopt == 'c')
+		fprintf(stderr, "hardpoint: option -%c needs an argument; try 'hardpoint --help'\n", optopt);
+	else if (optopt)
+		fprintf(stderr, "hardpoint: unknown option -%c; try 'hardpoint --help'\n", optopt);
+	else
+		fprintf(stderr, "hardpoint: unknown or incomplete option '%s'; try 'hardpoint --help'\n",
+		        argv[optind - 1]);
+	return EXIT_USAGE;
+}
+
 static int parse_args(int argc, char **argv, struct opts *o)
 {
 	static const struct option lo[] = {
@@ -71,6 +84,7 @@ static int parse_args(int argc, char **argv, struct opts *o)
 	o->jobs = calloc((size_t)argc + 1, sizeof *o->jobs);
 	if (!o->jobs)
 		return EXIT_USAGE;
+	opterr = 0;
 	while ((c = getopt_long(argc, argv, "+f:c:kqhV", lo, NULL)) != -1) {
 		switch (c) {
 		case 'f': case 'c': o->jobs[o->njobs++] = (struct job){ (char)c, optarg }; break;
@@ -79,7 +93,7 @@ static int parse_args(int argc, char **argv, struct opts *o)
 		case 'T': o->tui = 1; break;
 		case 'h': usage(stdout); exit(0);
 		case 'V': printf("hardpoint %s\n", PACKAGE_VERSION); exit(0);
-		default: usage(stderr); return EXIT_USAGE;
+		default: return bad_option(argv);
 		}
 	}
 	for (; optind < argc; optind++)
