@@ -32,24 +32,13 @@ static const struct choice sweep_kinds[] = {
 	{ "travel", SWEEP_TRAVEL }, { "rack", SWEEP_RACK }, { "grid", SWEEP_GRID }, { NULL, 0 },
 };
 
-static int read_range(struct session *s, char **argv, struct range *r)
-{
-	if (arg_number(s, "FROM", argv[0], &r->from) || arg_number(s, "TO", argv[1], &r->to) ||
-	    arg_number(s, "STEP", argv[2], &r->step))
-		return -1;
-	if (sweep_count(r) == 0)
-		return session_err(s, "range %s %s %s: STEP must be > 0 and give at most %d points",
-		                   argv[0], argv[1], argv[2], SWEEP_MAX_ROWS);
-	return 0;
-}
-
 /* [FROM TO STEP] [OTHER VALUE] after the sweep kind. */
 static int parse_1d(struct session *s, int argc, char **argv, struct range *main,
                     const char *other, double *fixed)
 {
 	int i = 0;
 	if (argc >= 3 && strcasecmp(argv[0], other) != 0) {
-		if (read_range(s, argv, main) < 0)
+		if (arg_range(s, argv, SWEEP_MAX_ROWS, main) < 0)
 			return -1;
 		i = 3;
 	}
@@ -82,9 +71,9 @@ static int parse_spec(struct session *s, int argc, char **argv, struct sweep_spe
 	}
 	if (argc != 0 && argc != 3 && argc != 6)
 		return session_err(s, "expected [TFROM TTO TSTEP [RFROM RTO RSTEP]]");
-	if (argc >= 3 && read_range(s, argv, &sp->travel) < 0)
+	if (argc >= 3 && arg_range(s, argv, SWEEP_MAX_ROWS, &sp->travel) < 0)
 		return -1;
-	if (argc == 6 && read_range(s, argv + 3, &sp->rack) < 0)
+	if (argc == 6 && arg_range(s, argv + 3, SWEEP_MAX_ROWS, &sp->rack) < 0)
 		return -1;
 	return 0;
 }

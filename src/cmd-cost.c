@@ -35,12 +35,6 @@ int coord_parse(struct session *s, const char *text, int *pt, int *axis)
 	return 0;
 }
 
-static double coord_get(const struct geom *g, int pt, int axis)
-{
-	vec3 v = g->pt[pt];
-	return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
-}
-
 int cmd_weight_list(struct session *s)
 {
 	const struct cost_spec *c = &s->d.cost;
@@ -154,7 +148,7 @@ static void list_free(struct session *s)
 		for (int a = 0; a < 3; a++)
 			if (p->free[i][a]) {
 				session_out(s, "  %s.%c  %10.3f  in [%g, %g]\n", geom_point_name(i), axis_name[a],
-				            coord_get(&s->d.g, i, a), p->lo[i][a], p->hi[i][a]);
+				            v3_get(s->d.g.pt[i], a), p->lo[i][a], p->hi[i][a]);
 				any = 1;
 			}
 	if (!any)
@@ -203,7 +197,7 @@ int cmd_free(struct session *s, int argc, char **argv)
 	if (absolute && axis < 0)
 		return session_err(s, "LO HI bounds need one coordinate (POINT.x, .y or .z)");
 	for (int a = axis < 0 ? 0 : axis; a <= (axis < 0 ? 2 : axis); a++) {
-		double v = coord_get(&s->d.g, pt, a);
+		double v = v3_get(s->d.g.pt[pt], a);
 		double l = absolute ? lo : v + lo, h = absolute ? hi : v + hi;
 		if (v < l || v > h)
 			return session_err(s, "bounds [%g, %g] do not contain the current %s.%c = %g", l, h,

@@ -55,8 +55,6 @@ static int parse_opts(struct session *s, int argc, char **argv, struct optim_opt
 	return 0;
 }
 
-static double axis_value(vec3 v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
-
 static void print_table(struct session *s, const struct design *a, const struct design *b)
 {
 	static const char ax[3] = { 'x', 'y', 'z' };
@@ -64,7 +62,7 @@ static void print_table(struct session *s, const struct design *a, const struct 
 	for (int i = 0; i < PT_COUNT; i++) {
 		int any = b->prob.free[i][0] || b->prob.free[i][1] || b->prob.free[i][2];
 		for (int k = 0; any && k < 3; k++) {
-			double o = axis_value(b->g.pt[i], k), n = axis_value(a->g.pt[i], k);
+			double o = v3_get(b->g.pt[i], k), n = v3_get(a->g.pt[i], k);
 			session_out(s, "%s_%-5s %12.4f %12.4f %+10.4f%s\n", (char[]){ ax[k], 0 }, geom_point_name(i),
 			            o, n, o - n, b->prob.free[i][k] ? "" : "  (fixed)");
 		}

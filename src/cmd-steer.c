@@ -10,6 +10,7 @@
 #include "xalloc.h"
 
 #define DEG (180.0 / M_PI)
+#define STEER_MAX_ROWS 100000
 
 int cmd_target(struct session *s, int argc, char **argv)
 {
@@ -59,16 +60,6 @@ static struct steer_pose *steer_reserve(struct session *s, size_t n)
 	s->nsteer = n;
 	s->last = LAST_STEER;
 	return s->steer_rows;
-}
-
-static int read_range(struct session *s, char **argv, struct range *r)
-{
-	if (arg_number(s, "FROM", argv[0], &r->from) || arg_number(s, "TO", argv[1], &r->to) ||
-	    arg_number(s, "STEP", argv[2], &r->step))
-		return -1;
-	if (sweep_count(r) == 0 || sweep_count(r) > 100000)
-		return session_err(s, "range: STEP must be > 0 and give at most 100000 points");
-	return 0;
 }
 
 /* Steering table over rack travel. */
@@ -189,7 +180,7 @@ int cmd_steer(struct session *s, int argc, char **argv)
 		return steer_inner(s, &sr, argc, argv);
 	if (strcasecmp(sub, "bump") == 0) {
 		r = s->d.travel;
-		if (argc != 2 && (argc != 5 || read_range(s, argv + 2, &r) < 0))
+		if (argc != 2 && (argc != 5 || arg_range(s, argv + 2, STEER_MAX_ROWS, &r) < 0))
 			return argc == 5 ? -1 : session_err(s, "usage: steer bump [FROM TO STEP]");
 		return steer_bump(s, &sr, r);
 	}
@@ -199,7 +190,7 @@ int cmd_steer(struct session *s, int argc, char **argv)
 	}
 	if (argc != 1 && argc != 4 && argc != 6)
 		return session_err(s, "usage: steer [table] [FROM TO STEP [travel Z]] | lock | bump | inner DEG");
-	if (argc >= 4 && read_range(s, argv + 1, &r) < 0)
+	if (argc >= 4 && arg_range(s, argv + 1, STEER_MAX_ROWS, &r) < 0)
 		return -1;
 	if (argc == 6 && (strcasecmp(argv[4], "travel") != 0 || arg_number(s, "travel", argv[5], &travel)))
 		return strcasecmp(argv[4], "travel") != 0 ? session_err(s, "expected 'travel Z'") : -1;

@@ -3,6 +3,7 @@
  * The table itself is in cmd-table.c; the handlers are in the cmd-*.c
  * families.  A command that fails leaves the design exactly as it was. */
 #include "cmd.h"
+#include "sweep.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -300,5 +301,19 @@ int arg_choice(struct session *s, const char *what, const struct choice *c,
 	if (v < 0)
 		return session_err(s, "%s: unknown '%.40s'; expected %s", what, text, choice_list(c));
 	*out = v;
+	return 0;
+}
+
+int arg_range(struct session *s, char **argv, size_t max, struct range *r)
+{
+	struct range v;
+
+	if (arg_number(s, "FROM", argv[0], &v.from) || arg_number(s, "TO", argv[1], &v.to) ||
+	    arg_number(s, "STEP", argv[2], &v.step))
+		return -1;
+	if (sweep_count(&v) == 0 || sweep_count(&v) > max)
+		return session_err(s, "range %s %s %s: STEP must be > 0 and give at most %zu points",
+		                   argv[0], argv[1], argv[2], max);
+	*r = v;
 	return 0;
 }

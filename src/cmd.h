@@ -58,6 +58,9 @@ int arg_number(struct session *s, const char *what, const char *text, double *ou
 int arg_count(struct session *s, const char *what, const char *text, long lo, long hi, long *out);
 int arg_choice(struct session *s, const char *what, const struct choice *c,
                const char *text, int *out);
+/* FROM TO STEP from argv[0..2] (STEP > 0, at most max points). */
+struct range;
+int arg_range(struct session *s, char **argv, size_t max, struct range *r);
 
 /* Tokenize a line into words (at most max).  Returns the count, or -1 with
  * a static reason in *why.  Words point into buf, which must hold the line.

@@ -125,20 +125,30 @@ static int steer_interval(const struct cost_spec *c, const struct grid *g, doubl
  * left full lock (eq. 4-19 or 4-21 from the turning radius), found for
  * this geometry.  The steering measure is s = rack / lock rack, in
  * [-1, 1], so a change of steering ratio neither helps nor hurts. */
+/* The rack travel of full left lock, or why there is none. */
+static const char *find_lock(const struct steer_rig *sr, double *rack)
+{
+	double din, dout;
+
+	if (steer_lock_angles(sr, &din, &dout) != 0)
+		return "turn-radius is too small for this track, wheelbase and rear-cg";
+	if (steer_rack_for_inner(sr, 0, 1, din, rack) != SOLVE_OK)
+		return "the full-lock inner angle cannot be reached";
+	return NULL;
+}
+
 static const char *make_grid(const struct design *d, const struct steer_rig *sr, struct grid *g)
 {
 	const struct cost_spec *c = &d->cost;
 	struct range tr = { c->bounds[0], c->bounds[3], c->step };
-	double din, dout;
+	const char *why;
 
 	g->nt = sweep_count(&tr);
 	g->nr = (size_t)c->nodes;
 	if (g->nt < 2 || g->nt > GRID_MAX || g->nr < 3 || g->nr > GRID_MAX)
 		return "the cost grid is not valid (cost-bounds, cost-step, cost-nodes)";
-	if (steer_lock_angles(sr, &din, &dout) != 0)
-		return "turn-radius is too small for this track, wheelbase and rear-cg";
-	if (steer_rack_for_inner(sr, 0, 1, din, &g->lock) != SOLVE_OK)
-		return "the full-lock inner angle cannot be reached";
+	if ((why = find_lock(sr, &g->lock)) != NULL)
+		return why;
 	for (size_t i = 0; i < g->nt; i++)
 		g->t[i] = sweep_at(&tr, i);
 	for (size_t j = 0; j < g->nr; j++)
@@ -318,10 +328,9 @@ void cost_eval(const struct design *d, struct cost_result *out)
 static double lock_rack(const struct design *d)
 {
 	struct steer_rig sr;
-	double din, dout, q;
+	double q;
 
-	if (steer_setup(&sr, &d->g, &d->steer, NULL) != SOLVE_OK || steer_lock_angles(&sr, &din, &dout) != 0 ||
-	    steer_rack_for_inner(&sr, 0, 1, din, &q) != SOLVE_OK)
+	if (steer_setup(&sr, &d->g, &d->steer, NULL) != SOLVE_OK || find_lock(&sr, &q) != NULL)
 		return NAN;
 	return fabs(q);
 }
@@ -348,10 +357,7 @@ static double value_at(const struct design *d, const struct operand *o, const do
 {
 	switch (o->kind) {
 	case OPD_NUMBER: return o->value;
-	case OPD_COORD: {
-		vec3 v = d->g.pt[o->pt];
-		return o->axis == 0 ? v.x : o->axis == 1 ? v.y : v.z;
-	}
+	case OPD_COORD: return v3_get(d->g.pt[o->pt], o->axis);
 	case OPD_STATIC: return st[o->id];
 	}
 	return NAN;

@@ -6,14 +6,22 @@
  * The upright then turns about A-C until the tie rod closes (solve.c). */
 #include "solve.h"
 
-static enum solve_status dw_closure(const struct rig *r, vec3 A, int sig,
-                                    double *co, double *si)
+/* The circle-sphere closure a cos zeta + b sin zeta = c for A. */
+static void dw_coeffs(const struct rig *r, vec3 A, double abc[3])
 {
 	const struct rig_dw *w = &r->u.dw;
 	vec3 q = v3_sub(w->Cc, A);
-	double a = 2 * v3_dot(q, w->r1), b = 2 * v3_dot(q, w->r2);
-	double c = w->lac2 - v3_norm2(q) - v3_norm2(w->r1);
-	return solve_cos_sin(a, b, c, sig, co, si) ? SOLVE_OK : SOLVE_UPPER_ARM;
+	abc[0] = 2 * v3_dot(q, w->r1);
+	abc[1] = 2 * v3_dot(q, w->r2);
+	abc[2] = w->lac2 - v3_norm2(q) - v3_norm2(w->r1);
+}
+
+static enum solve_status dw_closure(const struct rig *r, vec3 A, int sig,
+                                    double *co, double *si)
+{
+	double abc[3];
+	dw_coeffs(r, A, abc);
+	return solve_cos_sin(abc[0], abc[1], abc[2], sig, co, si) ? SOLVE_OK : SOLVE_UPPER_ARM;
 }
 
 static enum solve_status dw_setup(struct rig *r)
@@ -21,7 +29,7 @@ static enum solve_status dw_setup(struct rig *r)
 	struct rig_dw *w = &r->u.dw;
 	const vec3 *p = r->g.pt;
 	vec3 o = p[PT_C0];
-	double c1 = -2, s1, c2 = -2, s2;
+	double abc[3];
 
 	w->n = r->uDE;
 	if (geom_has(&r->g, PT_F)) {
@@ -34,16 +42,8 @@ static enum solve_status dw_setup(struct rig *r)
 		return SOLVE_BAD_GEOM;
 	w->r2 = v3_cross(w->n, w->r1);
 	w->lac2 = v3_norm2(v3_sub(p[PT_C], p[PT_A]));
-	w->sig = 1;
-	if (dw_closure(r, p[PT_A], 1, &c1, &s1) != SOLVE_OK)
-		c1 = -2;
-	w->sig = -1;
-	if (dw_closure(r, p[PT_A], -1, &c2, &s2) != SOLVE_OK)
-		c2 = -2;
-	if (c1 < -1 && c2 < -1)
-		return SOLVE_UPPER_ARM;
-	w->sig = c1 >= c2 ? 1 : -1;
-	return SOLVE_OK;
+	dw_coeffs(r, p[PT_A], abc);
+	return solve_branch(abc[0], abc[1], abc[2], &w->sig) < -1 ? SOLVE_UPPER_ARM : SOLVE_OK;
 }
 
 static enum solve_status dw_upright(const struct rig *r, struct chain *c)

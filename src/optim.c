@@ -43,17 +43,11 @@ static double now(void)
 	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static double *coord(struct design *d, int pt, int axis)
-{
-	vec3 *v = &d->g.pt[pt];
-	return axis == 0 ? &v->x : axis == 1 ? &v->y : &v->z;
-}
-
 /* Variables are scaled to [0, 1] over their bounds. */
 static void apply(struct ctx *c, const double *x)
 {
 	for (int i = 0; i < c->n; i++)
-		*coord(&c->d, c->pt[i], c->axis[i]) = c->lo[i] + x[i] * (c->hi[i] - c->lo[i]);
+		*v3_at(&c->d.g.pt[c->pt[i]], c->axis[i]) = c->lo[i] + x[i] * (c->hi[i] - c->lo[i]);
 }
 
 static double *cache_put(struct ctx *c, const double *x)
@@ -365,7 +359,7 @@ int optim_run(const struct design *start, const struct optim_opts *o,
 		return -1;
 	}
 	for (int i = 0; i < c.n; i++)
-		x0[i] = (*coord(&c.d, c.pt[i], c.axis[i]) - c.lo[i]) / (c.hi[i] - c.lo[i]);
+		x0[i] = (*v3_at(&c.d.g.pt[c.pt[i]], c.axis[i]) - c.lo[i]) / (c.hi[i] - c.lo[i]);
 	res = run_starts(&c, alg, o, x0);
 	memset(out, 0, sizeof *out);
 	out->nvar = c.n;
@@ -380,7 +374,7 @@ int optim_run(const struct design *start, const struct optim_opts *o,
 	out->cost = c.have_best ? c.best : r0.total;
 	c.d = out->best;
 	for (int i = 0; i < c.n; i++)
-		x0[i] = (*coord(&c.d, c.pt[i], c.axis[i]) - c.lo[i]) / (c.hi[i] - c.lo[i]);
+		x0[i] = (*v3_at(&c.d.g.pt[c.pt[i]], c.axis[i]) - c.lo[i]) / (c.hi[i] - c.lo[i]);
 	c.ncache = 0;
 	out->viol = violation(&c, x0);
 	out->seconds = now() - t0;

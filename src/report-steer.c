@@ -8,14 +8,6 @@ static const char *inner_name(const struct steer_pose *p)
 	return p->inner == WHEEL_LEFT ? "L" : p->inner == WHEEL_RIGHT ? "R" : "-";
 }
 
-static void num(struct strbuf *b, double v, int width, int dec)
-{
-	if (isnan(v))
-		sb_printf(b, "%*s", width, "-");
-	else
-		sb_printf(b, "%*.*f", width, dec, fabs(v) < 0.5 * pow(10, -dec) ? 0.0 : v);
-}
-
 void report_steer_table(struct session *s, const struct steer_pose *rows, size_t n, int by_travel)
 {
 	struct strbuf b;
@@ -28,18 +20,18 @@ void report_steer_table(struct session *s, const struct steer_pose *rows, size_t
 	          "deg", "deg", "deg", "deg", "%", "%", "mm", "mm");
 	for (size_t i = 0; i < n; i++) {
 		const struct steer_pose *p = &rows[i];
-		num(&b, by_travel ? p->travel : p->rack, 8, 2);
-		num(&b, p->wheel[WHEEL_LEFT].v[CH_STEER], 9, 3);
-		num(&b, p->wheel[WHEEL_RIGHT].v[CH_STEER], 9, 3);
+		report_num(&b, by_travel ? p->travel : p->rack, 8, 2);
+		report_num(&b, p->wheel[WHEEL_LEFT].v[CH_STEER], 9, 3);
+		report_num(&b, p->wheel[WHEEL_RIGHT].v[CH_STEER], 9, 3);
 		sb_printf(&b, " %5s", inner_name(p));
-		num(&b, p->d_in, 9, 3);
-		num(&b, p->d_out, 9, 3);
-		num(&b, p->target_out, 9, 3);
-		num(&b, p->error, 9, 3);
-		num(&b, p->ack_angle, 9, 1);
-		num(&b, p->ack_cot, 9, 1);
-		num(&b, p->wheel[WHEEL_LEFT].v[CH_TRACK], 9, 2);
-		num(&b, p->wheel[WHEEL_RIGHT].v[CH_TRACK], 9, 2);
+		report_num(&b, p->d_in, 9, 3);
+		report_num(&b, p->d_out, 9, 3);
+		report_num(&b, p->target_out, 9, 3);
+		report_num(&b, p->error, 9, 3);
+		report_num(&b, p->ack_angle, 9, 1);
+		report_num(&b, p->ack_cot, 9, 1);
+		report_num(&b, p->wheel[WHEEL_LEFT].v[CH_TRACK], 9, 2);
+		report_num(&b, p->wheel[WHEEL_RIGHT].v[CH_TRACK], 9, 2);
 		sb_printf(&b, "  %s\n", solve_code(p->status));
 	}
 	session_out(s, "%s", sb_str(&b));

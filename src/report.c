@@ -12,13 +12,17 @@ static int decimals(int id)
 	return strcmp(u, "deg") == 0 || !*u ? 4 : 3;
 }
 
-void report_value(struct strbuf *b, int id, double v, int width)
+void report_num(struct strbuf *b, double v, int width, int dec)
 {
-	int dec = decimals(id);
 	if (isnan(v))
 		sb_printf(b, "%*s", width, "-");
 	else /* no "-0.0000" for rounding noise */
 		sb_printf(b, "%*.*f", width, dec, fabs(v) < 0.5 * pow(10, -dec) ? 0.0 : v);
+}
+
+void report_value(struct strbuf *b, int id, double v, int width)
+{
+	report_num(b, v, width, decimals(id));
 }
 
 void report_charac(struct session *s, const struct charac *c)

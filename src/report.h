@@ -12,7 +12,9 @@
 #include "session.h"
 #include "strbuf.h"
 
-/* One value as a report shows it ("" for not applicable). */
+/* One value as a report shows it ("-" for not applicable): with dec
+ * decimals, or with the decimals of characteristic id. */
+void report_num(struct strbuf *b, double v, int width, int dec);
 void report_value(struct strbuf *b, int id, double v, int width);
 
 /* All characteristics of one pose, one per line. */

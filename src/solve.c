@@ -63,6 +63,16 @@ int solve_cos_sin(double a, double b, double c, int sig, double *co, double *si)
 	return 1;
 }
 
+double solve_branch(double a, double b, double c, int *sig)
+{
+	double co[2] = { -2, -2 }, si;
+	for (int i = 0; i < 2; i++)
+		if (!solve_cos_sin(a, b, c, i ? -1 : 1, &co[i], &si))
+			co[i] = -2;
+	*sig = co[0] >= co[1] ? 1 : -1;
+	return dmax(co[0], co[1]);
+}
+
 /* Tie-rod closure: the coefficients of a cos psi + b sin psi = c. */
 static void tie_coeffs(const struct rig *r, const struct chain *c, double abc[3])
 {
@@ -215,7 +225,7 @@ static enum solve_status setup_arm(struct rig *r, const char **why)
 static enum solve_status pick_branch(struct rig *r, const char **why)
 {
 	struct chain c;
-	double abc[3], co[2] = { -2, -2 }, si;
+	double abc[3];
 
 	memset(&c, 0, sizeof c);
 	c.A = r->g.pt[PT_A];
@@ -225,11 +235,7 @@ static enum solve_status pick_branch(struct rig *r, const char **why)
 		return SOLVE_BAD_GEOM;
 	}
 	tie_coeffs(r, &c, abc);
-	for (int i = 0; i < 2; i++)
-		if (!solve_cos_sin(abc[0], abc[1], abc[2], i ? -1 : 1, &co[i], &si))
-			co[i] = -2;
-	r->sig_tie = co[0] >= co[1] ? 1 : -1;
-	if (dmax(co[0], co[1]) < 1 - 1e-9) {
+	if (solve_branch(abc[0], abc[1], abc[2], &r->sig_tie) < 1 - 1e-9) {
 		*why = "the tie rod does not close at design";
 		return SOLVE_BAD_GEOM;
 	}

@@ -115,6 +115,11 @@ extern const struct kind_ops kind_macpherson, kind_wishbone;
  * sig*acos(c/rho), returned as its cosine and sine.  0 if no solution. */
 int solve_cos_sin(double a, double b, double c, int sig, double *co, double *si);
 
+/* Both branches of a cos x + b sin x = c: the sign (+1/-1) of the one
+ * nearer x = 0 in *sig, and its cosine (-2 if neither exists).  Used at
+ * design, where x = 0 must be a solution. */
+double solve_branch(double a, double b, double c, int *sig);
+
 /* Mechanism degrees of freedom by Grubler's count (thesis eq. 3-2). */
 int solve_dof(const struct kind_ops *k);
 

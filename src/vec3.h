@@ -30,6 +30,10 @@ static inline double dmax(double a, double b) { return a > b || a != a ? a : b; 
 static inline double dmin(double a, double b) { return a < b || a != a ? a : b; }
 static inline int v3_finite(vec3 a) { return isfinite(a.x) && isfinite(a.y) && isfinite(a.z); }
 
+/* Component 0, 1, 2 (x, y, z) of a vector, by value or by address. */
+static inline double v3_get(vec3 a, int axis) { return axis == 0 ? a.x : axis == 1 ? a.y : a.z; }
+static inline double *v3_at(vec3 *a, int axis) { return axis == 0 ? &a->x : axis == 1 ? &a->y : &a->z; }
+
 static inline vec3 m3_apply(mat3 m, vec3 v)
 {
 	return v3(m.c0.x * v.x + m.c1.x * v.y + m.c2.x * v.z,
