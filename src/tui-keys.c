@@ -20,13 +20,9 @@ int tui_have_command(const char *name)
 
 static const char axis_name[3] = { 'x', 'y', 'z' };
 
-static double coord(vec3 v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
-
 static vec3 with_coord(vec3 v, int axis, double x)
 {
-	if (axis == 0) v.x = x;
-	else if (axis == 1) v.y = x;
-	else v.z = x;
+	*v3_at(&v, axis) = x;
 	return v;
 }
 
@@ -86,7 +82,7 @@ static unsigned nudge(struct tui *t, double sign)
 	if (!selected_defined(t))
 		return TUI_DRAW;
 	v = t->s->d.g.pt[t->row];
-	x = coord(v, t->col) + sign * tui_steps[t->step];
+	x = v3_get(v, t->col) + sign * tui_steps[t->step];
 	x = round(x * 1e6) / 1e6; /* keep saved files free of 0.1 rounding tails */
 	return set_point(t, t->row, with_coord(v, t->col, x == 0 ? 0.0 : x));
 }
@@ -126,7 +122,7 @@ static unsigned enter_value(struct tui *t)
 	} else {
 		vec3 v = t->s->d.g.pt[t->row];
 		snprintf(label, sizeof label, "%s.%c (mm): ", name, axis_name[t->col]);
-		sb_num(&init, coord(v, t->col));
+		sb_num(&init, v3_get(v, t->col));
 		ok = tui_ask(t, label, sb_str(&init), text, sizeof text, 0);
 		for (int a = 0; ok && a < 3; a++) {
 			sb_add(&b, a == 0 ? "point " : " ");
@@ -135,7 +131,7 @@ static unsigned enter_value(struct tui *t)
 			if (a == t->col)
 				quote(&b, text);
 			else
-				sb_num(&b, coord(v, a));
+				sb_num(&b, v3_get(v, a));
 		}
 	}
 	sb_free(&init);
