@@ -55,8 +55,6 @@ static enum solve_status dw_upright(const struct rig *r, struct chain *c)
 	if (dw_closure(r, c->A, w->sig, &co, &si) != SOLVE_OK)
 		return SOLVE_UPPER_ARM;
 	c->C = v3_add(w->Cc, v3_add(v3_scale(w->r1, co), v3_scale(w->r2, si)));
-	c->upper_co = co;
-	c->upper_si = si;
 	ac = v3_sub(c->C, c->A);
 	c->k = v3_unit(ac);
 	b = v3_unit(r->bC);

@@ -42,7 +42,6 @@ struct chain {
 	vec3 dT;         /* d(contact patch)/dtheta */
 	double dTz;      /* its z component */
 	double strut, dstrut; /* strut length C->C0 and d/dtheta (strut only) */
-	double upper_co, upper_si; /* upper-arm rotation from design (wishbone) */
 };
 
 /* One topology, as a driver record (DESIGN.md section 2). */
