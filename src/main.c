@@ -117,11 +117,13 @@ static int load_default(struct session *s)
 
 static int run_jobs(struct session *s, const struct opts *o)
 {
-	int rc = 0;
+	int rc = 0, nc = 0;
 	for (int i = 0; i < o->njobs && !s->quit; i++) {
-		struct script_loc loc = { "-c", 1, NULL };
+		/* errors in the N-th -c are located "-c:N:" */
+		struct script_loc loc = { "-c", 0, NULL };
 		int r;
 		if (o->jobs[i].kind == 'c') {
+			loc.line = ++nc;
 			s->loc = &loc;
 			r = cmd_run_line(s, o->jobs[i].arg);
 			s->loc = NULL;

@@ -76,8 +76,12 @@ static const char *number(const char *text, double lo, double hi, double *out)
 
 	errno = 0;
 	x = strtod(text, &end);
-	if (end == text || *end || !isfinite(x) || errno == ERANGE) {
+	if (end == text || *end) {
 		snprintf(why, sizeof why, "expected a number, got '%.40s'", text);
+		return why;
+	}
+	if (!isfinite(x) || errno == ERANGE) {
+		snprintf(why, sizeof why, "'%.40s' is not a finite number", text);
 		return why;
 	}
 	if (x < lo || x > hi) {

@@ -66,8 +66,9 @@ chmod +x "$tmp/gp-exit"
 rc=0; HARDPOINT_GNUPLOT=$tmp/gp-exit hp -k -c 'echo before' -c 'plot camber' -c 'echo after' \
 	-c 'term png x.png' -c 'plot toe' -c 'echo last' >out 2>err || rc=$?
 ok "$([ $rc -eq 1 ]; echo $?)" "gnuplot exiting at once: exit status 1 (got $rc)"
-ok "$([ "$(lines err)" -eq 2 ] && [ "$(grep -c '^-c:1: plot: gnuplot exited with status 0 before finishing the plot' err)" -eq 2 ]; echo $?)" \
-	"gnuplot exiting at once: one line per plot ($(first err 300))"
+ok "$([ "$(lines err)" -eq 2 ] && grep -q '^-c:2: plot: gnuplot exited with status 0 before finishing the plot' err &&
+	grep -q '^-c:5: plot: gnuplot exited with status 0 before finishing the plot' err; echo $?)" \
+	"gnuplot exiting at once: one line per plot, located at its -c (2nd and 5th) ($(first err 300))"
 ok "$([ "$(cat out)" = "$(printf 'before\nafter\nlast')" ]; echo $?)" \
 	"gnuplot exiting at once: every other command runs with -k"
 rc=0; HARDPOINT_GNUPLOT=$tmp/gp-exit hp -c 'plot camber' -c 'echo after' >out 2>err || rc=$?
