@@ -80,7 +80,7 @@ check_PROGRAMS += tests/test-help
 tests_test_help_SOURCES = tests/test-help.c tests/tap.h
 tests_test_help_LDADD = libcmd.a libengine.a $(NLOPT_LIBS)
 TESTS += tests/test-help tests/man.sh
-EXTRA_DIST += tests/man.sh
+EXTRA_DIST += tests/man.sh tests/tap.sh
 # --- golden and bad-input tests ---
 TESTS += tests/check-golden.sh tests/check-bad.sh tests/files.sh tests/asan.sh
 EXTRA_DIST += tests/golden tests/bad tests/numdiff.awk tests/check-golden.sh \

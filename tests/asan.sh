@@ -13,15 +13,11 @@
 # the compilers to try (default: clang gcc cc).
 
 : "${HARDPOINT:?HARDPOINT must name the program}" "${srcdir:?srcdir must name the source tree}"
+. "${srcdir:-.}/tests/tap.sh"
 build=$(cd "$(dirname "$HARDPOINT")" && pwd)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/asan.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT HUP INT TERM
-n=0
 
-ok() { # STATUS DESCRIPTION
-	n=$((n + 1))
-	if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fi
-}
 
 flags="-std=c11 -g -O0 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 cc=

@@ -18,16 +18,11 @@
 # Environment (Makefile.am): HARDPOINT, srcdir.
 
 : "${HARDPOINT:?HARDPOINT must name the program}" "${srcdir:?srcdir must name the source tree}"
+. "${srcdir:-.}/tests/tap.sh"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/bad.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT HUP INT TERM
-n=0
 
-ok() { # STATUS DESCRIPTION
-	n=$((n + 1))
-	if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fi
-}
 
-diag() { sed 's/^/# /' "$@"; }
 
 cp "$srcdir"/tests/bad/*.hp "$srcdir"/tests/bad/*.inc "$tmp/" || exit 1
 cd "$tmp" || exit 1

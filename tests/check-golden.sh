@@ -15,18 +15,13 @@
 # Environment (Makefile.am): HARDPOINT, srcdir.
 
 : "${HARDPOINT:?HARDPOINT must name the program}" "${srcdir:?srcdir must name the source tree}"
+. "${srcdir:-.}/tests/tap.sh"
 gold=$srcdir/tests/golden
 numdiff="${AWK:-awk} -f $srcdir/tests/numdiff.awk"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/golden.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT HUP INT TERM
-n=0
 
-ok() { # STATUS DESCRIPTION
-	n=$((n + 1))
-	if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fi
-}
 
-diag() { sed 's/^/# /' "$@"; }
 
 # --- the comparator must be able to fail -----------------------------------
 printf 'caster 2.6188 deg\nrow,1,2.5,ok\n' >"$tmp/e"

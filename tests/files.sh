@@ -13,17 +13,12 @@
 # Environment (Makefile.am): HARDPOINT, srcdir.
 
 : "${HARDPOINT:?HARDPOINT must name the program}" "${srcdir:?srcdir must name the source tree}"
+. "${srcdir:-.}/tests/tap.sh"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/files.XXXXXX") || exit 1
 trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT HUP INT TERM
 cd "$tmp" || exit 1
-n=0
 
-ok() { # STATUS DESCRIPTION
-	n=$((n + 1))
-	if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fi
-}
 
-skip() { n=$((n + 1)); echo "ok $n # SKIP $1"; }
 
 no_temp_files() { [ -z "$(find . -name '*.tmp.*')" ]; }
 

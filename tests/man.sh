@@ -10,28 +10,14 @@
 # srcdir (Makefile.am sets both).
 
 : "${HARDPOINT:?set HARDPOINT to the program}"
+. "${srcdir:-.}/tests/tap.sh"
 : "${srcdir:=.}"
 man1=$srcdir/man/hardpoint.1
 man5=$srcdir/man/hardpoint.5
-n=0
-failed=0
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/man-test.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 
-ok() { # ok CONDITION-STATUS DESCRIPTION
-	n=$((n + 1))
-	if [ "$1" -eq 0 ]; then
-		echo "ok $n - $2"
-	else
-		echo "not ok $n - $2"
-		failed=1
-	fi
-}
 
-skip() {
-	n=$((n + 1))
-	echo "ok $n - # SKIP $1"
-}
 
 # roff text as plain text: the escapes these pages use.
 unroff() {
@@ -135,4 +121,4 @@ cmp -s "$tmp/err" "$tmp/want-err"
 ok $? "hardpoint(5) bad file reports the error the page shows"
 
 echo "1..$n"
-exit $failed
+[ "$failed" -eq 0 ]

@@ -21,6 +21,7 @@
 # Environment (Makefile.am): HARDPOINT, GNUPLOT (path or empty), srcdir.
 
 : "${HARDPOINT:?HARDPOINT must name the program}"
+. "${srcdir:-.}/tests/tap.sh"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/plot-test.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 1' HUP INT TERM
@@ -29,13 +30,7 @@ TMPDIR=$tmp/tmpdir
 export TMPDIR
 unset HARDPOINT_GNUPLOT HARDPOINT_GNUPLOT_TIMEOUT COLUMNS LINES
 cd "$tmp/work" || exit 1
-n=0
 
-ok() { # STATUS DESCRIPTION
-	n=$((n + 1))
-	if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fi
-}
-skip() { n=$((n + 1)); echo "ok $n # SKIP $1"; }
 t() { "$@" >/dev/null 2>&1; echo $?; } # the status of a test, for ok
 first() { head -c "${2:-200}" "$1" | tr '\n' ' '; } # a file's start, on one line
 # Two lists of "x y" pairs agree to 1e-4 in order.

@@ -19,6 +19,7 @@ if [ -z "$TMUX_BIN" ] || [ ! -x "$TMUX_BIN" ]; then
 	exit 0
 fi
 : "${HARDPOINT:?HARDPOINT must name the program}"
+. "${srcdir:-.}/tests/tap.sh"
 unset TMUX  # our own server, even when make check runs inside tmux
 srcdir=${srcdir:-.}
 
@@ -29,12 +30,6 @@ cleanup() { tm kill-server >/dev/null 2>&1; rm -rf "$tmp"; }
 trap cleanup EXIT
 trap 'exit 1' INT TERM HUP
 
-n=0
-failed=0
-ok() {
-	n=$((n + 1))
-	if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; failed=$((failed + 1)); fi
-}
 
 esc=$(printf '\033')
 colour_re="$esc\\[([0-9]+;)*(3[0-7]|4[0-7]|38|48|9[0-7]|10[0-7])(;[0-9]+)*m"
