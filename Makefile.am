@@ -23,7 +23,7 @@ libengine_a_CFLAGS = $(AM_CFLAGS) -fno-math-errno
 libengine_a_SOURCES = \
 	src/vec3.h src/xalloc.h src/xalloc.c src/geom.h src/geom.c \
 	src/rig.h src/solve.h src/solve.c src/kind-list.h src/kind.h src/kind.c src/arm.h src/arm.c \
-	src/kind-macpherson.c src/kind-wishbone.c \
+	src/kind-macpherson.c src/kind-wishbone.c src/equiv.h src/equiv.c \
 	src/charac.h src/charac.c src/sweep.h src/sweep.c \
 	src/design.h src/design.c src/steer.h src/steer.c src/vehicle.h src/axle.h src/axle.c \
 	src/velocity.h src/velocity.c src/roll.h src/roll.c src/lookup.h src/lookup.c
@@ -172,6 +172,11 @@ check_PROGRAMS += tests/test-vehicle
 tests_test_vehicle_SOURCES = tests/test-vehicle.c tests/tap.h
 tests_test_vehicle_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
 TESTS += tests/test-vehicle
+# --- the other topology as an equivalent design ---
+check_PROGRAMS += tests/test-equiv
+tests_test_equiv_SOURCES = tests/test-equiv.c tests/tap.h
+tests_test_equiv_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
+TESTS += tests/test-equiv
 check_PROGRAMS += tests/test-study
 tests_test_study_SOURCES = tests/test-study.c tests/tap.h tests/presets-read.h
 tests_test_study_LDADD = libengine.a

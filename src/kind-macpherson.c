@@ -6,6 +6,7 @@
  * |A C0| alone; what is left is a rotation about A-C0, which the tie rod
  * fixes (solve.c).  No I/O. */
 #include "arm.h"
+#include "equiv.h"
 
 #include <stddef.h>
 
@@ -87,6 +88,30 @@ static const char *mac_check(const struct geom *g)
 	return why;
 }
 
+/* Built from another kind (equiv.h): the top mount C0 on the steering
+ * axis, spec->mount above the wheel centre (default two wheel radii); the
+ * strut axis along the velocity there of the upright point at C0, so that
+ * point slides along the strut.  C is the point of that axis nearest the
+ * source's C (the top of the upright), or halfway down to A. */
+static const char *mac_equiv(const struct equiv_ctx *x, struct geom *dst)
+{
+	const struct geom *g = x->src;
+	double h = x->spec->mount > 0 ? x->spec->mount : 2 * g->radius, s;
+	vec3 m, u;
+	const char *why = equiv_axis_at(x, g->pt[PT_P].z + h, &m, &u);
+
+	if (why)
+		return why;
+	if (u.z < 0)
+		u = v3_scale(u, -1);
+	s = v3_dot(v3_sub(m, g->pt[PT_C]), u);
+	if (!(s > 1.0))
+		s = 0.5 * v3_dist(m, x->A);
+	geom_set_point(dst, PT_C0, m);
+	geom_set_point(dst, PT_C, v3_axpy(m, -s, u));
+	return NULL;
+}
+
 #define BIT(p) (1u << (p))
 #define MAC_POINTS (BIT(PT_A) | BIT(PT_B) | BIT(PT_C) | BIT(PT_C0) | BIT(PT_D) | \
                     BIT(PT_E) | BIT(PT_B0) | BIT(PT_P))
@@ -100,6 +125,7 @@ const struct kind kind_macpherson = {
 	.used = MAC_POINTS,
 	.required = MAC_POINTS,
 	.chassis = BIT(PT_D) | BIT(PT_E) | BIT(PT_C0),
+	.own = BIT(PT_C) | BIT(PT_C0),
 	.point_summary = {
 		[PT_A] = "lower ball joint (lower arm outer)",
 		[PT_B] = "tie-rod outer (on the upright)",
@@ -122,4 +148,5 @@ const struct kind kind_macpherson = {
 	.upright = mac_upright,
 	.rows = mac_rows,
 	.residual = mac_residual,
+	.equiv = mac_equiv,
 };

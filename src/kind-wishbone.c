@@ -5,6 +5,7 @@
  * A: a circle-sphere intersection in closed form, branch fixed at design.
  * The upright then turns about A-C until the tie rod closes (solve.c). */
 #include "arm.h"
+#include "equiv.h"
 
 #include <stddef.h>
 
@@ -112,6 +113,51 @@ static const char *dw_check(const struct geom *g)
 	return NULL;
 }
 
+/* The unit direction of the upper arm's pivot axis in the plane normal to
+ * unit v: the lower arm's D-E projected into it, turned by spec->sweep
+ * about v.  NULL, or why there is none. */
+static const char *dw_equiv_axis(const struct equiv_ctx *x, vec3 v, vec3 *e)
+{
+	const struct geom *g = x->src;
+	double a = x->spec->sweep * M_PI / 180.0;
+	vec3 d = v3_unit(v3_sub(g->pt[PT_E], g->pt[PT_D]));
+
+	d = v3_sub(d, v3_scale(v, v3_dot(d, v)));
+	if (!(v3_norm(d) > 0.1))
+		return "the lower arm axis is along the upper ball joint's velocity";
+	d = v3_unit(d);
+	*e = v3_add(v3_scale(d, cos(a)), v3_scale(v3_cross(v, d), sin(a)));
+	return NULL;
+}
+
+/* Built from another kind (equiv.h): the upper ball joint C on the
+ * steering axis, spec->upper above the wheel centre (default: the height
+ * of the source's C, the top of its upright); the pivot axis F-G in the
+ * plane through C normal to C's velocity, spec->arm inboard of C (default
+ * 70 % of the lower arm), as long as D-E, centred on C0. */
+static const char *dw_equiv(const struct equiv_ctx *x, struct geom *dst)
+{
+	const struct geom *g = x->src;
+	const struct equiv_spec *sp = x->spec;
+	double h = sp->upper > 0 ? sp->upper : g->pt[PT_C].z - g->pt[PT_P].z;
+	double len = sp->arm > 0 ? sp->arm : EQUIV_ARM_SHARE * x->lower;
+	double half = 0.5 * v3_dist(g->pt[PT_D], g->pt[PT_E]);
+	vec3 c, v, e, r, o;
+	const char *why = equiv_axis_at(x, g->pt[PT_P].z + h, &c, &v);
+
+	if (why || (why = dw_equiv_axis(x, v, &e)) != NULL)
+		return why;
+	r = v3_cross(v, e);
+	if (v3_dot(r, geom_out(g)) > 0)
+		r = v3_scale(r, -1);
+	o = v3_axpy(c, len, r);
+	geom_set_point(dst, PT_C, c);
+	geom_set_point(dst, PT_C0, o);
+	geom_set_point(dst, PT_F, v3_axpy(o, -half, e));
+	geom_set_point(dst, PT_G, v3_axpy(o, half, e));
+	return NULL;
+}
+
 #define BIT(p) (1u << (p))
 #define DW_REQUIRED (BIT(PT_A) | BIT(PT_B) | BIT(PT_C) | BIT(PT_C0) | BIT(PT_D) | \
                      BIT(PT_E) | BIT(PT_B0) | BIT(PT_P))
@@ -125,6 +171,7 @@ const struct kind kind_wishbone = {
 	.used = DW_REQUIRED | BIT(PT_F) | BIT(PT_G),
 	.required = DW_REQUIRED,
 	.chassis = BIT(PT_D) | BIT(PT_E) | BIT(PT_C0) | BIT(PT_F) | BIT(PT_G),
+	.own = BIT(PT_C) | BIT(PT_C0) | BIT(PT_F) | BIT(PT_G),
 	.point_summary = {
 		[PT_A] = "lower ball joint",
 		[PT_B] = "tie-rod outer (on the upright)",
@@ -149,4 +196,5 @@ const struct kind kind_wishbone = {
 	.upright = dw_upright,
 	.rows = dw_rows,
 	.residual = dw_residual,
+	.equiv = dw_equiv,
 };

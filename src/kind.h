@@ -11,6 +11,8 @@
 
 #include "rig.h"
 
+struct equiv_ctx;
+
 struct kind {
 	const char *name;              /* "macpherson": type, save files, help topic */
 	const char *const *aliases;    /* other accepted names, NULL-terminated */
@@ -18,6 +20,7 @@ struct kind {
 	int bodies, revolute, prismatic, universal, spherical; /* eq. 3-2 */
 	unsigned used, required;       /* bit masks over enum geom_pt */
 	unsigned chassis;              /* the pivots on the body, of those used */
+	unsigned own;                  /* its own points; the rest are shared (equiv.h) */
 	const char *point_summary[PT_COUNT];
 	enum geom_pt axis_top;         /* the point reports name as the axis top */
 	/* Checks beyond "required points defined, finite, radius > 0":
@@ -45,6 +48,11 @@ struct kind {
 	 * the upright in at pose c: the second FVIC construction of
 	 * velocity.c.  NULL if the kind has no such link. */
 	void (*upper_plane)(const struct rig *r, const struct chain *c, vec3 *n, vec3 *q);
+
+	/* Place this kind's own points in dst (which has the shared ones) so
+	 * that its design has the velocity state and steering axis of x
+	 * (equiv.h).  NULL, or a static reason. */
+	const char *(*equiv)(const struct equiv_ctx *x, struct geom *dst);
 };
 
 #define KIND(e, v) extern const struct kind v;
