@@ -48,7 +48,7 @@ libcmd_a_SOURCES += src/number.h src/number.c src/statefile.h src/statefile.c
 # --- plot sources (libcmd) ---
 libcmd_a_SOURCES += src/plot.h src/plot.c src/plot-figure.h src/plot-figure.c src/cmd-plot.c
 # --- cost and optimizer sources (libcmd) ---
-libengine_a_SOURCES += src/cost.h src/cost.c
+libengine_a_SOURCES += src/cost.h src/cost.c src/problem.h src/problem.c src/evaluate.h src/evaluate.c
 # --- study sources (engine: metrics, studies) ---
 libengine_a_SOURCES += src/metric.h src/metric.c src/rng.h src/rng.c src/study.h src/study.c
 libcmd_a_SOURCES += src/cmd-study.h src/cmd-metric.c src/cmd-study.c src/cmd-plot.h src/study-plot.c

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "evaluate.h"
 #include "cmd.h"
 #include "cost-cmd.h"
 #include "handlers.h"

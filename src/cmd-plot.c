@@ -520,8 +520,8 @@ static struct range lock_range(const struct session *s, const struct request *q,
 
 	*lock = NAN;
 	if (q->have_range || steer_lock_angles(sr, &din, &dout) != 0 ||
-	    steer_rack_for_inner(sr, 0, 1, din, &left) != SOLVE_OK ||
-	    steer_rack_for_inner(sr, 0, -1, din, &right) != SOLVE_OK || left == right)
+	    steer_full_lock(sr, 1, &left) != NULL || steer_full_lock(sr, -1, &right) != NULL ||
+	    left == right)
 		return sweep_range(s, q);
 	*lock = din;
 	r.from = fmin(left, right);

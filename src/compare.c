@@ -60,13 +60,12 @@ static void left_lock(const struct design *d, double *v)
 {
 	struct steer_rig sr;
 	struct steer_pose p;
-	double din, dout, rack;
+	double rack;
 
 	for (int i = 0; i < LOCK_N; i++)
 		v[i] = NAN;
 	if (steer_setup(&sr, &d->g, &d->steer, NULL) != SOLVE_OK ||
-	    steer_lock_angles(&sr, &din, &dout) != 0 ||
-	    steer_rack_for_inner(&sr, 0, 1, din, &rack) != SOLVE_OK ||
+	    steer_full_lock(&sr, 1, &rack) != NULL ||
 	    steer_solve(&sr, 0, rack, NULL, &p) != SOLVE_OK)
 		return;
 	v[LOCK_RACK] = rack;

@@ -25,9 +25,8 @@
 #include <string.h>
 #include <strings.h>
 
-#include "design.h"
-#include "metric.h"
-#include "steer.h"
+#include "sweep.h"
+
 
 static const char *const cc_names[CC_COUNT] = { "toe", "camber", "track", "caster", "kpi" };
 static const int cc_charac[CC_COUNT] = { CH_TOE, CH_CAMBER, CH_TRACK, CH_CASTER, CH_KPI };
@@ -76,11 +75,6 @@ void cost_spec_init(struct cost_spec *c)
 	c->form = FORM_SQUARES;
 }
 
-void problem_init(struct problem *p)
-{
-	memset(p, 0, sizeof *p);
-}
-
 double desired_at(const struct desired *w, double t)
 {
 	switch (w->kind) {
@@ -126,21 +120,8 @@ static int steer_interval(const struct cost_spec *c, const struct grid *g, doubl
  * left full lock (eq. 4-19 or 4-21 from the turning radius), found for
  * this geometry.  The steering measure is s = rack / lock rack, in
  * [-1, 1], so a change of steering ratio neither helps nor hurts. */
-/* The rack travel of full left lock, or why there is none. */
-static const char *find_lock(const struct steer_rig *sr, double *rack)
+static const char *make_grid(const struct cost_spec *c, const struct steer_rig *sr, struct grid *g)
 {
-	double din, dout;
-
-	if (steer_lock_angles(sr, &din, &dout) != 0)
-		return "turn-radius is too small for this track, wheelbase and rear-cg";
-	if (steer_rack_for_inner(sr, 0, 1, din, rack) != SOLVE_OK)
-		return "the full-lock inner angle cannot be reached";
-	return NULL;
-}
-
-static const char *make_grid(const struct design *d, const struct steer_rig *sr, struct grid *g)
-{
-	const struct cost_spec *c = &d->cost;
 	struct range tr = { c->bounds[0], c->bounds[3], c->step };
 	const char *why;
 
@@ -148,7 +129,7 @@ static const char *make_grid(const struct design *d, const struct steer_rig *sr,
 	g->nr = (size_t)c->nodes;
 	if (g->nt < 2 || g->nt > GRID_MAX || g->nr < 3 || g->nr > GRID_MAX)
 		return "the cost grid is not valid (cost-bounds, cost-step, cost-nodes)";
-	if ((why = find_lock(sr, &g->lock)) != NULL)
+	if ((why = steer_full_lock(sr, 1, &g->lock)) != NULL)
 		return why;
 	for (size_t i = 0; i < g->nt; i++)
 		g->t[i] = sweep_at(&tr, i);
@@ -160,8 +141,8 @@ static const char *make_grid(const struct design *d, const struct steer_rig *sr,
 /* Reference values and steering errors at zero travel, per rack node. */
 struct refs { double v[GRID_MAX][CC_COUNT]; double err[GRID_MAX]; int ok[GRID_MAX]; };
 
-static void zero_travel(const struct design *d, const struct steer_rig *sr, int mod,
-                        struct grid *g, struct refs *rf, struct cost_result *out)
+static void zero_travel(const struct steer_rig *sr, int mod, struct grid *g, struct refs *rf,
+                        struct cost_result *out)
 {
 	struct solve_warm w[2] = { { 0 }, { 0 } };
 	g->umax[0] = g->umax[1] = 0;
@@ -187,11 +168,10 @@ static void zero_travel(const struct design *d, const struct steer_rig *sr, int 
 		if (g->u[j] > g->umax[0]) g->umax[0] = g->u[j];
 		if (-g->u[j] > g->umax[1]) g->umax[1] = -g->u[j];
 	}
-	(void)d;
 }
 
 /* Per-characteristic errors of one grid node; 0 if it failed. */
-static int node_errors(const struct design *d, const struct rig *r, const struct refs *rf,
+static int node_errors(const struct cost_spec *c, const struct rig *r, const struct refs *rf,
                        double t, double rack, size_t j, struct solve_warm *w, double e[CC_COUNT])
 {
 	struct pose p;
@@ -202,7 +182,7 @@ static int node_errors(const struct design *d, const struct rig *r, const struct
 	charac_compute(r, &p, &ch);
 	for (int k = 0; k < CC_COUNT; k++) {
 		double ref = k == CC_TRACK ? 0 : rf->v[j][k];
-		e[k] = (ch.v[cc_charac[k]] - ref - desired_at(&d->cost.want[k], t)) * cc_si[k];
+		e[k] = (ch.v[cc_charac[k]] - ref - desired_at(&c->want[k], t)) * cc_si[k];
 	}
 	return 1;
 }
@@ -247,13 +227,13 @@ static void add_cell(const struct cost_spec *c, const struct grid *g, size_t i, 
 }
 
 /* Node errors for every travel at rack node j (row[i][k]); bad[i] marks failures. */
-static void solve_row(const struct design *d, const struct rig *r, const struct grid *g,
+static void solve_row(const struct cost_spec *c, const struct rig *r, const struct grid *g,
                       const struct refs *rf, size_t j, double row[][CC_COUNT], int *bad,
                       struct solve_warm *first, struct cost_result *out)
 {
 	struct solve_warm w = *first; /* the row starts where the last one did */
 	for (size_t i = 0; i < g->nt; i++) {
-		bad[i] = !node_errors(d, r, rf, g->t[i], g->r[j], j, &w, row[i]);
+		bad[i] = !node_errors(c, r, rf, g->t[i], g->r[j], j, &w, row[i]);
 		if (i == 0)
 			*first = w;
 		out->poses++;
@@ -261,7 +241,7 @@ static void solve_row(const struct design *d, const struct rig *r, const struct 
 	}
 }
 
-static void travel_cost(const struct design *d, const struct rig *r, const struct grid *g,
+static void travel_cost(const struct cost_spec *c, const struct rig *r, const struct grid *g,
                         const struct refs *rf, struct cost_result *out)
 {
 	double rows[2][GRID_MAX][CC_COUNT];
@@ -269,10 +249,10 @@ static void travel_cost(const struct design *d, const struct rig *r, const struc
 	size_t nr = g->nr - 1;
 	struct solve_warm first = { 0 };
 
-	solve_row(d, r, g, rf, 0, rows[0], bad[0], &first, out);
+	solve_row(c, r, g, rf, 0, rows[0], bad[0], &first, out);
 	for (size_t j = 0; j < nr; j++) {
 		int a = (int)(j & 1), b = 1 - a;
-		solve_row(d, r, g, rf, j + 1, rows[b], bad[b], &first, out);
+		solve_row(c, r, g, rf, j + 1, rows[b], bad[b], &first, out);
 		for (size_t i = 0; i + 1 < g->nt; i++) {
 			double e[4][CC_COUNT];
 			if (bad[a][i] || bad[a][i + 1] || bad[b][i] || bad[b][i + 1])
@@ -281,12 +261,12 @@ static void travel_cost(const struct design *d, const struct rig *r, const struc
 			memcpy(e[1], rows[a][i + 1], sizeof e[0]);
 			memcpy(e[2], rows[b][i], sizeof e[0]);
 			memcpy(e[3], rows[b][i + 1], sizeof e[0]);
-			add_cell(&d->cost, g, i, j, e, out);
+			add_cell(c, g, i, j, e, out);
 		}
 	}
 }
 
-static void steer_cost(const struct design *d, const struct grid *g, const struct refs *rf,
+static void steer_cost(const struct cost_spec *c, const struct grid *g, const struct refs *rf,
                        struct cost_result *out)
 {
 	double J = 0;
@@ -294,112 +274,46 @@ static void steer_cost(const struct design *d, const struct grid *g, const struc
 		if (rf->ok[j] && rf->ok[j + 1])
 			J += 0.5 * fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock) *
 			     (rf->err[j] * rf->err[j] + rf->err[j + 1] * rf->err[j + 1]);
-	out->steer_part = d->cost.w_steer * J * RAD_PER_DEG * RAD_PER_DEG;
+	out->steer_part = c->w_steer * J * RAD_PER_DEG * RAD_PER_DEG;
 }
 
-void cost_eval(const struct design *d, struct cost_result *out)
+void cost_eval_rig(const struct cost_spec *c, const struct steer_rig *sr, struct cost_result *out)
 {
 	struct refs rf = { { { 0 } }, { 0 }, { 0 } };
 	struct grid g;
-	struct steer_rig sr;
-	int mod = d->g.frame.side == SIDE_LEFT ? WHEEL_LEFT : WHEEL_RIGHT;
+	int mod = sr->axle.mod;
+	const struct geom *dg = &sr->axle.wheel[mod].g;
 
 	memset(out, 0, sizeof *out);
-	if (steer_setup(&sr, &d->g, &d->steer, &out->why) != SOLVE_OK) {
-		if (!out->why)
-			out->why = "the design cannot be solved";
-		return;
-	}
-	if ((out->why = make_grid(d, &sr, &g)) != NULL)
+	if ((out->why = make_grid(c, sr, &g)) != NULL)
 		return;
 	out->lock = g.lock;
-	out->statics[ST_TIE_ROD] = v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]);
+	out->statics[ST_TIE_ROD] = v3_dist(dg->pt[PT_B], dg->pt[PT_B0]);
 	out->statics[ST_LOCK_RACK] = fabs(g.lock);
 	g.sigma = mod == WHEEL_LEFT ? 1 : -1;
-	zero_travel(d, &sr, mod, &g, &rf, out);
-	travel_cost(d, &sr.axle.wheel[mod], &g, &rf, out);
-	steer_cost(d, &g, &rf, out);
+	zero_travel(sr, mod, &g, &rf, out);
+	travel_cost(c, &sr->axle.wheel[mod], &g, &rf, out);
+	steer_cost(c, &g, &rf, out);
 	out->penalty = COST_FAIL_PENALTY * (double)out->failed;
 	out->total = out->travel_part + out->steer_part + out->penalty;
 	out->ok = 1;
 }
 
-/* Rack travel (mm, > 0) that turns the inner wheel of a left turn to full
- * lock; NaN if it cannot. */
-static double lock_rack(const struct design *d)
+void cost_statics_rig(const struct steer_rig *sr, double out[ST_COUNT])
 {
-	struct steer_rig sr;
-	double q;
-
-	if (steer_setup(&sr, &d->g, &d->steer, NULL) != SOLVE_OK || find_lock(&sr, &q) != NULL)
-		return NAN;
-	return fabs(q);
-}
-
-void cost_statics(const struct design *d, double out[ST_COUNT])
-{
-	struct rig r;
+	const struct rig *r = &sr->axle.wheel[sr->axle.mod];
 	struct pose p;
 	struct charac c;
+	double q;
 	static const int ch[] = { CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL };
 
 	for (int i = 0; i < 4; i++)
 		out[i] = NAN;
-	if (solve_setup(&r, &d->g, NULL) == SOLVE_OK && solve_pose(&r, 0, 0, NULL, &p) == SOLVE_OK) {
-		charac_compute(&r, &p, &c);
+	if (solve_pose(r, 0, 0, NULL, &p) == SOLVE_OK) {
+		charac_compute(r, &p, &c);
 		for (int i = 0; i < 4; i++)
 			out[i] = c.v[ch[i]];
 	}
-	out[ST_TIE_ROD] = v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]);
-	out[ST_LOCK_RACK] = lock_rack(d);
-}
-
-static double metric_value(const struct design *d, int id)
-{
-	double m[MT_COUNT];
-	if (!metric_info(id))
-		return NAN;
-	metric_eval(d, METRIC_BIT(id), m, NULL);
-	return m[id];
-}
-
-static double value_at(const struct design *d, const struct operand *o, const double *st)
-{
-	switch (o->kind) {
-	case OPD_NUMBER: return o->value;
-	case OPD_COORD: return v3_get(d->g.pt[o->pt], o->axis);
-	case OPD_STATIC: return st[o->id];
-	case OPD_METRIC: return metric_value(d, o->metric);
-	}
-	return NAN;
-}
-
-double constraint_violation_at(const struct design *d, const struct constraint *c,
-                               const double statics[ST_COUNT])
-{
-	double a = value_at(d, &c->lhs, statics), b = value_at(d, &c->rhs, statics);
-	if (isnan(a) || isnan(b))
-		return 1e6;
-	return c->less ? a - b : b - a;
-}
-
-static int needs_statics(const struct constraint *c)
-{
-	return c->lhs.kind == OPD_STATIC || c->rhs.kind == OPD_STATIC;
-}
-
-double operand_value(const struct design *d, const struct operand *o)
-{
-	double st[ST_COUNT] = { 0 };
-	if (o->kind == OPD_STATIC)
-		cost_statics(d, st);
-	return value_at(d, o, st);
-}
-
-double constraint_violation(const struct design *d, const struct constraint *c)
-{
-	double st[ST_COUNT] = { 0 };
-	if (needs_statics(c))
-		cost_statics(d, st);
-	return constraint_violation_at(d, c, st);
+	out[ST_TIE_ROD] = v3_dist(r->g.pt[PT_B], r->g.pt[PT_B0]);
+	out[ST_LOCK_RACK] = steer_full_lock(sr, 1, &q) == NULL ? fabs(q) : NAN;
 }

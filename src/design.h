@@ -8,6 +8,7 @@
 
 #include "column.h"
 #include "cost.h"
+#include "problem.h"
 #include "geom.h"
 #include "steer.h"
 #include "sweep.h"

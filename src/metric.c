@@ -66,9 +66,8 @@ int metric_find(const char *name)
 
 struct ctx {
 	const struct design *d;
-	struct steer_rig sr;
+	const struct steer_rig *sr; /* both wheels, prepared from d */
 	const struct rig *r;     /* the modelled wheel */
-	int have_rig;
 	double *out;
 	metric_set want;
 	const char *why;
@@ -149,16 +148,14 @@ static void travel_sweep(struct ctx *x, const struct charac *at0)
 
 static void full_lock(struct ctx *x)
 {
-	double din, dout, rack;
+	double rack;
 	struct steer_pose p;
+	const char *why = steer_full_lock(x->sr, 1, &rack);
 
-	if (steer_lock_angles(&x->sr, &din, &dout) != 0) {
-		fail(x, MN_LOCK, "turn-radius is too small for this track, wheelbase and rear-cg");
-		return;
-	}
-	if (steer_rack_for_inner(&x->sr, 0, 1, din, &rack) != SOLVE_OK ||
-	    steer_solve(&x->sr, 0, rack, NULL, &p) != SOLVE_OK) {
-		fail(x, MN_LOCK, "the full-lock inner angle cannot be reached");
+	if (!why && steer_solve(x->sr, 0, rack, NULL, &p) != SOLVE_OK)
+		why = "the full-lock inner angle cannot be reached";
+	if (why) {
+		fail(x, MN_LOCK, why);
 		return;
 	}
 	x->out[MT_ACKERMANN] = p.ack_angle;
@@ -178,38 +175,29 @@ static void cost_metric(struct ctx *x)
 {
 	struct cost_result r;
 
-	cost_eval(x->d, &r);
+	cost_eval_rig(&x->d->cost, x->sr, &r);
 	x->out[MT_COST] = r.ok ? r.total : NAN;
 	if (!r.ok && !x->why)
 		x->why = r.why ? r.why : "the cost cannot be computed";
 }
 
-int metric_eval(const struct design *d, metric_set want, double out[MT_COUNT], const char **why)
+int metric_eval_rig(const struct design *d, const struct steer_rig *sr, metric_set want,
+                    double out[MT_COUNT], const char **why)
 {
 	double v[MT_COUNT];
-	struct ctx x = { .d = d, .out = v, .want = want };
+	struct ctx x = { .d = d, .sr = sr, .r = &sr->axle.wheel[sr->axle.mod], .out = v, .want = want };
 	unsigned needs = needs_of(want);
-	int mod = d->g.frame.side == SIDE_LEFT ? WHEEL_LEFT : WHEEL_RIGHT, bad = 0;
+	int bad = 0;
 
 	for (int i = 0; i < MT_COUNT; i++)
 		v[i] = NAN;
-	if (needs & (MN_DESIGN | MN_SWEEP | MN_LOCK)) { /* both wheels only for full lock */
-		const char *w = NULL;
-		enum solve_status st = needs & MN_LOCK ? steer_setup(&x.sr, &d->g, &d->steer, &w)
-		                                       : solve_setup(&x.sr.axle.wheel[mod], &d->g, &w);
-		if (st != SOLVE_OK)
-			fail(&x, MN_DESIGN | MN_SWEEP | MN_LOCK, w ? w : "the design cannot be solved");
-		else
-			x.have_rig = 1;
-		x.r = &x.sr.axle.wheel[mod];
-	}
-	if (x.have_rig && (needs & (MN_DESIGN | MN_SWEEP))) {
+	if (needs & (MN_DESIGN | MN_SWEEP)) {
 		struct charac at0;
 		design_pose(&x, &at0);
 		if ((needs & MN_SWEEP) && at0.status == SOLVE_OK)
 			travel_sweep(&x, &at0);
 	}
-	if (x.have_rig && (needs & MN_LOCK))
+	if (needs & MN_LOCK)
 		full_lock(&x);
 	if (needs & MN_COST)
 		cost_metric(&x);
@@ -221,5 +209,25 @@ int metric_eval(const struct design *d, metric_set want, double out[MT_COUNT], c
 	}
 	if (why)
 		*why = bad ? (x.why ? x.why : "not defined for this design") : NULL;
+	return bad;
+}
+
+int metric_eval(const struct design *d, metric_set want, double out[MT_COUNT], const char **why)
+{
+	struct steer_rig sr;
+	const char *w = NULL;
+	int bad = 0;
+
+	if (steer_setup(&sr, &d->g, &d->steer, &w) == SOLVE_OK)
+		return metric_eval_rig(d, &sr, want, out, why);
+	if (!w)
+		w = "the design cannot be solved";
+	for (int i = 0; i < MT_COUNT; i++)
+		if (want & METRIC_BIT(i)) {
+			out[i] = NAN;
+			bad++;
+		}
+	if (why)
+		*why = bad ? w : NULL;
 	return bad;
 }

@@ -10,6 +10,7 @@
 #define HP_METRIC_H
 
 struct design;
+struct steer_rig;
 
 enum metric_id {
 	MT_TOE_BUMP, MT_TOE_REBOUND, MT_TOE_RANGE,
@@ -52,5 +53,8 @@ int metric_find(const char *name);
  * first of them. */
 int metric_eval(const struct design *d, metric_set want, double out[MT_COUNT],
                 const char **why);
+/* The same over the rig sr prepared from d (steer_setup). */
+int metric_eval_rig(const struct design *d, const struct steer_rig *sr, metric_set want,
+                    double out[MT_COUNT], const char **why);
 
 #endif

@@ -1,10 +1,15 @@
 /* optim.c - the optimizer on NLopt (the only file that includes it). */
+#include "evaluate.h"
 #include "optim.h"
 
 #include <nlopt.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <time.h>
+
+#include "evaluate.h"
+#include "xalloc.h"
 
 #define VAR_MAX (PT_COUNT * 3)
 #define FEAS_TOL 1e-6
@@ -22,7 +27,7 @@ struct ctx {
 	int have_best, start, stopped, best_start, nstarts;
 	struct design best_d;
 	nlopt_opt opt;
-	struct { double x[VAR_MAX], st[ST_COUNT]; } cache[CACHE]; /* statics at recent points */
+	struct point { double x[VAR_MAX], cost, cons[CONSTRAINT_MAX]; } cache[CACHE]; /* recent points */
 	int ncache, next;
 };
 
@@ -50,39 +55,57 @@ static void apply(struct ctx *c, const double *x)
 		*v3_at(&c->d.g.pt[c->pt[i]], c->axis[i]) = c->lo[i] + x[i] * (c->hi[i] - c->lo[i]);
 }
 
-static double *cache_put(struct ctx *c, const double *x)
+/* Everything at x, over one rig prepared there: the cost and each
+ * declared constraint's violation.  NLopt asks the cost and the
+ * constraints at the same points, so the last CACHE points are kept. */
+static const struct point *point_at(struct ctx *c, const double *x, struct cost_result *r)
 {
-	int k = c->next;
+	struct point *q;
+	struct steer_rig sr;
+	const char *why = NULL;
+
+	for (int i = 0; !r && i < c->ncache; i++)
+		if (memcmp(x, c->cache[i].x, (size_t)c->n * sizeof *x) == 0)
+			return &c->cache[i];
+	q = &c->cache[c->next];
 	c->next = (c->next + 1) % CACHE;
 	if (c->ncache < CACHE)
 		c->ncache++;
-	memcpy(c->cache[k].x, x, (size_t)c->n * sizeof *x);
-	return c->cache[k].st;
-}
-
-/* The design statics at x: from the cost evaluation there if it ran (the
- * constraints are asked at the same points as the cost), else computed. */
-static const double *statics_at(struct ctx *c, const double *x)
-{
-	double *st;
-	for (int i = 0; i < c->ncache; i++)
-		if (memcmp(x, c->cache[i].x, (size_t)c->n * sizeof *x) == 0)
-			return c->cache[i].st;
-	st = cache_put(c, x);
+	memcpy(q->x, x, (size_t)c->n * sizeof *x);
 	apply(c, x);
-	cost_statics(&c->d, st);
-	return st;
+	if (steer_setup(&sr, &c->d.g, &c->d.steer, &why) != SOLVE_OK) {
+		q->cost = NAN;
+		for (int i = 0; i < c->d.prob.ncons; i++)
+			q->cons[i] = 1e6;
+		if (r) {
+			memset(r, 0, sizeof *r);
+			r->why = why;
+		}
+		return q;
+	}
+	struct cost_result own;
+	if (!r)
+		r = &own;
+	cost_eval_rig(&c->d.cost, &sr, r);
+	c->evals++;
+	q->cost = r->ok ? r->total : NAN;
+	if (!r->have_statics)
+		cost_statics_rig(&sr, r->statics);
+	for (int i = 0; i < c->d.prob.ncons; i++)
+		q->cons[i] = constraint_violation_rig(&c->d, &sr, &c->d.prob.cons[i], r->statics);
+	return q;
 }
 
 static double violation(struct ctx *c, const double *x)
 {
-	const double *st = statics_at(c, x);
+	const struct point *q = point_at(c, x, NULL);
 	double v = 0;
-	apply(c, x);
 	for (int i = 0; i < c->d.prob.ncons; i++)
-		v = fmax(v, constraint_violation_at(&c->d, &c->d.prob.cons[i], st));
-	if (c->d.prob.keep_tie_rod)
+		v = fmax(v, q->cons[i]);
+	if (c->d.prob.keep_tie_rod) {
+		apply(c, x);
 		v = fmax(v, fabs(v3_dist(c->d.g.pt[PT_B], c->d.g.pt[PT_B0]) - c->tie0));
+	}
 	return v;
 }
 
@@ -109,16 +132,13 @@ static double eval_at(struct ctx *c, const double *x)
 	struct cost_result r;
 	double viol;
 
-	apply(c, x);
-	cost_eval(&c->d, &r);
-	c->evals++;
+	point_at(c, x, &r);
 	if (!r.ok)
 		return 1e12;
-	if (r.have_statics)
-		memcpy(cache_put(c, x), r.statics, sizeof r.statics);
 	viol = violation(c, x);
 	if (r.failed == 0 && viol <= FEAS_TOL && inside(c, x) && (!c->have_best || r.total < c->best)) {
 		c->best = r.total;
+		apply(c, x);
 		c->best_d = c->d;
 		c->have_best = 1;
 		c->best_start = c->start;
@@ -169,10 +189,7 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
  * computed once per point, gradients by central differences. */
 static void cons_values(struct ctx *c, const double *x, double *out)
 {
-	const double *st = statics_at(c, x);
-	apply(c, x);
-	for (int i = 0; i < c->d.prob.ncons; i++)
-		out[i] = constraint_violation_at(&c->d, &c->d.prob.cons[i], st);
+	memcpy(out, point_at(c, x, NULL)->cons, (size_t)c->d.prob.ncons * sizeof *out);
 }
 
 static void cons_all(unsigned m, double *result, unsigned n, const double *x, double *grad, void *data)
@@ -340,44 +357,60 @@ static int prepare(struct ctx *c, const struct design *start, const struct optim
 	return 0;
 }
 
-int optim_run(const struct design *start, const struct optim_opts *o,
-              const struct optim_cb *cb, struct optim_result *out, const char **why)
+/* The scaled variables of design d. */
+static void scaled_of(const struct ctx *c, const struct design *d, double *x)
 {
-	static struct ctx c;
+	for (int i = 0; i < c->n; i++)
+		x[i] = (v3_get(d->g.pt[c->pt[i]], c->axis[i]) - c->lo[i]) / (c->hi[i] - c->lo[i]);
+}
+
+static int run(struct ctx *c, const struct design *start, const struct optim_opts *o,
+               struct optim_result *out, const char **why)
+{
 	double x0[VAR_MAX], t0 = now();
 	struct cost_result r0;
 	nlopt_algorithm alg;
 	nlopt_result res;
 
-	memset(&c, 0, sizeof c);
-	c.cb = cb;
-	if (prepare(&c, start, o, &alg, why) < 0)
+	if (prepare(c, start, o, &alg, why) < 0)
 		return -1;
 	cost_eval(start, &r0);
 	if (!r0.ok) {
 		*why = r0.why ? r0.why : "the start design cannot be evaluated";
 		return -1;
 	}
-	for (int i = 0; i < c.n; i++)
-		x0[i] = (*v3_at(&c.d.g.pt[c.pt[i]], c.axis[i]) - c.lo[i]) / (c.hi[i] - c.lo[i]);
-	res = run_starts(&c, alg, o, x0);
+	scaled_of(c, start, x0);
+	res = run_starts(c, alg, o, x0);
 	memset(out, 0, sizeof *out);
-	out->nvar = c.n;
+	out->nvar = c->n;
 	out->cost0 = r0.total;
-	out->evals = c.evals;
-	out->interrupted = c.stopped;
-	out->reason = reason_of(res, c.stopped);
-	out->starts = c.nstarts;
-	out->best_start = c.best_start + 1;
-	out->best = c.have_best ? c.best_d : *start;
-	out->feasible = c.have_best;
-	out->cost = c.have_best ? c.best : r0.total;
-	c.d = out->best;
-	for (int i = 0; i < c.n; i++)
-		x0[i] = (*v3_at(&c.d.g.pt[c.pt[i]], c.axis[i]) - c.lo[i]) / (c.hi[i] - c.lo[i]);
-	c.ncache = 0;
-	out->viol = violation(&c, x0);
+	out->evals = c->evals;
+	out->interrupted = c->stopped;
+	out->reason = reason_of(res, c->stopped);
+	out->starts = c->nstarts;
+	out->best_start = c->best_start + 1;
+	out->best = c->have_best ? c->best_d : *start;
+	out->feasible = c->have_best;
+	out->cost = c->have_best ? c->best : r0.total;
+	c->d = out->best;
+	scaled_of(c, &out->best, x0);
+	c->ncache = 0;
+	out->viol = violation(c, x0);
 	out->seconds = now() - t0;
-	report(&c, out->cost, out->viol, 1);
+	report(c, out->cost, out->viol, 1);
 	return 0;
+}
+
+/* The run's state lives on the heap, one per call: runs may nest or run
+ * side by side (the topology comparison, sensitivity studies). */
+int optim_run(const struct design *start, const struct optim_opts *o,
+              const struct optim_cb *cb, struct optim_result *out, const char **why)
+{
+	struct ctx *c = xcalloc(1, sizeof *c);
+	int rc;
+
+	c->cb = cb;
+	rc = run(c, start, o, out, why);
+	free(c);
+	return rc;
 }

@@ -194,6 +194,17 @@ static int secant(const struct steer_rig *s, double travel, int dir, double sgn,
 	return 0;
 }
 
+const char *steer_full_lock(const struct steer_rig *s, int dir, double *rack)
+{
+	double din, dout;
+
+	if (steer_lock_angles(s, &din, &dout) != 0)
+		return "turn-radius is too small for this track, wheelbase and rear-cg";
+	if (steer_rack_for_inner(s, 0, dir, din, rack) != SOLVE_OK)
+		return "the full-lock inner angle cannot be reached";
+	return NULL;
+}
+
 enum solve_status steer_rack_for_inner(const struct steer_rig *s, double travel, int dir,
                                        double d_in, double *rack)
 {

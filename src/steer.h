@@ -73,6 +73,11 @@ int steer_lock_angles(const struct steer_rig *s, double *d_in, double *d_out);
 enum solve_status steer_rack_for_inner(const struct steer_rig *s, double travel, int dir,
                                        double d_in, double *rack);
 
+/* Full lock of a left (dir > 0) or right (dir < 0) turn at travel 0: the
+ * rack travel at which the inner wheel reaches the full-lock angle of
+ * steer_lock_angles.  Returns NULL, or a static reason there is none. */
+const char *steer_full_lock(const struct steer_rig *s, int dir, double *rack);
+
 /* The steering-wheel angle (deg, + turning left) at a rack travel (mm):
  * rack / pinion radius, the pinion turning with the wheel (thesis eq. 4-3,
  * s_R = r_p theta_p). */

@@ -7,6 +7,7 @@
  * against the mechanism (links of 100s of mm) and large against the
  * solver's noise (1e-12 deg), and the tests check it against twice the
  * step.  No I/O. */
+#include "evaluate.h"
 #include "study.h"
 
 #include <math.h>
@@ -102,15 +103,7 @@ static int tol_check(const struct tol_spec *sp, const char **why)
 
 static int breaks_constraints(const struct design *d)
 {
-	double st[ST_COUNT];
-
-	if (d->prob.ncons == 0)
-		return 0;
-	cost_statics(d, st);
-	for (int i = 0; i < d->prob.ncons; i++)
-		if (constraint_violation_at(d, &d->prob.cons[i], st) > 0)
-			return 1;
-	return 0;
+	return problem_violation(d) > 0;
 }
 
 static void one_sample(const struct design *d, const struct tol_spec *sp, size_t i,

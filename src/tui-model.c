@@ -6,6 +6,7 @@
  * warnings (`check`) and the samples of the curve panel.  Reads the session, never writes the design
  * and never reports to the session's sink: a design that cannot be solved
  * or a pose that cannot be reached becomes a reason in the model. */
+#include "evaluate.h"
 #include "tui-model.h"
 
 #include <math.h>

@@ -19,8 +19,9 @@
 : "${srcdir:?srcdir must name the source tree}"
 . "${srcdir:-.}/tests/tap.sh"
 
-# "graph: members" of each cycle not broken yet, and why.
-KNOWN='module: cost design metric|engine: issue 10 splits the cost into evaluation and problem'
+# "graph: members|why" of each cycle not broken yet, '|'-separated; none
+# today (the last, cost <-> design <-> metric, went with the cost split).
+KNOWN=''
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/cycles.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT HUP INT TERM
@@ -94,7 +95,7 @@ for g in include module; do
 done
 
 # Every known cycle is still there (else drop it from KNOWN).
-echo "$KNOWN" | tr '|' '\n' | paste - - | while IFS="$(printf '\t')" read -r k _; do
+[ -z "$KNOWN" ] || echo "$KNOWN" | tr '|' '\n' | paste - - | while IFS="$(printf '\t')" read -r k _; do
 	g=${k%%:*}
 	grep -qx "${k#*: }" "$tmp/$g.cycles"
 	echo "$? $k"

@@ -11,6 +11,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "evaluate.h"
 #include "cost.h"
 #include "design.h"
 #include "presets-read.h"

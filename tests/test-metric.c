@@ -12,6 +12,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "evaluate.h"
 #include "cost.h"
 #include "design.h"
 #include "metric.h"

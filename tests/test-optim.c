@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "evaluate.h"
 #include "cmd.h"
 #include "optim.h"
 #include "preset.h"

@@ -1,0 +1,39 @@
+/* problem.h - the optimizer's problem statement: the free coordinates,
+ * their bounds, the constraints and the keep-tie-rod condition.
+ *
+ * A plain value held by the design (design.h).  Evaluating an operand or
+ * a constraint needs the design and is evaluate.h's.  No I/O. */
+#ifndef HP_PROBLEM_H
+#define HP_PROBLEM_H
+
+#include "cost.h"
+#include "geom.h"
+
+#define CONSTRAINT_MAX 32
+
+/* An operand of a constraint: a coordinate, a number, a design static
+ * (cost.h), or a metric (metric.h). */
+enum operand_kind { OPD_COORD, OPD_NUMBER, OPD_STATIC, OPD_METRIC };
+
+struct operand {
+	enum operand_kind kind;
+	int pt, axis;                /* OPD_COORD */
+	double value;                /* OPD_NUMBER */
+	enum static_id id;           /* OPD_STATIC */
+	int metric;                  /* OPD_METRIC: an enum metric_id */
+};
+
+struct constraint { struct operand lhs, rhs; int less; }; /* lhs < rhs, or lhs > rhs */
+
+struct problem {
+	unsigned char free[PT_COUNT][3];
+	double lo[PT_COUNT][3], hi[PT_COUNT][3];
+	int ncons;
+	struct constraint cons[CONSTRAINT_MAX];
+	int keep_tie_rod;            /* eq. 5-14: |B B0| stays at its length at the start */
+};
+
+
+void problem_init(struct problem *p);
+
+#endif
