@@ -28,7 +28,8 @@ int coord_parse(struct session *s, const char *text, int *pt, int *axis)
 	memcpy(name, text, n);
 	name[n] = '\0';
 	if ((*pt = geom_point_find(name)) < 0)
-		return session_err(s, "unknown point '%.20s'; expected one of A B C C0 D E F G B0 P", name);
+		return session_err(s, "unknown point '%.20s'; expected one of %s", name,
+		                   geom_point_list());
 	if (dot) {
 		const char *a = dot + 1;
 		if (strlen(a) != 1 || !strchr("xyzXYZ", *a))

@@ -2,7 +2,7 @@
  * text of export points.
  *
  * The format is one header line, name,x,y,z, then one row per point: its
- * name (A B C C0 D E F G B0 P) and coordinates in mm, in the hard-point
+ * name (geom_point_list: A B C C0 D E F G B0 P L L0 K S S0) and coordinates in mm, in the hard-point
  * frame.  Blank lines and lines starting with # are skipped, CR LF line
  * ends and spaces around fields are allowed.  An import checks every row
  * before it sets any point. */
@@ -63,7 +63,8 @@ static int parse_row(struct session *s, char *line, struct row *r, const int *se
 	if (n != 4)
 		return session_err(s, "expected 4 fields (name,x,y,z), got %d", n);
 	if ((r->pt = geom_point_find(f[0])) < 0)
-		return session_err(s, "unknown point '%.40s'; expected one of A B C C0 D E F G B0 P", f[0]);
+		return session_err(s, "unknown point '%.40s'; expected one of %s", f[0],
+		                   geom_point_list());
 	if (seen[r->pt])
 		return session_err(s, "point %s is given twice (first on line %d)", geom_point_name(r->pt),
 		                   seen[r->pt]);

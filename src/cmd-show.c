@@ -16,8 +16,8 @@ static int show_points(struct session *s)
 	            g->frame.out > 0 ? "+y" : "-y", g->frame.side == SIDE_LEFT ? "left" : "right");
 	session_out(s, "      %10s %10s %10s\n", "x", "y", "z");
 	for (int i = 0; i < PT_COUNT; i++) {
-		if (!geom_has(g, i) && !kind_uses(g->kind, i))
-			continue;
+		if (!geom_has(g, i) && (!kind_uses(g->kind, i) || kind_accessory(i)))
+			continue; /* not used, or an accessory's point not given */
 		if (geom_has(g, i))
 			session_out(s, "  %-3s %10.3f %10.3f %10.3f  %s\n", geom_point_name(i), g->pt[i].x,
 			            g->pt[i].y, g->pt[i].z, kind_point_summary(g->kind, i));

@@ -16,9 +16,16 @@ enum geom_kind {
 	GEOM_NKINDS
 };
 
-/* Hard points, thesis names (chapter 3, Figures 11 and 13). */
+/* Hard points, thesis names (chapter 3, Figures 11 and 13), then the
+ * optional points of the accessories, which no kind requires and the
+ * mechanism does not need (kind.h, KIND_ACCESSORIES): the anti-roll bar's
+ * drop-link attachment L on the suspension, the end L0 of its lever (the
+ * link's other end) and a point K of the bar's axis on the body (thesis
+ * 3.6, help arb), and the spring/damper's ends S (on the suspension) and
+ * S0 (on the body, help spring). */
 enum geom_pt {
-	PT_A, PT_B, PT_C, PT_C0, PT_D, PT_E, PT_F, PT_G, PT_B0, PT_P, PT_COUNT
+	PT_A, PT_B, PT_C, PT_C0, PT_D, PT_E, PT_F, PT_G, PT_B0, PT_P,
+	PT_L, PT_L0, PT_K, PT_S, PT_S0, PT_COUNT
 };
 
 enum geom_side { SIDE_LEFT, SIDE_RIGHT };

@@ -65,9 +65,27 @@ int kind_requires(enum geom_kind k, int pt)
 	return pt >= 0 && pt < PT_COUNT && (kind_get(k)->required & BIT(pt)) != 0;
 }
 
+int kind_accessory(int pt)
+{
+	return pt >= 0 && pt < PT_COUNT && (KIND_ACCESSORY_POINTS & BIT(pt)) != 0;
+}
+
+static const char *const accessory_summary[PT_COUNT] = {
+	[PT_L] = "anti-roll bar drop-link attachment (optional; arb-carrier)",
+	[PT_L0] = "anti-roll bar lever end, the drop link's top (optional)",
+	[PT_K] = "point on the anti-roll bar's axis, on the body (optional)",
+	[PT_S] = "spring/damper end on the suspension (optional; spring-carrier)",
+	[PT_S0] = "spring/damper end on the body (optional)",
+};
+
 const char *kind_point_summary(enum geom_kind k, int pt)
 {
-	const char *s = pt >= 0 && pt < PT_COUNT ? kind_get(k)->point_summary[pt] : NULL;
+	const char *s = NULL;
+	if (pt >= 0 && pt < PT_COUNT) {
+		s = kind_get(k)->point_summary[pt];
+		if (!s)
+			s = accessory_summary[pt];
+	}
 	return s ? s : "";
 }
 

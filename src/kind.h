@@ -21,7 +21,7 @@ struct kind {
 	unsigned used, required;       /* bit masks over enum geom_pt */
 	unsigned chassis;              /* the pivots on the body, of those used */
 	unsigned own;                  /* its own points; the rest are shared (equiv.h) */
-	const char *point_summary[PT_COUNT];
+	const char *point_summary[PT_COUNT]; /* NULL: the common accessory summary */
 	enum geom_pt axis_top;         /* the point reports name as the axis top */
 	/* Checks beyond "required points defined, finite, radius > 0":
 	 * NULL if fine, else a static one-line reason. */
@@ -55,6 +55,14 @@ struct kind {
 	const char *(*equiv)(const struct equiv_ctx *x, struct geom *dst);
 };
 
+/* The accessories' points (geom.h): every kind uses them, none requires
+ * them, and the solve never reads them; `show points` lists them only
+ * when defined.  Their summaries are common to the kinds (kind.c). */
+#define KIND_ACCESSORY_POINTS ((1u << PT_L) | (1u << PT_L0) | (1u << PT_K) | (1u << PT_S) | \
+                               (1u << PT_S0))
+/* The body-side accessory points, for a kind's chassis mask. */
+#define KIND_ACCESSORY_CHASSIS ((1u << PT_K) | (1u << PT_S0))
+
 #define KIND(e, v) extern const struct kind v;
 #include "kind-list.h"
 #undef KIND
@@ -69,6 +77,8 @@ const char *kind_list(void);
 
 int kind_uses(enum geom_kind k, int pt);
 int kind_requires(enum geom_kind k, int pt);
+/* 1 if pt is one of the accessories' points (KIND_ACCESSORY_POINTS). */
+int kind_accessory(int pt);
 const char *kind_point_summary(enum geom_kind k, int pt);
 /* The points kind k can do without, as "F and G" (for messages). */
 const char *kind_optional_list(enum geom_kind k);
