@@ -25,7 +25,7 @@ libengine_a_SOURCES = \
 	src/rig.h src/solve.h src/solve.c src/kind-list.h src/kind.h src/kind.c src/arm.h src/arm.c \
 	src/kind-macpherson.c src/kind-wishbone.c src/equiv.h src/equiv.c \
 	src/charac.h src/charac.c src/sweep.h src/sweep.c \
-	src/design.h src/design.c src/steer.h src/steer.c src/vehicle.h src/axle.h src/axle.c \
+	src/design.h src/design.c src/steer.h src/steer.c src/vehicle.h src/vehicle.c src/axle.h src/axle.c \
 	src/velocity.h src/velocity.c src/roll.h src/roll.c src/lookup.h src/lookup.c
 
 # The command layer: the language, reports and files; no terminal code.
@@ -103,18 +103,21 @@ EXTRA_DIST = bootstrap presets/embed.sh README.md HACKING NEWS LICENSE .ci/run d
 	studies/family.hp studies/sports.hp studies/suv.hp studies/dynamics.hp \
 	$(wildcard $(srcdir)/docs/figures/*.png) studies/fan-out.sh
 
-# Tests: unit tests link the engine alone; the rest drive the program.
+# Tests: unit tests link the engine alone, or with the command layer when
+# they read presets through the program's loader (tests/preset-load.h);
+# the rest drive the program.
+PRESET_LOAD_LIBS = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
 check_PROGRAMS = tests/test-solve tests/test-steer
-tests_test_solve_SOURCES = tests/test-solve.c tests/tap.h tests/presets-read.h
-tests_test_solve_LDADD = libengine.a
-tests_test_steer_SOURCES = tests/test-steer.c tests/tap.h tests/presets-read.h
-tests_test_steer_LDADD = libengine.a
+tests_test_solve_SOURCES = tests/test-solve.c tests/tap.h tests/preset-load.h
+tests_test_solve_LDADD = $(PRESET_LOAD_LIBS)
+tests_test_steer_SOURCES = tests/test-steer.c tests/tap.h tests/preset-load.h
+tests_test_steer_LDADD = $(PRESET_LOAD_LIBS)
 
 TESTS = tests/test-solve tests/test-steer
 # --- steering ratio and column dynamics tests ---
 check_PROGRAMS += tests/test-ratio
-tests_test_ratio_SOURCES = tests/test-ratio.c tests/tap.h tests/presets-read.h
-tests_test_ratio_LDADD = libengine.a
+tests_test_ratio_SOURCES = tests/test-ratio.c tests/tap.h tests/preset-load.h
+tests_test_ratio_LDADD = $(PRESET_LOAD_LIBS)
 TESTS += tests/test-ratio
 check_PROGRAMS += tests/test-dynamics
 tests_test_dynamics_SOURCES = tests/test-dynamics.c tests/tap.h
@@ -155,8 +158,8 @@ EXTRA_DIST += tests/tui.sh
 CLEANFILES += bench/tui-frame$(EXEEXT)
 # --- cost and optimizer tests ---
 check_PROGRAMS += tests/test-cost
-tests_test_cost_SOURCES = tests/test-cost.c tests/tap.h tests/presets-read.h
-tests_test_cost_LDADD = libengine.a
+tests_test_cost_SOURCES = tests/test-cost.c tests/tap.h tests/preset-load.h
+tests_test_cost_LDADD = $(PRESET_LOAD_LIBS)
 TESTS += tests/test-cost
 check_PROGRAMS += tests/test-optim
 tests_test_optim_SOURCES = tests/test-optim.c tests/tap.h
@@ -164,22 +167,22 @@ tests_test_optim_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
 TESTS += tests/test-optim
 # --- study tests ---
 check_PROGRAMS += tests/test-metric
-tests_test_metric_SOURCES = tests/test-metric.c tests/tap.h tests/presets-read.h
-tests_test_metric_LDADD = libengine.a
+tests_test_metric_SOURCES = tests/test-metric.c tests/tap.h tests/preset-load.h
+tests_test_metric_LDADD = $(PRESET_LOAD_LIBS)
 TESTS += tests/test-metric
 # --- vehicle-level kinematics tests ---
 check_PROGRAMS += tests/test-vehicle
-tests_test_vehicle_SOURCES = tests/test-vehicle.c tests/tap.h
-tests_test_vehicle_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
+tests_test_vehicle_SOURCES = tests/test-vehicle.c tests/tap.h tests/preset-load.h
+tests_test_vehicle_LDADD = $(PRESET_LOAD_LIBS)
 TESTS += tests/test-vehicle
 # --- the other topology as an equivalent design ---
 check_PROGRAMS += tests/test-equiv
-tests_test_equiv_SOURCES = tests/test-equiv.c tests/tap.h
-tests_test_equiv_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
+tests_test_equiv_SOURCES = tests/test-equiv.c tests/tap.h tests/preset-load.h
+tests_test_equiv_LDADD = $(PRESET_LOAD_LIBS)
 TESTS += tests/test-equiv
 check_PROGRAMS += tests/test-study
-tests_test_study_SOURCES = tests/test-study.c tests/tap.h tests/presets-read.h
-tests_test_study_LDADD = libengine.a
+tests_test_study_SOURCES = tests/test-study.c tests/tap.h tests/preset-load.h
+tests_test_study_LDADD = $(PRESET_LOAD_LIBS)
 TESTS += tests/test-study tests/study.sh
 EXTRA_DIST += tests/study.sh
 # --- suites: fast and slow ---

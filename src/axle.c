@@ -3,25 +3,20 @@
 
 #include <string.h>
 
-struct vehicle vehicle_of(const struct geom *g)
-{
-	struct vehicle v = { geom_track(g), g->centre_y, g->wheelbase, g->turn_radius,
-	                     g->rear_to_cg };
-	return v;
-}
-
-enum solve_status axle_setup(struct axle *a, const struct geom *g, const char **why)
+enum solve_status axle_setup(struct axle *a, const struct geom *g, const struct vehicle *v,
+                             const char **why)
 {
 	struct geom m;
 	enum solve_status st;
 
 	memset(a, 0, sizeof *a);
 	a->mod = g->frame.side == SIDE_LEFT ? WHEEL_LEFT : WHEEL_RIGHT;
-	geom_mirror(g, &m);
-	if ((st = solve_setup(&a->wheel[a->mod], g, why)) != SOLVE_OK ||
-	    (st = solve_setup(&a->wheel[1 - a->mod], &m, why)) != SOLVE_OK)
+	geom_mirror(g, v->centre_y, &m);
+	if ((st = solve_setup(&a->wheel[a->mod], g, v, why)) != SOLVE_OK ||
+	    (st = solve_setup(&a->wheel[1 - a->mod], &m, v, why)) != SOLVE_OK)
 		return st;
-	a->veh = vehicle_of(g);
+	a->veh = *v;
+	a->veh.track = vehicle_track(v, g);
 	a->patch_w = v3_dist(a->wheel[0].T0, a->wheel[1].T0);
 	return SOLVE_OK;
 }

@@ -15,14 +15,15 @@ enum { WHEEL_LEFT, WHEEL_RIGHT };
 
 struct axle {
 	struct rig wheel[2];   /* [WHEEL_LEFT], [WHEEL_RIGHT] */
-	struct vehicle veh;
+	struct vehicle veh;    /* the car, its track resolved (vehicle_track) */
 	int mod;               /* the wheel whose points the design gives */
 	double patch_w;        /* W: contact-patch distance at design, mm */
 };
 
-/* Prepare both wheels of g.  Returns SOLVE_OK or the failure; *why as for
- * solve_setup. */
-enum solve_status axle_setup(struct axle *a, const struct geom *g, const char **why);
+/* Prepare both wheels of g on vehicle v.  Returns SOLVE_OK or the
+ * failure; *why as for solve_setup. */
+enum solve_status axle_setup(struct axle *a, const struct geom *g, const struct vehicle *v,
+                             const char **why);
 
 /* Both wheels, the left at travel_left and the right at travel_right (mm,
  * + bump), at one rack travel (mm).  warm: NULL or an array of 2.  out[i]

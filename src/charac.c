@@ -121,6 +121,7 @@ static void wheel_terms(const struct rig *r, const struct chain *c, double *v)
 static void velocity_terms(const struct rig *r, const struct chain *c, struct charac *out)
 {
 	const struct geom *g = &r->g;
+	const struct vehicle *veh = &r->veh;
 	double *v = out->v;
 	struct vstate s;
 	struct vpt f, sv, arm;
@@ -133,11 +134,11 @@ static void velocity_terms(const struct rig *r, const struct chain *c, struct ch
 	v[CH_FVSA] = vpt_dist(f, s.T.y, s.T.z);
 	vpt_coords(sv, s.T.x, s.T.z, &v[CH_SVIC_X], &v[CH_SVIC_Z]);
 	v[CH_SVSA] = vpt_dist(sv, s.T.x, s.T.z);
-	v[CH_ANTI_DIVE] = vel_anti_pct(vel_anti_tan(&s, g->frame.fwd, g->brakes_inboard),
-	                               g->brake_front, g->wheelbase, g->cg_height);
-	if (g->front_driven)
-		v[CH_ANTI_LIFT] = vel_anti_pct(vel_anti_tan(&s, g->frame.fwd, 1), 1.0, g->wheelbase,
-		                               g->cg_height);
+	v[CH_ANTI_DIVE] = vel_anti_pct(vel_anti_tan(&s, g->frame.fwd, veh->brakes_inboard),
+	                               veh->brake_front, veh->wheelbase, veh->cg_height);
+	if (veh->front_driven)
+		v[CH_ANTI_LIFT] = vel_anti_pct(vel_anti_tan(&s, g->frame.fwd, 1), 1.0, veh->wheelbase,
+		                               veh->cg_height);
 	out->rc = vel_rc_line(&s);
 	if (vel_arm_fvic(r, c, &arm)) {
 		vpt_coords(arm, s.T.y, s.T.z, &v[CH_ARM_FVIC_Y], &v[CH_ARM_FVIC_Z]);
@@ -156,11 +157,11 @@ void charac_pair(const struct rig *r, struct charac *c, const struct charac *oth
 	c->v[CH_RC_HEIGHT] = c->v[CH_RC_LATERAL] = c->v[CH_ARM_RC_HEIGHT] = NAN;
 	if (c->status != SOLVE_OK || !o || o->status != SOLVE_OK)
 		return;
-	b = other ? other->rc : vline_mirror(mirror_of->rc, g->centre_y);
-	barm = other ? other->rc_arm : vline_mirror(mirror_of->rc_arm, g->centre_y);
-	vel_roll_centre(c->rc, b, g->centre_y, left, &c->v[CH_RC_HEIGHT], &c->v[CH_RC_LATERAL]);
+	b = other ? other->rc : vline_mirror(mirror_of->rc, r->veh.centre_y);
+	barm = other ? other->rc_arm : vline_mirror(mirror_of->rc_arm, r->veh.centre_y);
+	vel_roll_centre(c->rc, b, r->veh.centre_y, left, &c->v[CH_RC_HEIGHT], &c->v[CH_RC_LATERAL]);
 	if (r->kind->upper_plane) /* the arm construction exists */
-		vel_roll_centre(c->rc_arm, barm, g->centre_y, left, &c->v[CH_ARM_RC_HEIGHT], &lat);
+		vel_roll_centre(c->rc_arm, barm, r->veh.centre_y, left, &c->v[CH_ARM_RC_HEIGHT], &lat);
 }
 
 void charac_compute(const struct rig *r, const struct pose *p, struct charac *out)

@@ -109,7 +109,7 @@ static int sweep_roll(struct session *s, int argc, char **argv)
 		return session_err(s, "expected roll FROM TO STEP (deg) [rack VALUE]");
 	if (!((n = sweep_count(&rg)) > 0 && n <= 10001) || fabs(rg.from) >= 45 || fabs(rg.to) >= 45)
 		return session_err(s, "the roll range must be within -45 to 45 deg, at most 10001 angles");
-	if (steer_setup(&sr, &s->d.g, &s->d.steer, &why) != SOLVE_OK)
+	if (steer_setup(&sr, &s->d.g, &s->d.veh, &s->d.steer, &why) != SOLVE_OK)
 		return session_err(s, "the design cannot be solved: %s", why ? why : "?");
 	rows = xmalloc(n * sizeof *rows);
 	for (size_t i = 0; i < n; i++)

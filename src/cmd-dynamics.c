@@ -247,7 +247,7 @@ static int run_time(struct session *s, const struct column_model *m, struct dyn_
 
 	if (count > DYN_MAX_SAMPLES)
 		return session_err(s, "dyn-time x dyn-rate gives %.0f samples; at most %d", count, DYN_MAX_SAMPLES);
-	if (steer_setup(&sr, &s->d.g, &s->d.steer, &why) != SOLVE_OK)
+	if (steer_setup(&sr, &s->d.g, &s->d.veh, &s->d.steer, &why) != SOLVE_OK)
 		return session_err(s, "the design cannot be solved: %s", why ? why : "setup failed");
 	r->cap = (size_t)count;
 	r->rows = xrealloc(r->rows, r->cap * sizeof *r->rows);

@@ -468,7 +468,7 @@ static int charac_curves(struct session *s, const struct request *q, const struc
 	struct rig rig;
 	struct charac ref = { .status = SOLVE_OK };
 	const char *why = NULL;
-	enum solve_status st = solve_setup(&rig, &sj->d.g, &why);
+	enum solve_status st = solve_setup(&rig, &sj->d.g, &sj->d.veh, &why);
 	const int ys[MAX_Y] = { q->y, q->y2 };
 	int rc = 0;
 
@@ -543,7 +543,7 @@ static int steer_curve(struct session *s, const struct request *q, const struct 
 	double *pts, lock;
 	struct solve_warm w[2] = { { 0 }, { 0 } };
 	const char *why = NULL;
-	enum solve_status st = steer_setup(&sr, &sj->d.g, &s->d.steer, &why); /* one target */
+	enum solve_status st = steer_setup(&sr, &sj->d.g, &sj->d.veh, &s->d.steer, &why); /* one target */
 	char title[240];
 	struct figure_curve *c;
 
@@ -600,7 +600,7 @@ static void steer_refs(const struct design *d, struct figure *f)
 		{ TARGET_ACKERMANN, "Ackermann", 1 }, { TARGET_ANTI, "anti-Ackermann", 3 },
 		{ TARGET_PARALLEL, "parallel", 2 },
 	};
-	double w = geom_track(&d->g), l = d->g.wheelbase, top = figure_max_x(f);
+	double w = vehicle_track(&d->veh, &d->g), l = d->veh.wheelbase, top = figure_max_x(f);
 	const struct steer_spec *sp = &d->steer;
 	char title[120];
 
@@ -676,7 +676,7 @@ static void labels(const struct request *q, const struct subject *sj, struct fig
 		         charac_info(q->y2)->name, charac_info(q->y2)->summary);
 	else
 		snprintf(f->subtitle, sizeof f->subtitle, "target %s; track %.1f mm, wheelbase %.1f mm",
-		         steer_target_name(d->steer.target), geom_track(&d->g), d->g.wheelbase);
+		         steer_target_name(d->steer.target), vehicle_track(&d->veh, &d->g), d->veh.wheelbase);
 	if (q->title)
 		snprintf(f->title, sizeof f->title, "%s", q->title);
 }

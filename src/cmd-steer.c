@@ -52,7 +52,7 @@ int cmd_target(struct session *s, int argc, char **argv)
 static int steer_rig(struct session *s, struct steer_rig *sr)
 {
 	const char *why = NULL;
-	enum solve_status st = steer_setup(sr, &s->d.g, &s->d.steer, &why);
+	enum solve_status st = steer_setup(sr, &s->d.g, &s->d.veh, &s->d.steer, &why);
 	if (st != SOLVE_OK)
 		return session_err(s, "the design cannot be solved: %s", why ? why : solve_reason(st));
 	return 0;

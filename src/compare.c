@@ -64,7 +64,7 @@ static void left_lock(const struct design *d, double *v)
 
 	for (int i = 0; i < LOCK_N; i++)
 		v[i] = NAN;
-	if (steer_setup(&sr, &d->g, &d->steer, NULL) != SOLVE_OK ||
+	if (steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL) != SOLVE_OK ||
 	    steer_full_lock(&sr, 1, &rack) != NULL ||
 	    steer_solve(&sr, 0, rack, NULL, &p) != SOLVE_OK)
 		return;
@@ -87,7 +87,7 @@ static int measure(const struct design *d, const struct design *ref, struct side
 	struct sweep_spec rk = { SWEEP_RACK, { 0, 0, 1 }, ref->rack };
 	int rc = -1;
 
-	if (solve_setup(&r, &d->g, why) != SOLVE_OK)
+	if (solve_setup(&r, &d->g, &d->veh, why) != SOLVE_OK)
 		return -1;
 	solve_pose(&r, 0, 0, NULL, &p);
 	charac_compute(&r, &p, &c);

@@ -7,6 +7,7 @@ void design_init(struct design *d)
 {
 	memset(d, 0, sizeof *d);
 	geom_init(&d->g);
+	vehicle_init(&d->veh);
 	d->travel = (struct range){ -80, 80, 10 };
 	d->rack = (struct range){ -60, 60, 10 };
 	d->steer = (struct steer_spec){ .target = TARGET_ACKERMANN, .blend_lo = 6, .blend_hi = 10,

@@ -12,9 +12,11 @@
 #include "geom.h"
 #include "steer.h"
 #include "sweep.h"
+#include "vehicle.h"
 
 struct design {
-	struct geom g;
+	struct geom g;          /* the wheel's geometry */
+	struct vehicle veh;     /* the car around it */
 	struct range travel;   /* default wheel-travel sweep, mm */
 	struct range rack;     /* default rack-travel sweep, mm */
 	struct steer_spec steer; /* the steering target */

@@ -20,12 +20,17 @@ static double line_dist(vec3 x, vec3 q, vec3 k)
 	return v3_norm(v3_sub(d, v3_scale(k, v3_dot(d, k))));
 }
 
-/* Solve g at design: its chain and velocity state.  NULL or why not. */
+/* Solve g at design: its chain and velocity state.  NULL or why not.
+ * The velocity state is the wheel's alone: any vehicle serves. */
 static const char *at_design(const struct geom *g, struct pose *p, struct vstate *vs)
 {
 	struct rig r;
+	struct vehicle v;
 	const char *why = NULL;
-	enum solve_status st = solve_setup(&r, g, &why);
+	enum solve_status st;
+
+	vehicle_init(&v);
+	st = solve_setup(&r, g, &v, &why);
 
 	if (st != SOLVE_OK)
 		return why ? why : solve_reason(st);

@@ -13,7 +13,7 @@ void cost_eval(const struct design *d, struct cost_result *out)
 	struct steer_rig sr;
 	const char *why = NULL;
 
-	if (steer_setup(&sr, &d->g, &d->steer, &why) != SOLVE_OK) {
+	if (steer_setup(&sr, &d->g, &d->veh, &d->steer, &why) != SOLVE_OK) {
 		memset(out, 0, sizeof *out);
 		out->why = why ? why : "the design cannot be solved";
 		return;
@@ -25,7 +25,7 @@ void cost_statics(const struct design *d, double out[ST_COUNT])
 {
 	struct steer_rig sr;
 
-	if (steer_setup(&sr, &d->g, &d->steer, NULL) == SOLVE_OK) {
+	if (steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL) == SOLVE_OK) {
 		cost_statics_rig(&sr, out);
 		return;
 	}
@@ -92,7 +92,7 @@ double problem_violation(const struct design *d)
 
 	if (d->prob.ncons == 0)
 		return 0;
-	have = steer_setup(&sr, &d->g, &d->steer, NULL) == SOLVE_OK;
+	have = steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL) == SOLVE_OK;
 	if (have)
 		cost_statics_rig(&sr, st);
 	else

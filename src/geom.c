@@ -47,13 +47,6 @@ void geom_init(struct geom *g)
 	g->frame.fwd = -1;
 	g->frame.out = +1;
 	g->frame.side = SIDE_RIGHT;
-	g->wheelbase = 2500.0;
-	g->turn_radius = 5500.0;
-	g->rear_to_cg = 1250.0;
-	g->cg_height = 550.0;
-	g->brake_front = 0.7;
-	g->brakes_inboard = 0;
-	g->front_driven = 1;
 }
 
 int geom_has(const struct geom *g, int pt)
@@ -73,21 +66,14 @@ void geom_clear_point(struct geom *g, int pt)
 	g->has &= ~BIT(pt);
 }
 
-double geom_track(const struct geom *g)
-{
-	if (g->track > 0)
-		return g->track;
-	return 2.0 * fabs(g->pt[PT_P].y - g->centre_y);
-}
-
 vec3 geom_fwd(const struct geom *g) { return v3(g->frame.fwd, 0, 0); }
 vec3 geom_out(const struct geom *g) { return v3(0, g->frame.out, 0); }
 
-void geom_mirror(const struct geom *src, struct geom *dst)
+void geom_mirror(const struct geom *src, double centre_y, struct geom *dst)
 {
 	*dst = *src;
 	for (int i = 0; i < PT_COUNT; i++)
-		dst->pt[i].y = 2.0 * src->centre_y - src->pt[i].y;
+		dst->pt[i].y = 2.0 * centre_y - src->pt[i].y;
 	dst->frame.out = -src->frame.out;
 	dst->frame.side = src->frame.side == SIDE_LEFT ? SIDE_RIGHT : SIDE_LEFT;
 }

@@ -1,4 +1,6 @@
-/* geom.h - the design: topology, hard points, wheel and vehicle data.
+/* geom.h - the geometry of one wheel's suspension: topology, hard points,
+ * wheel data and the frame they are given in (the car around it is
+ * struct vehicle, vehicle.h).
  *
  * A plain value type the whole program shares.  Hard points are stored in
  * the hard-point frame the user types them in; the frame record says how the
@@ -43,15 +45,6 @@ struct geom {
 	double radius;           /* loaded wheel radius R, mm */
 	double camber0, toe0;    /* static camber and toe at design, deg */
 	struct geom_frame frame;
-	double track;            /* mm; 0 = from the geometry (2 |P.y - centre|) */
-	double centre_y;         /* y of the vehicle centre plane, mm */
-	double wheelbase;        /* mm */
-	double turn_radius;      /* minimum turning radius, mm (at the CG) */
-	double rear_to_cg;       /* rear axle to CG, longitudinal, mm */
-	double cg_height;        /* centre of mass above the ground, mm */
-	double brake_front;      /* front axle's share of the braking force, 0..1 */
-	int brakes_inboard;      /* 1: front brakes on the body, torque through the shafts */
-	int front_driven;        /* 1: the front axle is driven */
 };
 
 /* Name <-> index of hard points.  geom_point_find returns -1 if unknown;
@@ -67,15 +60,13 @@ int geom_has(const struct geom *g, int pt);
 void geom_set_point(struct geom *g, int pt, vec3 p);
 void geom_clear_point(struct geom *g, int pt);
 
-/* The track the steering and statics use: the setting, or from geometry. */
-double geom_track(const struct geom *g);
-
 /* Unit vectors of the vehicle in the hard-point frame. */
 vec3 geom_fwd(const struct geom *g);
 vec3 geom_out(const struct geom *g);
 
-/* The same design with every point mirrored in the vehicle centre plane:
- * the other wheel of the axle, in the same hard-point frame. */
-void geom_mirror(const struct geom *src, struct geom *dst);
+/* The same design with every point mirrored in the plane y = centre_y
+ * (the vehicle centre plane): the other wheel of the axle, in the same
+ * hard-point frame. */
+void geom_mirror(const struct geom *src, double centre_y, struct geom *dst);
 
 #endif

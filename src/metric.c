@@ -218,7 +218,7 @@ int metric_eval(const struct design *d, metric_set want, double out[MT_COUNT], c
 	const char *w = NULL;
 	int bad = 0;
 
-	if (steer_setup(&sr, &d->g, &d->steer, &w) == SOLVE_OK)
+	if (steer_setup(&sr, &d->g, &d->veh, &d->steer, &w) == SOLVE_OK)
 		return metric_eval_rig(d, &sr, want, out, why);
 	if (!w)
 		w = "the design cannot be solved";

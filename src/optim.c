@@ -73,7 +73,7 @@ static const struct point *point_at(struct ctx *c, const double *x, struct cost_
 		c->ncache++;
 	memcpy(q->x, x, (size_t)c->n * sizeof *x);
 	apply(c, x);
-	if (steer_setup(&sr, &c->d.g, &c->d.steer, &why) != SOLVE_OK) {
+	if (steer_setup(&sr, &c->d.g, &c->d.veh, &c->d.steer, &why) != SOLVE_OK) {
 		q->cost = NAN;
 		for (int i = 0; i < c->d.prob.ncons; i++)
 			q->cons[i] = 1e6;

@@ -6,6 +6,7 @@
 #include "param.h"
 
 #define G(f) offsetof(struct design, g.f)
+#define V(f) offsetof(struct design, veh.f)
 #define D(f) offsetof(struct design, f)
 
 /* P_CHOICE fields are int-sized: enums here are ints. */
@@ -38,15 +39,15 @@ static const struct param geometry[] = {
 PARAM_GROUP(geometry_params, "geometry", geometry);
 
 static const struct param vehicle[] = {
-	{ "track", P_TRACK, "mm", 100, 5000, G(track), "vehicle track; auto = twice the wheel centre's distance from the centre plane", NULL },
-	{ "centre", P_NUMBER, "mm", -1e5, 1e5, G(centre_y), "y of the vehicle centre plane in the hard-point frame", NULL },
-	{ "wheelbase", P_NUMBER, "mm", 100, 10000, G(wheelbase), "vehicle wheelbase", NULL },
-	{ "turn-radius", P_NUMBER, "mm", 1000, 100000, G(turn_radius), "minimum turning radius, measured at the centre of mass", NULL },
-	{ "rear-cg", P_NUMBER, "mm", 0, 10000, G(rear_to_cg), "longitudinal distance from the rear axle to the centre of mass", NULL },
-	{ "cg-height", P_NUMBER, "mm", 100, 3000, G(cg_height), "height of the centre of mass above the ground (anti-dive, anti-lift)", NULL },
-	{ "brake-front", P_NUMBER, "", 0, 1, G(brake_front), "front axle's share of the braking force (anti-dive)", NULL },
-	{ "brakes", P_CHOICE, "", 0, 0, G(brakes_inboard), "front brakes outboard (at the wheel) or inboard (on the body)", brakes },
-	{ "front-driven", P_CHOICE, "", 0, 0, G(front_driven), "the front axle is driven (anti-lift): on or off", on_off },
+	{ "track", P_TRACK, "mm", 100, 5000, V(track), "vehicle track; auto = twice the wheel centre's distance from the centre plane", NULL },
+	{ "centre", P_NUMBER, "mm", -1e5, 1e5, V(centre_y), "y of the vehicle centre plane in the hard-point frame", NULL },
+	{ "wheelbase", P_NUMBER, "mm", 100, 10000, V(wheelbase), "vehicle wheelbase", NULL },
+	{ "turn-radius", P_NUMBER, "mm", 1000, 100000, V(turn_radius), "minimum turning radius, measured at the centre of mass", NULL },
+	{ "rear-cg", P_NUMBER, "mm", 0, 10000, V(rear_to_cg), "longitudinal distance from the rear axle to the centre of mass", NULL },
+	{ "cg-height", P_NUMBER, "mm", 100, 3000, V(cg_height), "height of the centre of mass above the ground (anti-dive, anti-lift)", NULL },
+	{ "brake-front", P_NUMBER, "", 0, 1, V(brake_front), "front axle's share of the braking force (anti-dive)", NULL },
+	{ "brakes", P_CHOICE, "", 0, 0, V(brakes_inboard), "front brakes outboard (at the wheel) or inboard (on the body)", brakes },
+	{ "front-driven", P_CHOICE, "", 0, 0, V(front_driven), "the front axle is driven (anti-lift): on or off", on_off },
 };
 PARAM_GROUP(vehicle_params, "vehicle", vehicle);
 

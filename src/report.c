@@ -131,7 +131,7 @@ static void statics_links(struct session *s, const struct rig *r, const struct p
 	session_out(s, "  contact patch           (%.3f %.3f %.3f)\n", r->T0.x, r->T0.y, r->T0.z);
 	session_out(s, "  patch rise per arm turn %.3f mm/rad\n", r->k0);
 	session_out(s, "vehicle: track %.1f mm, wheelbase %.1f mm, turning radius %.1f mm, rear axle to CG %.1f mm\n",
-	            geom_track(g), g->wheelbase, g->turn_radius, g->rear_to_cg);
+	            vehicle_track(&r->veh, g), r->veh.wheelbase, r->veh.turn_radius, r->veh.rear_to_cg);
 }
 
 int report_statics(struct session *s)

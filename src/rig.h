@@ -6,6 +6,7 @@
 #define HP_RIG_H
 
 #include "geom.h"
+#include "vehicle.h"
 
 struct kind;
 
@@ -48,6 +49,7 @@ struct rig_dw { vec3 n, Cc, r1, r2; double lac2; int sig; };
 
 struct rig {
 	struct geom g;
+	struct vehicle veh;         /* the car: centre plane, CG, brakes (vehicle.h) */
 	const struct kind *kind;    /* the registry entry (kind.h) */
 	vec3 uDE, A0, rA1, rA2;     /* A(theta) = A0 + cos rA1 + sin rA2 */
 	vec3 bB, bC, bP, spin0;     /* body vectors from A at design; spin axis */

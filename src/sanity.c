@@ -194,13 +194,17 @@ int sanity_axis_top(enum geom_kind kind)
 	return kind >= 0 && kind < GEOM_NKINDS ? (int)kind_get(kind)->axis_top : -1;
 }
 
-/* The rig and, when it solves, the design pose. */
+/* The rig and, when it solves, the design pose.  The checks look at the
+ * wheel alone, so any vehicle serves: the default one. */
 static void prepare(const struct geom *g, struct ctx *c)
 {
+	struct vehicle v;
+
 	memset(c, 0, sizeof *c);
+	vehicle_init(&v);
 	c->g = g;
 	c->upper = sanity_axis_top(g->kind);
-	c->set_up = solve_setup(&c->r, g, NULL) == SOLVE_OK;
+	c->set_up = solve_setup(&c->r, g, &v, NULL) == SOLVE_OK;
 	if (!c->set_up || solve_pose(&c->r, 0, 0, NULL, &c->p) != SOLVE_OK)
 		return;
 	c->solved = 1;

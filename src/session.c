@@ -170,7 +170,7 @@ void session_touch(struct session *s)
 const struct rig *session_rig(struct session *s)
 {
 	if (s->rig_gen != s->gen) {
-		s->rig_status = solve_setup(&s->rig, &s->d.g, &s->rig_why);
+		s->rig_status = solve_setup(&s->rig, &s->d.g, &s->d.veh, &s->rig_why);
 		s->rig_gen = s->gen;
 	}
 	if (s->rig_status != SOLVE_OK) {

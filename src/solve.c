@@ -32,7 +32,8 @@ const char *solve_code(enum solve_status s)
 	return s < SOLVE_NSTATUS ? status_text[s].code : "?";
 }
 
-enum solve_status solve_setup(struct rig *r, const struct geom *g, const char **why)
+enum solve_status solve_setup(struct rig *r, const struct geom *g, const struct vehicle *v,
+                              const char **why)
 {
 	const char *dummy;
 	enum solve_status s;
@@ -41,6 +42,7 @@ enum solve_status solve_setup(struct rig *r, const struct geom *g, const char **
 		why = &dummy;
 	memset(r, 0, sizeof *r);
 	r->g = *g;
+	r->veh = *v;
 	r->kind = kind_get(g->kind);
 	r->fwd = geom_fwd(g);
 	r->out = geom_out(g);

@@ -13,9 +13,12 @@
 #include "rig.h"
 
 /* Prepare g for solving: the registry's checks, then the kind's prepare.
+ * v is the car around it, which the vehicle-level characteristics (roll
+ * centre, anti-dive) need.
  * Returns SOLVE_OK, or a status whose reason is solve_reason(); *why (if
  * not NULL) gets a more specific static line. */
-enum solve_status solve_setup(struct rig *r, const struct geom *g, const char **why);
+enum solve_status solve_setup(struct rig *r, const struct geom *g, const struct vehicle *v,
+                              const char **why);
 
 /* Solve one pose by the kind's solve.  travel: mm of contact-patch rise
  * relative to the body; rack: mm of B0 along +y of the hard-point frame.

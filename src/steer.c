@@ -85,14 +85,14 @@ int steer_lock_angles(const struct steer_rig *s, double *d_in, double *d_out)
 	return 0;
 }
 
-enum solve_status steer_setup(struct steer_rig *s, const struct geom *g,
+enum solve_status steer_setup(struct steer_rig *s, const struct geom *g, const struct vehicle *v,
                               const struct steer_spec *spec, const char **why)
 {
 	enum solve_status st;
 	struct steer_pose p;
 
 	memset(s, 0, sizeof *s);
-	if ((st = axle_setup(&s->axle, g, why)) != SOLVE_OK)
+	if ((st = axle_setup(&s->axle, g, v, why)) != SOLVE_OK)
 		return st;
 	s->w = s->axle.veh.track;
 	s->l = s->axle.veh.wheelbase;

@@ -41,9 +41,9 @@ struct steer_pose {
 	double ratio;               /* overall ratio sw / mean road-wheel angle; NaN straight */
 };
 
-/* Prepare both wheels of g.  Returns SOLVE_OK or the failure; *why as for
- * solve_setup. */
-enum solve_status steer_setup(struct steer_rig *s, const struct geom *g,
+/* Prepare both wheels of g on vehicle v.  Returns SOLVE_OK or the
+ * failure; *why as for solve_setup. */
+enum solve_status steer_setup(struct steer_rig *s, const struct geom *g, const struct vehicle *v,
                               const struct steer_spec *spec, const char **why);
 
 /* Both wheels at one (travel, rack).  warm may be NULL or an array of 2. */

@@ -157,7 +157,7 @@ static void ackermann(struct tui_model *m, const struct session *s)
 	struct steer_rig sr;
 	struct steer_pose p;
 	const char *why = NULL;
-	enum solve_status st = steer_setup(&sr, &s->d.g, &s->d.steer, &why);
+	enum solve_status st = steer_setup(&sr, &s->d.g, &s->d.veh, &s->d.steer, &why);
 
 	m->ack_rack = m->ack_pct = m->ack_out = m->ack_err = NAN;
 	m->ack_why = NULL;

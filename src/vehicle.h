@@ -1,23 +1,30 @@
-/* vehicle.h - what the axle needs to know of the car: track, wheelbase,
- * centre plane, turning circle and CG position.
+/* vehicle.h - the car around the axle: track, centre plane, wheelbase,
+ * turning circle, centre of mass and the brake and drive layout.
  *
- * For now the settings still live in struct geom (track, centre, wheelbase,
- * turn-radius, rear-cg); vehicle_of() reads them, so the axle and its
- * clients see one vehicle value and the later move of the fields out of
- * the geometry changes vehicle_of alone.  No I/O. */
+ * Held once in the design (struct design's veh), beside the geometry;
+ * the solver's rig, the axle and steering take it explicitly.  Geometry
+ * alone (struct geom) knows nothing of the car.  No I/O. */
 #ifndef HP_VEHICLE_H
 #define HP_VEHICLE_H
 
 #include "geom.h"
 
 struct vehicle {
-	double track;        /* mm: the setting, or 2 |P.y - centre| */
+	double track;        /* mm; 0 = from the geometry (vehicle_track) */
 	double centre_y;     /* y of the vehicle centre plane, mm */
 	double wheelbase;    /* mm */
 	double turn_radius;  /* minimum turning radius at the CG, mm */
 	double rear_to_cg;   /* rear axle to CG, longitudinal, mm */
+	double cg_height;    /* centre of mass above the ground, mm */
+	double brake_front;  /* front axle's share of the braking force, 0..1 */
+	int brakes_inboard;  /* 1: front brakes on the body, torque through the shafts */
+	int front_driven;    /* 1: the front axle is driven */
 };
 
-struct vehicle vehicle_of(const struct geom *g);
+void vehicle_init(struct vehicle *v);   /* the defaults of a new design */
+
+/* The track the steering and statics use: the setting, or twice the wheel
+ * centre's distance from the centre plane. */
+double vehicle_track(const struct vehicle *v, const struct geom *g);
 
 #endif

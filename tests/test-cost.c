@@ -14,7 +14,7 @@
 #include "evaluate.h"
 #include "cost.h"
 #include "design.h"
-#include "presets-read.h"
+#include "preset-load.h"
 #include "steer.h"
 #include "tap.h"
 
@@ -27,9 +27,9 @@ static void parallelogram(struct design *d)
 	d->g.frame.fwd = 1;
 	d->g.frame.out = 1;
 	d->g.frame.side = SIDE_LEFT;
-	d->g.centre_y = -1000;
+	d->veh.centre_y = -1000;
 	d->g.radius = 100;
-	d->g.track = 2600;
+	d->veh.track = 2600;
 	geom_set_point(&d->g, PT_D, v3(-100, 0, 0));
 	geom_set_point(&d->g, PT_E, v3(100, 0, 0));
 	geom_set_point(&d->g, PT_A, v3(0, L, 0));
@@ -116,14 +116,11 @@ static void test_steer_part(void)
 	struct steer_rig sr;
 	double J = 0, prev = 0, lock, r1 = sqrt(5500.0 * 5500 - 1500.0 * 1500);
 
-	design_init(&d);
-	preset_read("peugeot405", &d.g);
-	d.g.turn_radius = 5500;
-	d.g.rear_to_cg = 1500;
+	preset_load_wheel(&d, "peugeot405");
 	memset(d.cost.w, 0, sizeof d.cost.w);
 	d.cost.w_steer = 90;
 	cost_eval(&d, &r);
-	steer_setup(&sr, &d.g, &d.steer, NULL);
+	steer_setup(&sr, &d.g, &d.veh, &d.steer, NULL);
 	/* full lock: the inner angle of eq. 4-19 */
 	steer_rack_for_inner(&sr, 0, 1, atan(2500 / (r1 - 1714.5 / 2)) * 180 / M_PI, &lock);
 	tap_near(r.lock, lock, 1e-9, "the steering grid ends at the eq. 4-19 lock");
@@ -145,8 +142,7 @@ static void test_constraints(void)
 	struct design d;
 	struct constraint c = { .lhs = { .kind = OPD_COORD, .pt = PT_A, .axis = 1 },
 	                         .rhs = { .kind = OPD_COORD, .pt = PT_P, .axis = 1 }, .less = 1 };
-	design_init(&d);
-	preset_read("peugeot405", &d.g);
+	preset_load_wheel(&d, "peugeot405");
 	tap_near(constraint_violation(&d, &c), 687.25 - 748.94, 1e-12, "A.y < P.y holds by 61.69 mm");
 	c.lhs = (struct operand){ .kind = OPD_STATIC, .id = ST_CASTER };
 	c.rhs = (struct operand){ .kind = OPD_NUMBER, .value = 2 };

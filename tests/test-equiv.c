@@ -15,23 +15,17 @@
 #include "charac.h"
 #include "equiv.h"
 #include "kind.h"
-#include "preset.h"
-#include "script.h"
-#include "session.h"
+#include "preset-load.h"
 #include "tap.h"
 
-static void quiet(void *ctx, const char *text) { (void)ctx; (void)text; }
+/* The equivalence is the wheel's alone: any car serves, the default one. */
+static struct vehicle veh;
 
 static int load_geom(const char *name, struct geom *g)
 {
-	struct session s;
-	int rc;
-
-	session_init(&s);
-	s.sink.out = s.sink.err = quiet;
-	rc = script_run_text(&s, preset_find(name)->text, name);
-	*g = s.d.g;
-	session_free(&s);
+	struct design d;
+	int rc = preset_load(name, &d);
+	*g = d.g;
 	return rc;
 }
 
@@ -39,7 +33,7 @@ static const char *other(enum geom_kind k) { return kind_name(k == GEOM_MACPHERS
 
 static int design_state(const struct geom *g, struct rig *r, struct pose *p, struct vstate *s)
 {
-	return solve_setup(r, g, NULL) == SOLVE_OK && solve_pose(r, 0, 0, NULL, p) == SOLVE_OK &&
+	return solve_setup(r, g, &veh, NULL) == SOLVE_OK && solve_pose(r, 0, 0, NULL, p) == SOLVE_OK &&
 	       vel_state(&p->c, s);
 }
 
@@ -122,8 +116,8 @@ static void check_second_order(const char *label, const struct geom *a, const st
 	struct rig ra, rb;
 	double d = 0;
 
-	solve_setup(&ra, a, NULL);
-	solve_setup(&rb, b, NULL);
+	solve_setup(&ra, a, &veh, NULL);
+	solve_setup(&rb, b, &veh, NULL);
 	for (int sgn = -1; sgn <= 1; sgn += 2) {
 		struct pose pa, pb;
 		struct charac ca, cb;
@@ -145,7 +139,7 @@ static void check_grid(const char *label, const struct geom *b)
 	double ltie = v3_dist(p[PT_B], p[PT_B0]), e = 0;
 	int ok = 0, failed = 0;
 
-	if (solve_setup(&r, b, NULL) != SOLVE_OK) {
+	if (solve_setup(&r, b, &veh, NULL) != SOLVE_OK) {
 		tap_ok(0, "%s: the built design solves", label);
 		return;
 	}
@@ -254,6 +248,7 @@ static void test_free_choices(void)
 
 int main(void)
 {
+	vehicle_init(&veh);
 	test_presets();
 	test_free_choices();
 	return tap_done();

@@ -16,20 +16,12 @@
 #include "cost.h"
 #include "design.h"
 #include "metric.h"
-#include "presets-read.h"
+#include "preset-load.h"
 #include "steer.h"
 #include "sweep.h"
 #include "tap.h"
 
 #define DEG (180.0 / M_PI)
-
-static void load(struct design *d, const char *name)
-{
-	design_init(d);
-	preset_read(name, &d->g);
-	d->g.turn_radius = 5500;
-	d->g.rear_to_cg = 1500;
-}
 
 static void check_sweep(const struct design *d, const double *m, const char *name)
 {
@@ -42,7 +34,7 @@ static void check_sweep(const struct design *d, const double *m, const char *nam
 	char what[120];
 
 	table_init(&t);
-	solve_setup(&r, &d->g, NULL);
+	solve_setup(&r, &d->g, &d->veh, NULL);
 	sweep_run(&r, &sp, &t, &why);
 	for (size_t i = 0; i < t.n; i++) {
 		for (int k = 0; k < 4; k++) {
@@ -87,11 +79,11 @@ static void check_lock(const struct design *d, const double *m, const char *name
 {
 	struct steer_rig sr;
 	struct steer_pose p;
-	double w = geom_track(&d->g), l = d->g.wheelbase, r1 = sqrt(5500.0 * 5500 - 1500.0 * 1500);
+	double w = vehicle_track(&d->veh, &d->g), l = d->veh.wheelbase, r1 = sqrt(5500.0 * 5500 - 1500.0 * 1500);
 	double din = atan(l / (r1 - w / 2)) * DEG, lo = 0, hi = 0, ack, dout;
 	char what[120];
 
-	steer_setup(&sr, &d->g, &d->steer, NULL);
+	steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL);
 	while (inner(&sr, hi, &p) < din) /* the rack direction that turns left */
 		hi += sr.left_dir * 5.0;
 	for (int i = 0; i < 200; i++) {
@@ -117,11 +109,11 @@ static void check_design(const char *name)
 	char what[120];
 	int bad;
 
-	load(&d, name);
+	preset_load_wheel(&d, name);
 	bad = metric_eval(&d, METRIC_ALL, m, &why);
 	tap_ok(bad == 0 && why == NULL, "%s: every metric computed (%d NaN)", name, bad);
 	check_sweep(&d, m, name);
-	solve_setup(&r, &d.g, NULL);
+	solve_setup(&r, &d.g, &d.veh, NULL);
 	fd = (camber_at(&r, h) - camber_at(&r, -h)) / (2 * h);
 	snprintf(what, sizeof what, "%s: camber-gain (exact) vs central difference over travel", name);
 	tap_near(m[MT_CAMBER_GAIN], fd, 1e-8, what);
@@ -139,7 +131,7 @@ static void check_subsets(void)
 	double all[MT_COUNT], one[MT_COUNT];
 	int same = 1;
 
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	metric_eval(&d, METRIC_ALL, all, NULL);
 	for (int i = 0; i < MT_COUNT; i++) {
 		for (int k = 0; k < MT_COUNT; k++)
@@ -160,7 +152,7 @@ static void check_constraint(void)
 	struct constraint c = { { .kind = OPD_METRIC, .metric = MT_TOE_RANGE }, { .kind = OPD_NUMBER, .value = 0.05 }, 1 };
 	double m[MT_COUNT];
 
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	metric_eval(&d, METRIC_BIT(MT_TOE_RANGE), m, NULL);
 	tap_near(constraint_violation(&d, &c), m[MT_TOE_RANGE] - 0.05, 1e-15,
 	         "toe-range < 0.05: the violation is toe-range - 0.05");
@@ -175,14 +167,14 @@ static void check_failures(void)
 	const char *why;
 	int bad;
 
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	d.travel = (struct range){ -400, 400, 10 };
 	bad = metric_eval(&d, METRIC_ALL, m, &why);
 	tap_ok(bad == 6 && isnan(m[MT_TOE_RANGE]) && isnan(m[MT_TOE_BUMP]) && isnan(m[MT_CAMBER_CHANGE]) &&
 	       isnan(m[MT_RC_MIGRATION]) && isfinite(m[MT_RC_HEIGHT]) &&
 	       isfinite(m[MT_KPI]) && isfinite(m[MT_CAMBER_GAIN]) && why,
 	       "a sweep beyond lock-up: its six metrics NaN (%d), the statics kept (%s)", bad, why);
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	d.g.pt[PT_B0] = d.g.pt[PT_B];
 	bad = metric_eval(&d, METRIC_ALL, m, &why);
 	tap_ok(bad == MT_COUNT && why, "a tie rod that cannot close: every metric NaN (%s)", why);

@@ -9,7 +9,7 @@
  * angle. */
 #include <math.h>
 
-#include "presets-read.h"
+#include "preset-load.h"
 #include "steer.h"
 #include "tap.h"
 
@@ -17,14 +17,14 @@
 
 static void test_lock(const char *name, double r)
 {
-	struct geom g;
+	struct design d;
 	struct steer_rig sr;
 	struct steer_spec spec = { .target = TARGET_ACKERMANN, .blend_lo = 6, .blend_hi = 10, .pinion_radius = r };
 	const char *why;
 	double d_in, d_out, rack[2];
 	struct steer_pose p[2];
 
-	if (preset_read(name, &g) < 0 || steer_setup(&sr, &g, &spec, &why) != SOLVE_OK ||
+	if (preset_load(name, &d) < 0 || steer_setup(&sr, &d.g, &d.veh, &spec, &why) != SOLVE_OK ||
 	    steer_lock_angles(&sr, &d_in, &d_out) != 0) {
 		tap_ok(0, "%s: set up", name);
 		return;
@@ -54,7 +54,7 @@ static void test_lock(const char *name, double r)
 /* Near straight ahead the ratio tends to (1 / r_p) / d(mean angle)/d(rack). */
 static void test_centre(const char *name, double r)
 {
-	struct geom g;
+	struct design d;
 	struct steer_rig sr;
 	struct steer_spec spec = { .target = TARGET_ACKERMANN, .blend_lo = 6, .blend_hi = 10, .pinion_radius = r };
 	const char *why;
@@ -62,7 +62,7 @@ static void test_centre(const char *name, double r)
 	const double h = 1e-3;
 	double slope;
 
-	if (preset_read(name, &g) < 0 || steer_setup(&sr, &g, &spec, &why) != SOLVE_OK) {
+	if (preset_load(name, &d) < 0 || steer_setup(&sr, &d.g, &d.veh, &spec, &why) != SOLVE_OK) {
 		tap_ok(0, "%s: set up", name);
 		return;
 	}
@@ -78,10 +78,10 @@ static void test_centre(const char *name, double r)
 
 int main(void)
 {
-	for (size_t i = 0; i < NPRESETS; i++) {
-		test_lock(all_presets[i], 8);
-		test_lock(all_presets[i], 6.5);
-		test_centre(all_presets[i], 8);
+	for (size_t i = 0; preset_name(i); i++) {
+		test_lock(preset_name(i), 8);
+		test_lock(preset_name(i), 6.5);
+		test_centre(preset_name(i), 8);
 	}
 	return tap_done();
 }

@@ -27,7 +27,6 @@ static void mac405(struct geom *g)
 	g->frame.out = 1;
 	g->frame.side = SIDE_RIGHT;
 	g->radius = 300;
-	g->track = 1714.5;
 	geom_set_point(g, PT_A, v3(503.46, 687.25, 191.5));
 	geom_set_point(g, PT_B, v3(639.178, 664.471, 292.165));
 	geom_set_point(g, PT_C, v3(525.478, 583.66, 403.968));
@@ -45,9 +44,7 @@ static void suv(struct geom *g)
 	g->frame.fwd = 1;
 	g->frame.out = 1;
 	g->frame.side = SIDE_LEFT;
-	g->centre_y = -820;
 	g->radius = 400;
-	g->track = 1640;
 	geom_set_point(g, PT_A, v3(9.8, -10, -187));
 	geom_set_point(g, PT_B, v3(150, -48.39, 11.31));
 	geom_set_point(g, PT_C, v3(-11, -65.77, 210));
@@ -242,9 +239,11 @@ static void axis_top_is_q(const struct geom *g, const char *what)
 {
 	struct rig r;
 	struct pose p;
+	struct vehicle v;
 	int top = sanity_axis_top(g->kind);
 
-	tap_ok(solve_setup(&r, g, NULL) == SOLVE_OK && solve_pose(&r, 0, 0, NULL, &p) == SOLVE_OK &&
+	vehicle_init(&v);
+	tap_ok(solve_setup(&r, g, &v, NULL) == SOLVE_OK && solve_pose(&r, 0, 0, NULL, &p) == SOLVE_OK &&
 	       top >= 0 && v3_dist(p.c.Q, g->pt[top]) < 1e-9,
 	       "%s: the axis top %s is the solver's Q", what, geom_point_name(top));
 }

@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "charac.h"
-#include "presets-read.h"
+#include "preset-load.h"
 #include "arm.h"
 #include "kind.h"
 #include "solve.h"
@@ -24,13 +24,18 @@ static double urand(double lo, double hi)
 	return lo + (hi - lo) * ((double)rand() / RAND_MAX);
 }
 
+/* The car of the preset load_rig read last (the default one before). */
+static struct vehicle veh;
+
 static struct rig load_rig(const char *name, struct geom *g)
 {
+	struct design d;
 	struct rig r;
 	const char *why;
-	if (preset_read(name, g) != 0)
-		fprintf(stderr, "cannot read preset %s\n", name);
-	if (solve_setup(&r, g, &why) != SOLVE_OK)
+	preset_load(name, &d);
+	*g = d.g;
+	veh = d.veh;
+	if (solve_setup(&r, g, &veh, &why) != SOLVE_OK)
 		fprintf(stderr, "setup %s: %s\n", name, why ? why : "?");
 	return r;
 }
@@ -132,9 +137,9 @@ static double violation(const struct geom *g, const struct rig *r, const struct 
 
 static void test_random_poses(void)
 {
-	for (size_t k = 0; k < NPRESETS; k++) {
+	for (size_t k = 0; preset_name(k); k++) {
 		struct geom g;
-		struct rig r = load_rig(all_presets[k], &g);
+		struct rig r = load_rig(preset_name(k), &g);
 		double worst = 0;
 		int solved = 0, n = 400;
 		for (int i = 0; i < n; i++) {
@@ -144,9 +149,9 @@ static void test_random_poses(void)
 			solved++;
 			worst = fmax(worst, violation(&g, &r, &p));
 		}
-		tap_ok(solved == n, "%s: %d of %d random poses solved", all_presets[k], solved, n);
+		tap_ok(solved == n, "%s: %d of %d random poses solved", preset_name(k), solved, n);
 		tap_ok(worst <= 1e-9, "%s: rigid links, joints, tie rod and travel hold (worst %.2e mm)",
-		       all_presets[k], worst);
+		       preset_name(k), worst);
 	}
 }
 
@@ -154,9 +159,9 @@ static void test_random_poses(void)
  * taken to first order) hold every constraint just as cold ones do. */
 static void test_warm_sweep(void)
 {
-	for (size_t k = 0; k < NPRESETS; k++) {
+	for (size_t k = 0; preset_name(k); k++) {
 		struct geom g;
-		struct rig r = load_rig(all_presets[k], &g);
+		struct rig r = load_rig(preset_name(k), &g);
 		double worst = 0;
 		int bad = 0;
 		for (double q = -40; q <= 40; q += 20) {
@@ -171,34 +176,34 @@ static void test_warm_sweep(void)
 			}
 		}
 		tap_ok(!bad && worst <= 1e-9, "%s: warm-started fine sweeps are exact too (worst %.2e mm)",
-		       all_presets[k], worst);
+		       preset_name(k), worst);
 	}
 }
 
 static void test_design_pose(void)
 {
-	for (size_t k = 0; k < NPRESETS; k++) {
+	for (size_t k = 0; preset_name(k); k++) {
 		struct geom g;
-		struct rig r = load_rig(all_presets[k], &g);
+		struct rig r = load_rig(preset_name(k), &g);
 		struct pose p;
 		double e = 0;
 		solve_pose(&r, 0, 0, NULL, &p);
 		for (int i = 0; i < 4; i++)
 			e = fmax(e, v3_dist(point_of(&p.c, body[i]), g.pt[body[i]]));
 		tap_ok(p.status == SOLVE_OK && e <= 1e-10, "%s: (0, 0) is the design pose (%.2e mm)",
-		       all_presets[k], e);
+		       preset_name(k), e);
 	}
 }
 
 static void test_mirror(void)
 {
 	const int ids[] = { CH_CAMBER, CH_TOE, CH_TRACK, CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL, CH_STRUT };
-	for (size_t k = 0; k < NPRESETS; k++) {
+	for (size_t k = 0; preset_name(k); k++) {
 		struct geom g, m;
-		struct rig r = load_rig(all_presets[k], &g), rm;
+		struct rig r = load_rig(preset_name(k), &g), rm;
 		double e = 0;
-		geom_mirror(&g, &m);
-		solve_setup(&rm, &m, NULL);
+		geom_mirror(&g, veh.centre_y, &m);
+		solve_setup(&rm, &m, &veh, NULL);
 		for (int i = 0; i < 50; i++) {
 			double t = urand(-80, 80), q = urand(-40, 40);
 			struct pose p, pm;
@@ -211,9 +216,9 @@ static void test_mirror(void)
 				if (!isnan(c.v[ids[j]]))
 					e = fmax(e, fabs(c.v[ids[j]] - cm.v[ids[j]]));
 			e = fmax(e, fabs(c.v[CH_STEER] + cm.v[CH_STEER]));
-			e = fmax(e, fabs(p.c.P.y - (2 * g.centre_y - pm.c.P.y)));
+			e = fmax(e, fabs(p.c.P.y - (2 * veh.centre_y - pm.c.P.y)));
 		}
-		tap_ok(e <= 1e-9, "%s: the mirrored wheel gives mirrored results (%.2e)", all_presets[k], e);
+		tap_ok(e <= 1e-9, "%s: the mirrored wheel gives mirrored results (%.2e)", preset_name(k), e);
 	}
 }
 
@@ -348,9 +353,9 @@ static void gauss_newton(const struct gn *s, vec3 *x)
 
 static void test_independent_solve(void)
 {
-	for (size_t k = 0; k < NPRESETS; k++) {
+	for (size_t k = 0; preset_name(k); k++) {
 		struct geom g;
-		struct rig r = load_rig(all_presets[k], &g);
+		struct rig r = load_rig(preset_name(k), &g);
 		struct gn s = { &g, &r, 0, 0, { 0 }, { 0 } };
 		double e = 0;
 		body_coeffs(g.pt, r.spin0, s.cs);
@@ -369,7 +374,7 @@ static void test_independent_solve(void)
 				e = fmax(e, v3_dist(x[j], point_of(&p.c, body[j])));
 		}
 		tap_ok(e <= 1e-9, "%s: Gauss-Newton on point coordinates agrees (%.2e mm)",
-		       all_presets[k], e);
+		       preset_name(k), e);
 	}
 }
 
@@ -385,7 +390,7 @@ static void test_upper_axis(void)
 	h = g;
 	geom_set_point(&h, PT_F, v3_axpy(g.pt[PT_C0], -150, n));
 	geom_set_point(&h, PT_G, v3_axpy(g.pt[PT_C0], 250, n));
-	solve_setup(&rh, &h, NULL);
+	solve_setup(&rh, &h, &veh, NULL);
 	for (int i = 0; i < 100; i++) {
 		double t = urand(-80, 80), q = urand(-40, 40);
 		struct pose a, b;
@@ -397,7 +402,7 @@ static void test_upper_axis(void)
 	tap_ok(e <= 1e-9, "F-G along the implied axis gives the C0-only poses (%.1e mm)", e);
 	h.pt[PT_G].z += 40; /* an inclined upper axis */
 	h.pt[PT_F].y -= 25;
-	solve_setup(&rh, &h, NULL);
+	solve_setup(&rh, &h, &veh, NULL);
 	for (int i = 0; i < 100; i++) {
 		struct pose p;
 		if (solve_pose(&rh, urand(-80, 80), urand(-40, 40), NULL, &p) == SOLVE_OK)
@@ -472,13 +477,12 @@ static void test_statics_suv(void)
 static void test_static_settings(void)
 {
 	struct geom g;
-	struct rig r;
+	struct rig r = load_rig("peugeot405", &g);
 	struct pose p;
 	struct charac c;
-	preset_read("peugeot405", &g);
 	g.camber0 = -1.25;
 	g.toe0 = 0.2;
-	solve_setup(&r, &g, NULL);
+	solve_setup(&r, &g, &veh, NULL);
 	solve_pose(&r, 0, 0, NULL, &p);
 	charac_compute(&r, &p, &c);
 	tap_near(c.v[CH_CAMBER], -1.25, 1e-12, "static camber reported at design");
@@ -509,11 +513,11 @@ static void test_statuses(void)
 	tap_ok(p.status != SOLVE_OK, "travel -600 mm is not met: %s", solve_reason(p.status));
 	bad = g;
 	bad.pt[PT_A] = v3_add(g.pt[PT_D], v3_scale(v3_sub(g.pt[PT_E], g.pt[PT_D]), 0.5));
-	s = solve_setup(&rb, &bad, &why);
+	s = solve_setup(&rb, &bad, &veh, &why);
 	tap_ok(s == SOLVE_BAD_GEOM && why, "A on the D-E axis is refused: %s", why ? why : "");
 	bad = g;
 	geom_clear_point(&bad, PT_C0);
-	s = solve_setup(&rb, &bad, &why);
+	s = solve_setup(&rb, &bad, &veh, &why);
 	tap_ok(s == SOLVE_BAD_GEOM && why, "missing C0 is refused: %s", why ? why : "");
 	for (int k = 0; k < SOLVE_NSTATUS; k++)
 		if (!*solve_reason((enum solve_status)k) || !*solve_code((enum solve_status)k))
@@ -593,6 +597,7 @@ static void test_derivatives(void)
 int main(void)
 {
 	srand(12345);
+	vehicle_init(&veh);
 	test_kind_tests();
 	test_random_poses();
 	test_warm_sweep();

@@ -5,12 +5,23 @@
  * exactly Ackermann at one rack travel, and the inverse rack solve. */
 #include <math.h>
 
-#include "presets-read.h"
+#include "preset-load.h"
 #include "steer.h"
 #include "tap.h"
 
 #define RAD (M_PI / 180.0)
 #define DEG (180.0 / M_PI)
+
+/* The car of the preset load read last (the default one before). */
+static struct vehicle veh;
+
+static void load(const char *name, struct geom *g)
+{
+	struct design d;
+	preset_load(name, &d);
+	*g = d.g;
+	veh = d.veh;
+}
 
 static double cotd(double d) { return 1.0 / tan(d * RAD); }
 
@@ -64,30 +75,30 @@ static void test_lock(void)
 	struct steer_spec ack = { .target = TARGET_ACKERMANN, .blend_lo = 6, .blend_hi = 10 };
 	double di, dout, r1 = sqrt(5500.0 * 5500 - 1500.0 * 1500);
 
-	preset_read("peugeot405", &g);
-	g.turn_radius = 5500;
-	g.rear_to_cg = 1500;
-	steer_setup(&s, &g, &ack, NULL);
+	load("peugeot405", &g);
+	veh.turn_radius = 5500;
+	veh.rear_to_cg = 1500;
+	steer_setup(&s, &g, &veh, &ack, NULL);
 	steer_lock_angles(&s, &di, &dout);
 	tap_near(di, atan(2500 / (r1 - 1714.5 / 2)) * DEG, 1e-12, "lock inner angle, eq. 4-19");
 	tap_near(dout, atan(2500 / (r1 + 1714.5 / 2)) * DEG, 1e-12, "lock outer angle, eq. 4-19");
 	s.spec.target = TARGET_ANTI;
 	steer_lock_angles(&s, &di, &dout);
 	tap_near(di, atan(2500 / (r1 + 1714.5 / 2)) * DEG, 1e-12, "lock inner angle, eq. 4-21");
-	g.turn_radius = 1000;
-	steer_setup(&s, &g, &ack, NULL);
+	veh.turn_radius = 1000;
+	steer_setup(&s, &g, &veh, &ack, NULL);
 	tap_ok(steer_lock_angles(&s, &di, &dout) != 0, "a turning radius below the CG offset is refused");
 }
 
 static void test_symmetry(void)
 {
 	struct steer_spec ack = { .target = TARGET_ACKERMANN, .blend_lo = 6, .blend_hi = 10 };
-	for (size_t k = 0; k < NPRESETS; k++) {
+	for (size_t k = 0; preset_name(k); k++) {
 		struct geom g;
 		struct steer_rig s;
 		double e = 0;
-		preset_read(all_presets[k], &g);
-		steer_setup(&s, &g, &ack, NULL);
+		load(preset_name(k), &g);
+		steer_setup(&s, &g, &veh, &ack, NULL);
 		for (double q = -50; q <= 50; q += 5) {
 			struct steer_pose a, b;
 			steer_solve(&s, 0, q, NULL, &a);
@@ -96,7 +107,7 @@ static void test_symmetry(void)
 			e = fmax(e, fabs(a.d_in - b.d_in) + fabs(a.d_out - b.d_out));
 			e = fmax(e, fabs(a.wheel[WHEEL_LEFT].v[CH_TRACK] - b.wheel[WHEEL_RIGHT].v[CH_TRACK]));
 		}
-		tap_ok(e < 1e-9, "%s: left and right turns are mirror images (%.1e)", all_presets[k], e);
+		tap_ok(e < 1e-9, "%s: left and right turns are mirror images (%.1e)", preset_name(k), e);
 	}
 }
 
@@ -107,12 +118,12 @@ static void test_exact_ackermann(void)
 	struct steer_spec ack = { .target = TARGET_ACKERMANN, .blend_lo = 6, .blend_hi = 10 };
 	struct steer_pose p;
 
-	preset_read("peugeot405", &g);
-	steer_setup(&s, &g, &ack, NULL);
+	load("peugeot405", &g);
+	steer_setup(&s, &g, &veh, &ack, NULL);
 	steer_solve(&s, 0, 35, NULL, &p);
 	/* choose the wheelbase that makes this pair exactly Ackermann */
-	g.wheelbase = geom_track(&g) / (cotd(p.d_out) - cotd(p.d_in));
-	steer_setup(&s, &g, &ack, NULL);
+	veh.wheelbase = vehicle_track(&veh, &g) / (cotd(p.d_out) - cotd(p.d_in));
+	steer_setup(&s, &g, &veh, &ack, NULL);
 	steer_solve(&s, 0, 35, NULL, &p);
 	tap_near(p.ack_angle, 100, 1e-6, "made-Ackermann vehicle reports 100 % (angle) at that rack");
 	tap_near(p.ack_cot, 100, 1e-6, "made-Ackermann vehicle reports 100 % (cot) at that rack");
@@ -128,7 +139,7 @@ static double error_at(struct geom g, double dy)
 	struct steer_spec ack = { .target = TARGET_ACKERMANN, .blend_lo = 6, .blend_hi = 10 };
 	struct steer_pose p;
 	g.pt[PT_B].y += dy;
-	steer_setup(&s, &g, &ack, NULL);
+	steer_setup(&s, &g, &veh, &ack, NULL);
 	steer_solve(&s, 0, 35, NULL, &p);
 	return p.error;
 }
@@ -141,7 +152,7 @@ static void test_ackermann_by_points(void)
 	struct steer_pose p;
 	double lo = -60, hi = 0, mid = 0; /* error < 0 at lo, > 0 at hi */
 
-	preset_read("peugeot405", &g);
+	load("peugeot405", &g);
 	for (int it = 0; it < 100; it++) { /* bisection on B.y */
 		mid = 0.5 * (lo + hi);
 		if (error_at(g, mid) < 0)
@@ -150,7 +161,7 @@ static void test_ackermann_by_points(void)
 			hi = mid;
 	}
 	g.pt[PT_B].y += mid;
-	steer_setup(&s, &g, &ack, NULL);
+	steer_setup(&s, &g, &veh, &ack, NULL);
 	steer_solve(&s, 0, 35, NULL, &p);
 	tap_ok(fabs(p.ack_angle - 100) < 1e-6 && fabs(p.ack_cot - 100) < 1e-6,
 	       "B moved %.3f mm along y: Ackermann %.6f %% (angle), %.6f %% (cot) at rack 35",
@@ -162,13 +173,13 @@ static void test_ackermann_by_points(void)
 static void test_inverse(void)
 {
 	struct steer_spec ack = { .target = TARGET_ACKERMANN, .blend_lo = 6, .blend_hi = 10 };
-	for (size_t k = 0; k < NPRESETS; k += 3) {
+	for (size_t k = 0; preset_name(k); k += 3) {
 		struct geom g;
 		struct steer_rig s;
 		double e = 0;
 		int fails = 0;
-		preset_read(all_presets[k], &g);
-		steer_setup(&s, &g, &ack, NULL);
+		load(preset_name(k), &g);
+		steer_setup(&s, &g, &veh, &ack, NULL);
 		for (double d = 2; d <= 30; d += 4)
 			for (int dir = -1; dir <= 1; dir += 2) {
 				double rack;
@@ -181,7 +192,7 @@ static void test_inverse(void)
 				e = fmax(e, fabs(p.d_in - d) + (p.inner != (dir > 0 ? WHEEL_LEFT : WHEEL_RIGHT)));
 			}
 		tap_ok(!fails && e < 1e-9, "%s: rack for an inner angle inverts the forward solve (%.1e)",
-		       all_presets[k], e);
+		       preset_name(k), e);
 	}
 }
 
@@ -197,11 +208,11 @@ static void test_axle(void)
 	struct charac c[2], one;
 	double t[2], w, e = 0;
 
-	preset_read("suv", &g);
-	axle_setup(&a, &g, NULL);
+	load("suv", &g);
+	axle_setup(&a, &g, &veh, NULL);
 	m = g;
 	for (int i = 0; i < PT_COUNT; i++)
-		m.pt[i].y = 2 * g.centre_y - g.pt[i].y;
+		m.pt[i].y = 2 * veh.centre_y - g.pt[i].y;
 	m.frame.out = -g.frame.out;
 	m.frame.side = g.frame.side == SIDE_LEFT ? SIDE_RIGHT : SIDE_LEFT;
 	for (double tl = -60; tl <= 60; tl += 30)
@@ -209,7 +220,7 @@ static void test_axle(void)
 			axle_solve(&a, tl, tr, 7.5, NULL, c);
 			for (int k = 0; k < 2; k++) {
 				int mine = (k == WHEEL_LEFT) == (g.frame.side == SIDE_LEFT);
-				solve_setup(&lone, mine ? &g : &m, NULL);
+				solve_setup(&lone, mine ? &g : &m, &veh, NULL);
 				solve_pose(&lone, k == WHEEL_LEFT ? tl : tr, 7.5, NULL, &p);
 				charac_compute(&lone, &p, &one);
 				for (int j = CH_CAMBER; j <= CH_TRAIL; j++)
@@ -217,7 +228,7 @@ static void test_axle(void)
 			}
 		}
 	tap_ok(e < 1e-9, "axle: each wheel at its own travel is the lone wheel's solve (%.1e)", e);
-	w = fabs(2 * (a.wheel[0].T0.y - g.centre_y));
+	w = fabs(2 * (a.wheel[0].T0.y - veh.centre_y));
 	axle_roll(&a, 3, t);
 	tap_near(t[WHEEL_RIGHT], 0.5 * w * sin(3 * M_PI / 180), 1e-9,
 	         "axle: roll 3 deg puts the right wheel in bump by (W/2) sin phi (eq. 3-27)");
@@ -226,6 +237,7 @@ static void test_axle(void)
 
 int main(void)
 {
+	vehicle_init(&veh);
 	test_axle();
 	test_identities();
 	test_lock();

@@ -18,18 +18,10 @@
 #include "cost.h"
 #include "design.h"
 #include "metric.h"
-#include "presets-read.h"
+#include "preset-load.h"
 #include "rng.h"
 #include "study.h"
 #include "tap.h"
-
-static void load(struct design *d, const char *name)
-{
-	design_init(d);
-	preset_read(name, &d->g);
-	d->g.turn_radius = 5500;
-	d->g.rear_to_cg = 1500;
-}
 
 /* d metric / d coordinate by the test's own central difference. */
 static void own_diff(const struct design *d, struct coord c, double h, double out[MT_COUNT])
@@ -54,7 +46,7 @@ static void test_sensitivity(const char *name)
 	size_t n, bad;
 	int nok = 0, ntot = 0;
 
-	load(&d, name);
+	preset_load_wheel(&d, name);
 	n = study_all_coords(&d, c);
 	bad = sens_eval(&d, c, n, METRIC_ALL, SENS_STEP, s, base);
 	tap_ok(n == 24 && bad == 0, "%s: %zu coordinates, every derivative computed (%zu bad)", name, n, bad);
@@ -84,7 +76,7 @@ static void test_zeros(void)
 	double s[2 * MT_COUNT], base[MT_COUNT];
 	int all_zero = 1;
 
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	geom_set_point(&d.g, PT_F, v3(500, 500, 500)); /* a wishbone's point on a strut */
 	sens_eval(&d, c, 2, METRIC_ALL, SENS_STEP, s, base);
 	for (int k = 0; k < MT_COUNT; k++)
@@ -117,7 +109,7 @@ static void test_zero_tolerance(void)
 	const char *why;
 	int zero = 1;
 
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	metric_eval(&d, METRIC_ALL, base, NULL);
 	tol_all(&d, &sp, 0, TOL_NORMAL, 50);
 	tol_run(&d, &sp, NULL, &r, &why);
@@ -142,7 +134,7 @@ static void test_linear_prediction(void)
 	static const int ks[] = { MT_TOE_BUMP, MT_CAMBER_GAIN, MT_KPI, MT_ACKERMANN };
 	const char *why;
 
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	tol_all(&d, &sp, t, TOL_UNIFORM, 20000);
 	sens_eval(&d, sp.c, sp.nc, METRIC_ALL, SENS_STEP, s, base);
 	tol_run(&d, &sp, NULL, &r, &why);
@@ -167,7 +159,7 @@ static void test_seed(void)
 	struct tol_result a, b, c;
 	const char *why;
 
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	tol_all(&d, &sp, 0.5, TOL_NORMAL, 200);
 	tol_run(&d, &sp, NULL, &a, &why);
 	tol_run(&d, &sp, NULL, &b, &why);
@@ -195,7 +187,7 @@ static void test_failed_samples(void)
 	const char *why;
 	size_t nan_in_ok = 0, nfail = 0;
 
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	d.travel = (struct range){ -80, 350, 10 }; /* near the lock-up in bump (near 355 mm) */
 	tol_all(&d, &sp, 5, TOL_UNIFORM, 300);
 	tol_run(&d, &sp, NULL, &r, &why);
@@ -219,7 +211,7 @@ static void test_param(void)
 	const char *why;
 	int same = 1;
 
-	load(&d, "peugeot405");
+	preset_load_wheel(&d, "peugeot405");
 	param_run(&d, &sp, NULL, &r, &why);
 	tap_ok(r.rows == 5 && r.failed == 0, "study B.z 280 300 5: 5 designs");
 	w = d;

@@ -10,7 +10,7 @@
 
 #include "arm.h"
 #include "cmd.h"
-#include "preset.h"
+#include "preset-load.h"
 #include "roll.h"
 #include "script.h"
 #include "session.h"
@@ -18,24 +18,15 @@
 #include "tap.h"
 #include "velocity.h"
 
-static const char *const presets[] = { "peugeot405", "family-optimized", "sports", "suv",
-                                       "suv-optimized" };
-#define NPRESETS (sizeof presets / sizeof presets[0])
-
-static void quiet(void *ctx, const char *text) { (void)ctx; (void)text; }
+/* The car of the geometry made last: a preset's, or base_geom's. */
+static struct vehicle veh;
 
 static struct geom load_geom(const char *name)
 {
-	struct session s;
-	struct geom g;
-
-	session_init(&s);
-	s.sink.out = s.sink.err = quiet;
-	if (script_run_text(&s, preset_find(name)->text, name) != 0)
-		fprintf(stderr, "cannot load preset %s\n", name);
-	g = s.d.g;
-	session_free(&s);
-	return g;
+	struct design d;
+	preset_load(name, &d);
+	veh = d.veh;
+	return d.g;
 }
 
 /* A left wheel, forward +x, outward +y, centre plane y = 0, wheel centre
@@ -48,8 +39,9 @@ static void base_geom(struct geom *g)
 	g->frame.out = 1;
 	g->frame.side = SIDE_LEFT;
 	g->radius = 300;
-	g->centre_y = 0;
-	g->wheelbase = 2500;
+	vehicle_init(&veh);
+	veh.centre_y = 0;
+	veh.wheelbase = 2500;
 	geom_set_point(g, PT_P, v3(0, 800, 0));
 	geom_set_point(g, PT_A, v3(0, 750, -150));
 	geom_set_point(g, PT_C, v3(0, 700, 150));
@@ -102,7 +94,7 @@ static int solve_at(const struct geom *g, struct rig *r, double travel, double r
                     struct pose *p, struct vstate *s)
 {
 	const char *why = NULL;
-	if (solve_setup(r, g, &why) != SOLVE_OK) {
+	if (solve_setup(r, g, &veh, &why) != SOLVE_OK) {
 		tap_ok(0, "setup: %s", why ? why : "?");
 		return 0;
 	}
@@ -121,7 +113,7 @@ static void pair_rc(const struct geom *g, double travel, double *h, double *lat)
 	struct vline l[2];
 
 	*h = *lat = NAN;
-	if (steer_setup(&sr, g, &spec, NULL) != SOLVE_OK)
+	if (steer_setup(&sr, g, &veh, &spec, NULL) != SOLVE_OK)
 		return;
 	for (int i = 0; i < 2; i++) {
 		struct pose p;
@@ -130,7 +122,7 @@ static void pair_rc(const struct geom *g, double travel, double *h, double *lat)
 			return;
 		l[i] = vel_rc_line(&s);
 	}
-	vel_roll_centre(l[0], l[1], g->centre_y, 1, h, lat);
+	vel_roll_centre(l[0], l[1], veh.centre_y, 1, h, lat);
 }
 
 static void test_parallel_arms(void)
@@ -240,12 +232,12 @@ static void ic_point(struct vpt p, const struct vstate *s, int side, vec3 *x)
 
 static void test_central_differences(void)
 {
-	for (size_t k = 0; k < NPRESETS; k++) {
-		struct geom g = load_geom(presets[k]);
+	for (size_t k = 0; preset_name(k); k++) {
+		struct geom g = load_geom(preset_name(k));
 		struct rig r;
 		double ev = 0, ew = 0, efv = 0, esv = 0;
 		int n = 0;
-		solve_setup(&r, &g, NULL);
+		solve_setup(&r, &g, &veh, NULL);
 		for (double q = -30; q <= 30; q += 30)
 			for (double t = -60; t <= 60; t += 30) {
 				struct pose p;
@@ -267,19 +259,19 @@ static void test_central_differences(void)
 				if (central(&r, t, q, &p.c, xs, &d))
 					esv = fmax(esv, hypot(d.v.x, d.v.z) / v3_norm(s.vT));
 			}
-		tap_ok(n == 15, "%s: 15 poses solved", presets[k]);
-		tap_ok(ev < 1e-7, "%s: contact-patch point velocity matches central differences (%.1e)", presets[k], ev);
-		tap_ok(ew < 1e-6, "%s: angular velocity matches central differences (rel %.1e)", presets[k], ew);
-		tap_ok(efv < 1e-5, "%s: the point at the FVIC has no front-view velocity (rel %.1e)", presets[k], efv);
-		tap_ok(esv < 1e-5, "%s: the point at the SVIC has no side-view velocity (rel %.1e)", presets[k], esv);
+		tap_ok(n == 15, "%s: 15 poses solved", preset_name(k));
+		tap_ok(ev < 1e-7, "%s: contact-patch point velocity matches central differences (%.1e)", preset_name(k), ev);
+		tap_ok(ew < 1e-6, "%s: angular velocity matches central differences (rel %.1e)", preset_name(k), ew);
+		tap_ok(efv < 1e-5, "%s: the point at the FVIC has no front-view velocity (rel %.1e)", preset_name(k), efv);
+		tap_ok(esv < 1e-5, "%s: the point at the SVIC has no side-view velocity (rel %.1e)", preset_name(k), esv);
 	}
 }
 
 /* Two wheels solved apart, at equal travel: roll centre on the centre plane. */
 static void test_symmetric(void)
 {
-	for (size_t k = 0; k < NPRESETS; k++) {
-		struct geom g = load_geom(presets[k]);
+	for (size_t k = 0; preset_name(k); k++) {
+		struct geom g = load_geom(preset_name(k));
 		double e = 0;
 		for (double t = -80; t <= 80; t += 20) {
 			double h, lat;
@@ -287,7 +279,7 @@ static void test_symmetric(void)
 			e = isnan(lat) ? INFINITY : fmax(e, fabs(lat));
 		}
 		tap_ok(e < 1e-6, "%s: symmetric poses put the roll centre on the centre plane (%.1e mm)",
-		       presets[k], e);
+		       preset_name(k), e);
 	}
 }
 
@@ -344,12 +336,12 @@ static void test_anti_dive_side_view(void)
  * velocity state of the pose itself, as a fresh chain there has it. */
 static void test_warm_rates(void)
 {
-	for (size_t k = 0; k < NPRESETS; k++) {
-		struct geom g = load_geom(presets[k]);
+	for (size_t k = 0; preset_name(k); k++) {
+		struct geom g = load_geom(preset_name(k));
 		struct rig r;
 		struct solve_warm w = { 0 };
 		double e = 0;
-		solve_setup(&r, &g, NULL);
+		solve_setup(&r, &g, &veh, NULL);
 		for (double t = -80; t <= 80; t += 0.5) {
 			struct pose p;
 			struct chain c;
@@ -362,7 +354,7 @@ static void test_warm_rates(void)
 			e = fmax(e, v3_norm(v3_sub(p.c.dT, c.dT)) / v3_norm(c.dT));
 		}
 		tap_ok(e < 1e-12, "%s: warm-started poses have the exact velocity state (rel %.1e)",
-		       presets[k], e);
+		       preset_name(k), e);
 	}
 }
 
@@ -370,16 +362,16 @@ static int roll_rig(const char *name, struct steer_rig *sr)
 {
 	struct geom g = load_geom(name);
 	struct steer_spec spec = { .target = TARGET_ACKERMANN };
-	return steer_setup(sr, &g, &spec, NULL) == SOLVE_OK;
+	return steer_setup(sr, &g, &veh, &spec, NULL) == SOLVE_OK;
 }
 
 /* Rolling the other way swaps the wheels and mirrors the roll centre. */
 static void test_roll_mirror(void)
 {
-	for (size_t k = 0; k < NPRESETS; k++) {
+	for (size_t k = 0; preset_name(k); k++) {
 		struct steer_rig sr;
 		double e = 0;
-		if (!roll_rig(presets[k], &sr))
+		if (!roll_rig(preset_name(k), &sr))
 			continue;
 		for (double phi = 0.5; phi <= 4; phi += 0.5) {
 			struct roll_pose a, b;
@@ -397,7 +389,7 @@ static void test_roll_mirror(void)
 			e = fmax(e, fabs(a.rc_height - b.rc_height));
 			e = fmax(e, fabs(a.rc_lateral + b.rc_lateral));
 		}
-		tap_ok(e < 1e-7, "%s: a mirrored roll gives mirrored results (%.1e)", presets[k], e);
+		tap_ok(e < 1e-7, "%s: a mirrored roll gives mirrored results (%.1e)", preset_name(k), e);
 	}
 }
 
@@ -405,16 +397,16 @@ static void test_roll_mirror(void)
  * zero roll the roll centre is the symmetric one on the centre plane. */
 static void test_roll_coefficients(void)
 {
-	for (size_t k = 0; k < NPRESETS; k++) {
+	for (size_t k = 0; preset_name(k); k++) {
 		struct steer_rig sr;
 		struct roll_pose p, m, z;
 		struct pose q;
 		struct charac c;
 		double cam[2], st[2], h = 1e-3, e = 0;
-		if (!roll_rig(presets[k], &sr) || roll_coefficients(&sr, cam, st) != SOLVE_OK ||
+		if (!roll_rig(preset_name(k), &sr) || roll_coefficients(&sr, cam, st) != SOLVE_OK ||
 		    roll_solve(&sr, h, 0, NULL, &p) != SOLVE_OK || roll_solve(&sr, -h, 0, NULL, &m) != SOLVE_OK ||
 		    roll_solve(&sr, 0, 0, NULL, &z) != SOLVE_OK) {
-			tap_ok(0, "%s: roll poses solve", presets[k]);
+			tap_ok(0, "%s: roll poses solve", preset_name(k));
 			continue;
 		}
 		for (int i = 0; i < 2; i++) {
@@ -422,11 +414,11 @@ static void test_roll_coefficients(void)
 			e = fmax(e, fabs((p.wheel[i].v[CH_TOE] - m.wheel[i].v[CH_TOE]) / (2 * h) - st[i]));
 		}
 		tap_ok(e < 1e-6, "%s: roll camber and roll steer match central differences (%.1e)",
-		       presets[k], e);
+		       preset_name(k), e);
 		solve_pose(&sr.axle.wheel[WHEEL_LEFT], 0, 0, NULL, &q);
 		charac_compute(&sr.axle.wheel[WHEEL_LEFT], &q, &c);
 		tap_ok(fabs(z.rc_height - c.v[CH_RC_HEIGHT]) < 1e-9 && fabs(z.rc_lateral) < 1e-9,
-		       "%s: at zero roll the roll centre is the symmetric one (%.6f mm)", presets[k],
+		       "%s: at zero roll the roll centre is the symmetric one (%.6f mm)", preset_name(k),
 		       z.rc_height);
 	}
 }
