@@ -23,7 +23,7 @@ libengine_a_CFLAGS = $(AM_CFLAGS) -fno-math-errno
 libengine_a_SOURCES = \
 	src/vec3.h src/xalloc.h src/xalloc.c src/geom.h src/geom.c \
 	src/rig.h src/solve.h src/solve.c src/kind-list.h src/kind.h src/kind.c src/arm.h src/arm.c \
-	src/kind-macpherson.c src/kind-wishbone.c src/equiv.h src/equiv.c \
+	src/kind-macpherson.c src/kind-wishbone.c src/equiv.h src/equiv.c src/topo.h src/topo.c \
 	src/charac.h src/charac.c src/sweep.h src/sweep.c \
 	src/design.h src/design.c src/steer.h src/steer.c src/vehicle.h src/vehicle.c src/axle.h src/axle.c \
 	src/velocity.h src/velocity.c src/roll.h src/roll.c src/lookup.h src/lookup.c
@@ -33,9 +33,9 @@ noinst_LIBRARIES += libcmd.a
 libcmd_a_SOURCES = \
 	src/session.h src/session.c \
 	src/cmd.h src/cmd.c src/cmd-args.c src/cmd-table.c src/handlers.h \
-	src/cmd-design.c src/cmd-show.c src/cmd-analysis.c src/cmd-file.c \
+	src/cmd-design.c src/cmd-topo.h src/cmd-topo.c src/cmd-show.c src/cmd-analysis.c src/cmd-file.c \
 	src/cmd-session.c src/cmd-steer.c src/report-steer.c src/report-roll.c src/help.h src/help.c src/param.h src/param.c \
-	src/param-registry.c src/param-base.c \
+	src/param-registry.c src/param-base.c src/param-equiv.c \
 	src/report.h src/report.c src/serial.h src/serial.c src/save.h src/save.c src/script.h src/script.c \
 	src/strbuf.h src/strbuf.c src/preset.h src/preset.c src/compare.h src/compare.c \
 	src/loop.h src/loop.c src/textfile.h src/textfile.c \
@@ -179,7 +179,8 @@ TESTS += tests/test-vehicle
 check_PROGRAMS += tests/test-equiv
 tests_test_equiv_SOURCES = tests/test-equiv.c tests/tap.h tests/preset-load.h
 tests_test_equiv_LDADD = $(PRESET_LOAD_LIBS)
-TESTS += tests/test-equiv
+TESTS += tests/test-equiv tests/topology.sh
+EXTRA_DIST += tests/topology.sh
 check_PROGRAMS += tests/test-study
 tests_test_study_SOURCES = tests/test-study.c tests/tap.h tests/preset-load.h
 tests_test_study_LDADD = $(PRESET_LOAD_LIBS)

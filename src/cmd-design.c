@@ -11,21 +11,6 @@
 #include "param.h"
 
 
-int cmd_type(struct session *s, int argc, char **argv)
-{
-	int k;
-
-	if (argc == 1) {
-		session_out(s, "%s\n", kind_name(s->d.g.kind));
-		return 0;
-	}
-	k = kind_find(argv[1]);
-	if (k < 0)
-		return session_err(s, "unknown type '%.40s'; expected %s", argv[1], kind_list());
-	s->d.g.kind = (enum geom_kind)k;
-	return 0;
-}
-
 static int find_point(struct session *s, const char *name)
 {
 	int pt = geom_point_find(name);
@@ -53,13 +38,47 @@ static void show_point(struct session *s, int pt)
 	            g->pt[pt].y, g->pt[pt].z);
 }
 
+/* point NAME [X Y Z | none] KIND with KIND not the active topology: a
+ * point kept for it (topo.h), which must be one of its own. */
+static int kept_point(struct session *s, int pt, enum geom_kind k, int argc, char **argv)
+{
+	struct topo_store *t = &s->d.topo;
+	vec3 v;
+
+	if (!topo_owns(k, pt))
+		return session_err(s, "point %s is not the %s's own (it is shared): set it without a topology",
+		                   geom_point_name(pt), kind_name(k));
+	if (argc == 2) {
+		if (t->has[k] & (1u << pt))
+			session_out(s, "%-3s %10.3f %10.3f %10.3f  (kept for the %s)\n", geom_point_name(pt),
+			            t->pt[k][pt].x, t->pt[k][pt].y, t->pt[k][pt].z, kind_name(k));
+		else
+			session_out(s, "%-3s (not kept for the %s)\n", geom_point_name(pt), kind_name(k));
+		return 0;
+	}
+	if (argc == 3 && strcasecmp(argv[2], "none") == 0) {
+		topo_clear_point(t, k, pt);
+		return 0;
+	}
+	if (argc != 5)
+		return session_err(s, "expected X Y Z (mm) or 'none'; usage: point NAME [X Y Z | none] [TOPOLOGY]");
+	if (read_xyz(s, argv + 2, &v) < 0)
+		return -1;
+	topo_keep_point(t, k, pt, v);
+	return 0;
+}
+
 int cmd_point(struct session *s, int argc, char **argv)
 {
-	int pt = find_point(s, argv[1]);
+	int pt = find_point(s, argv[1]), k = argc > 2 ? kind_find(argv[argc - 1]) : -1;
 	vec3 v;
 
 	if (pt < 0)
 		return -1;
+	if (k >= 0 && k != (int)s->d.g.kind)
+		return kept_point(s, pt, (enum geom_kind)k, argc - 1, argv);
+	if (k >= 0)
+		argc--;
 	if (argc == 2) {
 		show_point(s, pt);
 		return 0;
@@ -72,7 +91,7 @@ int cmd_point(struct session *s, int argc, char **argv)
 		return 0;
 	}
 	if (argc != 5)
-		return session_err(s, "expected X Y Z (mm) or 'none'; usage: point NAME [X Y Z | none]");
+		return session_err(s, "expected X Y Z (mm) or 'none'; usage: point NAME [X Y Z | none] [TOPOLOGY]");
 	if (read_xyz(s, argv + 2, &v) < 0)
 		return -1;
 	geom_set_point(&s->d.g, pt, v);

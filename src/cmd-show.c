@@ -8,6 +8,30 @@
 #include "param.h"
 #include "report.h"
 
+static void point_line(struct session *s, int i, int has, vec3 v, const char *what)
+{
+	if (has)
+		session_out(s, "  %-3s %10.3f %10.3f %10.3f  %s\n", geom_point_name(i), v.x, v.y, v.z, what);
+	else
+		session_out(s, "  %-3s %32s  %s\n", geom_point_name(i), "(not defined)", what);
+}
+
+/* The own points kept for the inactive kind k (topo.h). */
+static void kept_points(struct session *s, enum geom_kind k)
+{
+	const struct topo_store *t = &s->d.topo;
+
+	if (!t->has[k]) {
+		session_out(s, "%s's own: none kept (type %s builds the equivalent design)\n",
+		            kind_name(k), kind_name(k));
+		return;
+	}
+	session_out(s, "%s's own, kept (type %s restores them):\n", kind_name(k), kind_name(k));
+	for (int i = 0; i < PT_COUNT; i++)
+		if (topo_owns(k, i) && (t->has[k] & (1u << i) || kind_requires(k, i)))
+			point_line(s, i, (t->has[k] & (1u << i)) != 0, t->pt[k][i], kind_point_summary(k, i));
+}
+
 static int show_points(struct session *s)
 {
 	const struct geom *g = &s->d.g;
@@ -15,16 +39,18 @@ static int show_points(struct session *s)
 	            kind_name(g->kind), g->frame.fwd > 0 ? "+x" : "-x",
 	            g->frame.out > 0 ? "+y" : "-y", g->frame.side == SIDE_LEFT ? "left" : "right");
 	session_out(s, "      %10s %10s %10s\n", "x", "y", "z");
-	for (int i = 0; i < PT_COUNT; i++) {
-		if (!geom_has(g, i) && (!kind_uses(g->kind, i) || kind_accessory(i)))
-			continue; /* not used, or an accessory's point not given */
-		if (geom_has(g, i))
-			session_out(s, "  %-3s %10.3f %10.3f %10.3f  %s\n", geom_point_name(i), g->pt[i].x,
-			            g->pt[i].y, g->pt[i].z, kind_point_summary(g->kind, i));
-		else
-			session_out(s, "  %-3s %32s  %s\n", geom_point_name(i), "(not defined)",
-			            kind_point_summary(g->kind, i));
+	for (int own = 0; own < 2; own++) {
+		session_out(s, own ? "%s's own:\n" : "shared by the topologies:\n", kind_name(g->kind));
+		for (int i = 0; i < PT_COUNT; i++) {
+			if (!geom_has(g, i) && (!kind_uses(g->kind, i) || kind_accessory(i)))
+				continue; /* not used, or an accessory's point not given */
+			if (topo_owns(g->kind, i) == own)
+				point_line(s, i, geom_has(g, i), g->pt[i], kind_point_summary(g->kind, i));
+		}
 	}
+	for (int k = 0; k < GEOM_NKINDS; k++)
+		if (k != (int)g->kind)
+			kept_points(s, (enum geom_kind)k);
 	return 0;
 }
 

@@ -12,6 +12,7 @@
 #include "geom.h"
 #include "steer.h"
 #include "sweep.h"
+#include "topo.h"
 #include "vehicle.h"
 
 struct design {
@@ -23,6 +24,8 @@ struct design {
 	struct cost_spec cost;   /* weights, intervals, desired curves */
 	struct problem prob;     /* free coordinates, bounds, constraints */
 	struct column_spec column; /* steering-column dynamics (thesis 4.2.1) */
+	struct topo_store topo;    /* the other topologies' own points (topo.h) */
+	struct equiv_spec equiv;   /* the free choices of building one (equiv.h) */
 };
 
 void design_init(struct design *d);

@@ -7,7 +7,7 @@
 #include "param.h"
 
 extern const struct param_group geometry_params, vehicle_params, sweep_params, steering_params,
-	cost_params, dynamics_params;
+	cost_params, dynamics_params, equiv_params;
 
 static const struct param_group *const groups[] = {
 	&geometry_params,
@@ -16,6 +16,7 @@ static const struct param_group *const groups[] = {
 	&steering_params,
 	&cost_params,
 	&dynamics_params,
+	&equiv_params,
 };
 
 const struct param_group *const *param_groups(size_t *n)

@@ -94,15 +94,27 @@ static void write_problem(const struct design *d, struct strbuf *b)
 	}
 }
 
-static void write_point(const struct geom *g, int i, struct strbuf *b)
+/* One point line; kind: the topology it is kept for, or NULL (active). */
+static void write_point(int i, vec3 v, const char *kind, struct strbuf *b)
 {
 	sb_printf(b, "point %s ", geom_point_name(i));
-	sb_num(b, g->pt[i].x);
+	sb_num(b, v.x);
 	sb_add(b, " ");
-	sb_num(b, g->pt[i].y);
+	sb_num(b, v.y);
 	sb_add(b, " ");
-	sb_num(b, g->pt[i].z);
+	sb_num(b, v.z);
+	if (kind)
+		sb_printf(b, " %s", kind);
 	sb_add(b, "\n");
+}
+
+/* The own points of the other topologies (topo.h): `type` restores them. */
+static void write_kept(const struct topo_store *t, struct strbuf *b)
+{
+	for (int k = 0; k < GEOM_NKINDS; k++)
+		for (int i = 0; i < PT_COUNT; i++)
+			if (t->has[k] & (1u << i))
+				write_point(i, t->pt[k][i], kind_name((enum geom_kind)k), b);
 }
 
 void design_write(const struct design *d, struct strbuf *b)
@@ -118,6 +130,7 @@ void design_write(const struct design *d, struct strbuf *b)
 	}
 	for (int i = 0; i < PT_COUNT; i++)
 		if (geom_has(&d->g, i))
-			write_point(&d->g, i, b);
+			write_point(i, d->g.pt[i], NULL, b);
+	write_kept(&d->topo, b);
 	write_problem(d, b);
 }

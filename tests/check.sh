@@ -54,10 +54,11 @@ for p in $(hp -c preset | awk '{ print $1 }'); do
 	ok "$([ $rc -eq 0 ] && [ ! -s err ] && grep -q '^no plausibility warnings' out; echo $?)" \
 		"preset $p passes every check ($(first err 120))"
 done
-# The 405's strut points read as a wishbone: C (on the strut) is now the
+# The 405's strut points read as a wishbone (type ... keep, no equivalent
+# built): C (on the strut) is now the
 # upper ball joint, and the axis A-C leans in by atan(103.59 / 212.468)
 # = 26.0 deg (y 687.25 -> 583.66, z 191.5 -> 403.968).
-rc=0; hp -c 'type wishbone' >out 2>err || rc=$?
+rc=0; hp -c 'type wishbone keep' >out 2>err || rc=$?
 ok "$([ $rc -eq 0 ] && [ "$(lines err)" -eq 1 ] && grep -q 'kingpin inclination 26.0 deg .*(steering axis A-C)' err; echo $?)" \
 	"the 405's points as a wishbone: KPI 26 deg about A-C ($(first err))"
 echo "1..$n"

@@ -6,7 +6,7 @@
 # most 5 s.  Checks: the numbers shown are the design's (the preset file)
 # and the characteristic ranges are those of the `sweep travel` table
 # (min and max worked out here with awk); + changes A.z and the ranges,
-# u restores them; t shows wishbone (with its unreachable poses) and back;
+# u restores them; t builds the equivalent wishbone, shows both, and back;
 # ? shows the key help; : runs commands (one line, error, pager); an
 # unsolvable design shows its reason; a 30x10 window asks to be enlarged;
 # s asks for a file name and saves; q asks about unsaved changes; NO_COLOR
@@ -160,15 +160,22 @@ keys u
 wait_for 'nothing to undo'
 ok $? "u with nothing to undo says so"
 
-# --- t toggles the topology; the wishbone cannot reach every pose ---
-fails=$("$HARDPOINT" -c 'type wishbone; sweep travel' |
-	awk '$1 ~ /^-?[0-9.]+$/ && $2 ~ /^-?[0-9.]+$/ && $NF != "ok" { k++ } END { print k + 0 }')
+# --- t toggles the topology: the equivalent wishbone, both shown, and back ---
 keys t
+wait_for 'wishbone: C C0 F G built as the equivalent design'
+ok $? "t builds the equivalent double wishbone"
+grep -Eq '^ *kpi +deg +10\.0016 +10\.0016 +0\.0000' "$tmp/screen" &&
+	grep -Eq '^ *camber \+80 +deg +-0\.5505 +-2\.3471' "$tmp/screen"
+ok $? "t shows both topologies' figures at once: KPI matched, camber at +80 not"
+keys q
 wait_for '^ hardpoint .*\| wishbone \|'
 ok $? "t switches to the double wishbone"
-[ "$fails" -gt 0 ] && grep -Eq "^.* $fails not solved, first at" "$tmp/screen"
-ok $? "the unreachable poses are counted as the sweep's status column has them ($fails)"
+! grep -q 'not solved' "$tmp/screen"
+ok $? "the built wishbone reaches every pose of the sweep (none counted unsolved)"
 keys t
+wait_for 'macpherson: C C0 restored as kept'
+ok $? "t again restores the strut's own points"
+keys q
 wait_for '^ hardpoint .*\| macpherson \|'
 ok $? "t again switches back to MacPherson"
 

@@ -1,0 +1,152 @@
+/* cmd-topo.c - the topology of a design: type (switch, restoring the kept
+ * points or building the equivalent, topo.h), and the table of what the
+ * two topologies share at design. */
+#include <math.h>
+#include <string.h>
+#include <strings.h>
+
+#include "charac.h"
+#include "cmd.h"
+#include "cmd-topo.h"
+#include "handlers.h"
+#include "kind.h"
+#include "report.h"
+
+static const struct choice hows[] = {
+	{ "build", TOPO_BUILD }, { "keep", TOPO_KEEP }, { NULL, 0 } };
+
+/* The figures the construction makes equal at design, then two it does
+ * not (second order): for both designs. */
+struct figures {
+	double v[CH_COUNT];       /* at design */
+	double gain, rate;        /* camber and toe per mm of travel, deg/mm */
+	double lo[2], hi[2];      /* camber and roll-centre height at -80 and +80 mm */
+	int ok;
+};
+
+static const int design_ids[] = { CH_KPI, CH_CASTER, CH_SCRUB, CH_TRAIL, CH_CAMBER, CH_TOE,
+	CH_FVIC_Y, CH_FVIC_Z, CH_SVIC_X, CH_SVIC_Z, CH_RC_HEIGHT, CH_ANTI_DIVE };
+#define NDESIGN (sizeof design_ids / sizeof design_ids[0])
+#define FAR_TRAVEL 80.0
+
+static void at_travel(const struct rig *r, double t, double out[2])
+{
+	struct pose p;
+	struct charac c;
+
+	out[0] = out[1] = NAN;
+	if (charac_solve(r, t, 0, NULL, &p, &c) == SOLVE_OK) {
+		out[0] = c.v[CH_CAMBER];
+		out[1] = c.v[CH_RC_HEIGHT];
+	}
+}
+
+static void measure(const struct geom *g, const struct vehicle *v, struct figures *f)
+{
+	struct rig r;
+	struct pose p;
+	struct charac c;
+
+	f->ok = 0;
+	if (solve_setup(&r, g, v, NULL) != SOLVE_OK || charac_solve(&r, 0, 0, NULL, &p, &c) != SOLVE_OK)
+		return;
+	memcpy(f->v, c.v, sizeof f->v);
+	f->gain = vel_camber_rate(&p.c);
+	f->rate = vel_toe_rate(&p.c, r.fwd, r.out);
+	at_travel(&r, -FAR_TRAVEL, f->lo);
+	at_travel(&r, FAR_TRAVEL, f->hi);
+	f->ok = 1;
+}
+
+static void row(struct strbuf *b, const char *label, const char *unit, double x, double y, int dec)
+{
+	sb_printf(b, "  %-16s %-6s", label, unit);
+	report_num(b, x, 12, dec);
+	report_num(b, y, 12, dec);
+	report_num(b, y - x, 12, dec);
+	sb_add(b, "\n");
+}
+
+void topo_table(struct strbuf *b, const struct geom *a, const struct geom *g,
+                const struct vehicle *v)
+{
+	struct figures x, y;
+	char label[40];
+
+	measure(a, v, &x);
+	measure(g, v, &y);
+	if (!x.ok || !y.ok) {
+		sb_add(b, "  (one of the designs does not solve at design)\n");
+		return;
+	}
+	sb_printf(b, "  %-23s %12s %12s %12s\n", "at design", kind_name(a->kind), kind_name(g->kind),
+	          "difference");
+	for (size_t i = 0; i < NDESIGN; i++) {
+		const struct charac_info *in = charac_info(design_ids[i]);
+		row(b, in->name, in->unit, x.v[design_ids[i]], y.v[design_ids[i]], 4);
+	}
+	row(b, "camber-gain", "deg/mm", x.gain, y.gain, 6);
+	row(b, "bump-steer", "deg/mm", x.rate, y.rate, 6);
+	sb_printf(b, "  second order (not matched) at %g and +%g mm\n", -FAR_TRAVEL, FAR_TRAVEL);
+	for (int k = 0; k < 2; k++) {
+		const char *name = k ? "rc_height" : "camber", *unit = k ? "mm" : "deg";
+		snprintf(label, sizeof label, "%s %g", name, -FAR_TRAVEL);
+		row(b, label, unit, x.lo[k], y.lo[k], k ? 2 : 4);
+		snprintf(label, sizeof label, "%s +%g", name, FAR_TRAVEL);
+		row(b, label, unit, x.hi[k], y.hi[k], k ? 2 : 4);
+	}
+}
+
+/* What a switch did, and the table against the design before it. */
+static void report(struct session *s, const struct geom *before, enum topo_done done)
+{
+	const struct geom *g = &s->d.g;
+	struct strbuf b;
+	unsigned own = kind_get(g->kind)->own;
+
+	if (done == TOPO_SAME || done == TOPO_LITERAL)
+		return;
+	sb_init(&b);
+	sb_printf(&b, "%s:", kind_name(g->kind));
+	for (int i = 0; i < PT_COUNT; i++)
+		if (own & (1u << i) && geom_has(g, i))
+			sb_printf(&b, " %s", geom_point_name(i));
+	sb_printf(&b, " %s; the %s's own points are kept (type %s restores them)\n",
+	          done == TOPO_BUILT ? "built as the equivalent design" : "restored as kept",
+	          kind_name(before->kind), kind_name(before->kind));
+	topo_table(&b, before, g, &s->d.veh);
+	session_out(s, "%s", sb_str(&b));
+	sb_free(&b);
+}
+
+int cmd_type(struct session *s, int argc, char **argv)
+{
+	struct geom before = s->d.g;
+	enum topo_done done;
+	const char *why;
+	int k, how = TOPO_AUTO;
+	struct lookup l;
+
+	if (argc == 1) {
+		session_out(s, "%s\n", kind_name(s->d.g.kind));
+		return 0;
+	}
+	k = kind_find(argv[1]);
+	if (k < 0)
+		return session_err(s, "unknown type '%.40s'; expected %s", argv[1], kind_list());
+	if (argc == 3) {
+		int rc = choice_lookup(hows, argv[2], &how, &l);
+		if (rc < 0)
+			return lookup_error(s, "type option", rc, &l, argv[2], choice_list(hows));
+	}
+	if (how == TOPO_BUILD && k == (int)s->d.g.kind)
+		return session_err(s, "the design is a %s already; build makes another topology",
+		                   kind_name((enum geom_kind)k));
+	why = topo_switch(&s->d.g, &s->d.topo, &s->d.equiv, (enum geom_kind)k, (enum topo_how)how,
+	                  &done);
+	if (why)
+		return session_err(s, "cannot build the %s: %s (type %s keep reads the points as they are)",
+		                   kind_name((enum geom_kind)k), why, kind_name((enum geom_kind)k));
+	report(s, &before, done);
+	return 0;
+}

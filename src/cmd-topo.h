@@ -1,0 +1,16 @@
+/* cmd-topo.h - what the topology commands offer compare and the view: the
+ * table of two topologies' figures at design and at large travel. */
+#ifndef HP_CMD_TOPO_H
+#define HP_CMD_TOPO_H
+
+#include "geom.h"
+#include "strbuf.h"
+#include "vehicle.h"
+
+/* a and g (the same design in two topologies, on the car v) side by side: what the
+ * equivalent construction matches at design, and camber and roll-centre
+ * height at -80 and +80 mm, which it does not. */
+void topo_table(struct strbuf *b, const struct geom *a, const struct geom *g,
+                const struct vehicle *v);
+
+#endif

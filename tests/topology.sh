@@ -1,0 +1,90 @@
+#!/bin/sh
+# topology.sh - both topologies in one design, through the command language.
+#
+# There and back restores the first topology's points exactly (the saved
+# point lines are the same bytes as before the switch); a second round trip
+# saves the same bytes as the first; a file with both sets loads and saves
+# back to the same bytes; an old one-topology file loads, and its other
+# topology is built; `keep` reads the points literally; the built
+# wishbone's C lies on the strut's steering axis A-C0 (checked here from
+# the printed coordinates); bad input fails in one line, with file:line in
+# a command file, and leaves the design unchanged.
+#
+# Environment (Makefile.am): HARDPOINT, srcdir.
+
+: "${HARDPOINT:?HARDPOINT must name the program}" "${srcdir:?srcdir must name the source tree}"
+. "${srcdir:-.}/tests/tap.sh"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/topology.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT HUP INT TERM
+cd "$tmp" || exit 1
+hp() { "$HARDPOINT" "$@"; }
+lines() { wc -l < "$1" | tr -d ' '; }
+
+for p in peugeot405 suv; do
+	hp -c "preset $p; save a.hp; type $( [ $p = suv ] && echo macpherson || echo wishbone ); save x.hp" >out 2>err
+	other=$( [ $p = suv ] && echo macpherson || echo wishbone )
+	own=$( [ $p = suv ] && echo wishbone || echo macpherson )
+	hp -c "load x.hp; type $own; save b.hp; type $other; save y.hp; type $own; save c.hp" >out 2>err
+	ok $? "$p: there and back twice runs"
+	grep -v " $other\$" b.hp > b-active.hp
+	cmp -s a.hp b-active.hp
+	ok $? "$p: there and back restores every point and setting byte for byte"
+	[ "$(grep -c " $other\$" b.hp)" -ge 2 ]
+	ok $? "$p: the saved design keeps the $other's own points ($(grep -c " $other\$" b.hp) lines)"
+	cmp -s b.hp c.hp && cmp -s x.hp y.hp
+	ok $? "$p: a second round trip saves the same bytes as the first"
+	hp -c "load b.hp; save d.hp" && cmp -s b.hp d.hp
+	ok $? "$p: a file with both topologies loads and saves back to the same bytes"
+	hp -c "load a.hp; type $other; save e.hp" >out 2>err && cmp -s x.hp e.hp
+	ok $? "$p: an old one-topology file loads and builds the same $other"
+done
+
+# The built wishbone's C is on the strut's steering axis A-C0.
+hp -c 'type wishbone; point C; point A; point C0 macpherson' 2>err | grep -E '^(A|C|C0) ' >pts
+awk '{ for (i = 2; i <= 4; i++) v[NR, i] = $i }
+	END { # distance of C (row 1) from the line A (row 2) - C0 (row 3), mm
+		for (i = 2; i <= 4; i++) { d[i] = v[3, i] - v[2, i]; w[i] = v[1, i] - v[2, i] }
+		cx = d[3] * w[4] - d[4] * w[3]; cy = d[4] * w[2] - d[2] * w[4]; cz = d[2] * w[3] - d[3] * w[2]
+		dist = sqrt(cx * cx + cy * cy + cz * cz) / sqrt(d[2] ^ 2 + d[3] ^ 2 + d[4] ^ 2)
+		exit !(NR == 3 && dist < 2e-3) }' pts
+ok $? "the built wishbone's C lies on the strut's axis A-C0 (to the printed 3 decimals)"
+
+# keep: today's literal reading, nothing built, nothing kept.
+hp -c 'preset peugeot405; type wishbone keep; save k.hp' >out 2>err
+hp -c 'preset peugeot405; save a.hp' >out 2>err
+sed 's/^type wishbone$/type macpherson/' k.hp | cmp -s - a.hp
+ok $? "type wishbone keep changes the type line only"
+grep -q '^type wishbone$' k.hp && ! grep -q ' macpherson$' k.hp
+ok $? "keep builds and keeps nothing"
+
+# show points names each set.
+hp -c 'type wishbone; show points' >out 2>err
+grep -q '^shared by the topologies:' out && grep -q "^wishbone's own:" out &&
+	grep -q "^macpherson's own, kept (type macpherson restores them):" out
+ok $? "show points shows the shared points, the active topology's and the kept ones"
+
+# Bad input: one line, the design unchanged, file:line in a command file.
+for bad in 'type wishbone bogus' 'type macpherson build' 'point A 1 2 3 wishbone' \
+	'point C 1 2 wishbone' 'type hexapod'; do
+	rc=0; hp -c "save before.hp; $bad; save after.hp" >out 2>err || rc=$?
+	[ $rc -ne 0 ] && [ "$(lines err)" -eq 1 ] && [ ! -e after.hp ]
+	ok $? "'$bad' fails in one line ($(head -c 120 err))"
+	rm -f before.hp after.hp
+done
+printf 'preset peugeot405\ntype wishbone frobnicate\n' > bad.hp
+rc=0; hp -f bad.hp >out 2>err || rc=$?
+[ $rc -ne 0 ] && grep -q '^bad.hp:2: ' err
+ok $? "a bad type line in a command file names file:line ($(head -c 80 err))"
+# a build that cannot be made says why and changes nothing
+rc=0; hp -c 'point C0 525.478 583.66 403.968; save before.hp; type wishbone' >out 2>err || rc=$?
+hp -c 'point C0 525.478 583.66 403.968; save now.hp' >/dev/null 2>&1
+[ $rc -ne 0 ] && grep -q 'cannot build the wishbone: strut points C and C0 coincide' err &&
+	cmp -s before.hp now.hp
+ok $? "an unbuildable design is refused with its reason ($(head -c 100 err))"
+
+# undo takes a switch back.
+hp -c 'save a.hp; type wishbone; undo; save u.hp' >out 2>err && cmp -s a.hp u.hp
+ok $? "undo takes the switch back"
+
+echo "1..$n"
+[ "$failed" -eq 0 ]
