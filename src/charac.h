@@ -26,14 +26,29 @@ struct charac {
 	struct vline rc, rc_arm;
 };
 
+/* Where a characteristic appears besides the CSV (which has them all)
+ * and `solve` / `show pose`: charac_info's flags.  Every such list is
+ * made from the table by charac_list, never written out. */
+enum {
+	CF_TABLE = 1 << 0,     /* a column of the printed sweep table */
+	CF_TUI = 1 << 1,       /* a curve the TUI's plot panel cycles through */
+	CF_PLOT = 1 << 2,      /* plot Y [vs X] takes it (and completes it) */
+	CF_COST = 1 << 3,      /* can carry a weight in the cost (weight, desired) */
+	CF_CONSTRAIN = 1 << 4, /* its value at design is a constraint operand (a metric) */
+};
+
 struct charac_info {
 	const char *name;   /* short name: "camber" */
 	const char *unit;   /* "deg", "mm", "" */
 	const char *column; /* CSV column: "camber_deg" */
 	const char *summary;
+	unsigned flags;     /* CF_* */
 };
 
 const struct charac_info *charac_info(int id);
+/* The ids whose flags include every bit of flag, in table order, into
+ * ids[CH_COUNT].  Returns how many. */
+int charac_list(unsigned flag, int ids[CH_COUNT]);
 /* Find by short name or CSV column name, ignoring case; -1 if unknown. */
 int charac_find(const char *name);
 

@@ -2,6 +2,7 @@
  *
  * Order is the order `help` lists them in.  Later issues add their rows
  * here and their handlers in a cmd-*.c of their own. */
+#include "charac.h"
 #include "cmd.h"
 #include "handlers.h"
 
@@ -10,11 +11,10 @@ static const char *const sweep_words[] = { "travel", "rack", "grid", "roll", NUL
 static const char *const export_words[] = { "csv", "points", NULL };
 static const char *const import_words[] = { "points", NULL };
 static const char *const target_words[] = { "ackermann", "anti", "parallel", "perfect", NULL };
-static const char *const weight_words[] = { "toe", "camber", "track", "caster", "kpi", "steer", "all", NULL };
+/* weight and plot also complete the characteristics of their flag (.charac). */
+static const char *const weight_words[] = { "steer", "all", NULL };
 static const char *const steer_words[] = { "table", "lock", "bump", "inner", NULL };
-static const char *const plot_words[] = {
-	"camber", "toe", "steer", "track", "caster", "kpi", "scrub", "trail", "wc_x", "wc_y", "wc_z",
-	"strut", "strut_ratio", "wheelbase", "arm", "steering", "error", "sensitivity", "tolerance", "study", NULL };
+static const char *const plot_words[] = { "steering", "error", "sensitivity", "tolerance", "study", NULL };
 static const char *const dynamics_words[] = { "model", "step", "ramp", "sine", "csv", "bode", "plot", NULL };
 static const char *const term_words[] = { "dumb", "png", "svg", NULL };
 
@@ -66,7 +66,7 @@ static const struct cmd table[] = {
 	/* --- plot commands (plot, replot, term) --- */
 	{ .name = "plot", .usage = "plot Y[,Y2]|steering|error [vs travel|rack|steer] [FROM TO STEP] [at rack|travel V,...] [with loaded|preset NAME|FILE]... [relative] [title TEXT] [points]",
 	  .min_args = 1, .max_args = -1, .summary = "plot a characteristic or the steering curve through gnuplot",
-	  .run = cmd_plot, .complete = CMPL_WORDS, .words = plot_words },
+	  .run = cmd_plot, .complete = CMPL_WORDS, .words = plot_words, .charac = CF_PLOT },
 	{ .name = "replot", .usage = "replot", .min_args = 0, .max_args = 0,
 	  .summary = "run the last plot again on the current design and terminal", .run = cmd_replot },
 	{ .name = "term", .usage = "term [dumb [W H] | png FILE [W H] | svg FILE [W H]]", .min_args = 0,
@@ -75,10 +75,12 @@ static const struct cmd table[] = {
 	/* --- cost and optimizer commands --- */
 	{ .name = "weight", .usage = "weight [NAME VALUE | NAME|all grid W1 ... W9]", .min_args = 0, .max_args = 11,
 	  .summary = "cost weights: toe camber track caster kpi steer, and their interval grids",
-	  .flags = CMD_CHANGES, .run = cmd_weight, .complete = CMPL_WORDS, .words = weight_words },
+	  .flags = CMD_CHANGES, .run = cmd_weight, .complete = CMPL_WORDS, .words = weight_words,
+	  .charac = CF_COST },
 	{ .name = "desired", .usage = "desired NAME [zero | gain G | table T1 V1 T2 V2 ...]", .min_args = 1, .max_args = 66,
 	  .summary = "the desired change of a characteristic over wheel travel",
-	  .flags = CMD_CHANGES, .run = cmd_desired, .complete = CMPL_WORDS, .words = weight_words },
+	  .flags = CMD_CHANGES, .run = cmd_desired, .complete = CMPL_WORDS, .words = weight_words,
+	  .charac = CF_COST },
 	{ .name = "free", .usage = "free [POINT[.x|.y|.z] [+-RANGE | LO HI]]", .min_args = 0, .max_args = 3,
 	  .summary = "let the optimizer move a point or one coordinate within bounds (mm)",
 	  .flags = CMD_CHANGES, .run = cmd_free, .complete = CMPL_POINT },

@@ -36,6 +36,8 @@ struct cmd {
 	int (*run)(struct session *s, int argc, char **argv); /* 0, or -1 after an error */
 	enum cmd_complete complete;  /* what the first argument is */
 	const char *const *words;    /* CMPL_WORDS: the first argument's choices */
+	unsigned charac;             /* CMPL_WORDS: and the characteristics with these
+	                              * CF_ flags (charac.h) */
 };
 
 /* The table, in the order help lists it. */

@@ -26,6 +26,7 @@
 #include <readline/history.h>
 #include <readline/readline.h>
 
+#include "charac.h"
 #include "cmd.h"
 #include "config.h"
 #include "geom.h"
@@ -376,11 +377,12 @@ static void add_topics(void)
 	closedir(d);
 }
 
-static void add_kind(enum cmd_complete kind, const char *const *words)
+static void add_kind(const struct cmd *c)
 {
 	size_t n;
+	int ids[CH_COUNT];
 
-	switch (kind) {
+	switch (c->complete) {
 	case CMPL_COMMAND: add_commands(1); break;
 	case CMPL_POINT:
 		for (int i = 0; i < PT_COUNT; i++)
@@ -395,7 +397,11 @@ static void add_kind(enum cmd_complete kind, const char *const *words)
 			cand_add(p->name);
 		break;
 	case CMPL_TOPIC: add_topics(); break;
-	case CMPL_WORDS: add_words(words); break;
+	case CMPL_WORDS:
+		add_words(c->words);
+		for (int i = 0, k = c->charac ? charac_list(c->charac, ids) : 0; i < k; i++)
+			cand_add(charac_info(ids[i])->name);
+		break;
 	case CMPL_METRIC:
 		for (int i = 0; metric_info(i); i++)
 			cand_add(metric_info(i)->name);
@@ -483,7 +489,7 @@ static int collect(int argc, char **argv)
 	if (argc == 1 && c->complete == CMPL_FILE)
 		return 1;
 	if (argc == 1)
-		add_kind(c->complete, c->words);
+		add_kind(c);
 	else if (argc == 2 && c->complete == CMPL_PARAM)
 		add_param_values(argv[1]);
 	else if (usage_wants_file(c, argc))

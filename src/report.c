@@ -59,19 +59,14 @@ void report_points(struct session *s, const struct pose *p)
 		            pts[i].v.y, pts[i].v.z);
 }
 
-static const int table_cols[] = {
-	CH_TRAVEL, CH_RACK, CH_CAMBER, CH_TOE, CH_STEER, CH_TRACK, CH_CASTER,
-	CH_KPI, CH_SCRUB, CH_TRAIL, CH_STRUT,
-};
-#define NCOLS (sizeof table_cols / sizeof table_cols[0])
-
-static void table_header(struct strbuf *b)
+/* The columns of the printed sweep table: the CF_TABLE characteristics. */
+static void table_header(struct strbuf *b, const int *cols, int n)
 {
-	for (size_t j = 0; j < NCOLS; j++)
-		sb_printf(b, "%9s", charac_info(table_cols[j])->name);
+	for (int j = 0; j < n; j++)
+		sb_printf(b, "%9s", charac_info(cols[j])->name);
 	sb_add(b, "  status\n");
-	for (size_t j = 0; j < NCOLS; j++) {
-		const char *u = charac_info(table_cols[j])->unit;
+	for (int j = 0; j < n; j++) {
+		const char *u = charac_info(cols[j])->unit;
 		sb_printf(b, "%9s", *u ? u : "-");
 	}
 	sb_add(b, "\n");
@@ -80,13 +75,14 @@ static void table_header(struct strbuf *b)
 void report_table(struct session *s, const struct table *t)
 {
 	struct strbuf b;
+	int cols[CH_COUNT], n = charac_list(CF_TABLE, cols);
 
 	sb_init(&b);
-	table_header(&b);
+	table_header(&b, cols, n);
 	for (size_t i = 0; i < t->n; i++) {
 		const struct charac *c = &t->row[i];
-		for (size_t j = 0; j < NCOLS; j++)
-			report_value(&b, table_cols[j], c->v[table_cols[j]], 9);
+		for (int j = 0; j < n; j++)
+			report_value(&b, cols[j], c->v[cols[j]], 9);
 		sb_printf(&b, "  %s\n", solve_code(c->status));
 	}
 	if (table_failures(t))

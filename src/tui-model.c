@@ -21,18 +21,18 @@
 #include "steer.h"
 #include "xalloc.h"
 
-static const int curves[] = {
-	CH_CAMBER, CH_TOE, CH_TRACK, CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL, CH_STEER,
-	CH_WC_X, CH_WC_Y, CH_WC_Z, CH_WHEELBASE, CH_STRUT, CH_STRUT_RATIO, CH_THETA,
-	CH_RC_HEIGHT, CH_FVSA, CH_SVSA, CH_ANTI_DIVE, CH_ANTI_LIFT,
-};
-#define NCURVES ((int)(sizeof curves / sizeof curves[0]))
-
-int tui_curve_count(void) { return NCURVES; }
+/* The curves the plot panel cycles through: the CF_TUI characteristics,
+ * in table order. */
+int tui_curve_count(void)
+{
+	int ids[CH_COUNT];
+	return charac_list(CF_TUI, ids);
+}
 
 int tui_curve_id(int i)
 {
-	return curves[((i % NCURVES) + NCURVES) % NCURVES];
+	int ids[CH_COUNT], n = charac_list(CF_TUI, ids);
+	return ids[((i % n) + n) % n];
 }
 
 const char *tui_axis_name(int axis)
