@@ -2,9 +2,12 @@
  * compare. */
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cmd.h"
+#include "cmd-topo.h"
 #include "compare.h"
+#include "design-name.h"
 #include "handlers.h"
 #include "preset.h"
 #include "save.h"
@@ -265,10 +268,15 @@ int cmd_compare(struct session *s, int argc, char **argv)
 {
 	struct session other;
 	const char *label;
-	int rc = other_design(s, argc, argv, &other, &label);
+	char name[120];
+	int rc;
 
+	if (strcasecmp(argv[1], "topology") == 0)
+		return compare_topology(s, argc - 1, argv + 1);
+	rc = other_design(s, argc, argv, &other, &label);
+	design_base_name(s, 1, name, sizeof name);
 	if (rc == 0)
-		rc = compare_report(s, &s->d, s->file ? s->file : "loaded", &other.d, label);
+		rc = compare_report(s, &s->d, name, &other.d, label);
 	session_free(&other);
 	return rc;
 }

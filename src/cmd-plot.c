@@ -18,6 +18,8 @@
 
 #include "cmd.h"
 #include "cmd-plot.h"
+#include "cmd-topo.h"
+#include "design-name.h"
 #include "handlers.h"
 #include "kind.h"
 #include "plot.h"
@@ -39,7 +41,7 @@
 
 enum { Y_STEERING = CH_COUNT, Y_ERROR };
 enum xaxis { X_TRAVEL, X_RACK, X_STEER, X_INNER };
-enum with_kind { WITH_LOADED, WITH_PRESET, WITH_FILE };
+enum with_kind { WITH_LOADED, WITH_PRESET, WITH_FILE, WITH_TOPOLOGY };
 enum keyword { K_VS, K_AT, K_WITH, K_TITLE, K_POINTS, K_RELATIVE };
 
 struct with { enum with_kind kind; const char *arg; };
@@ -186,11 +188,12 @@ static int parse_with(struct session *s, int argc, char **argv, int *i, struct r
 	const char *word = *i < argc ? argv[*i] : NULL;
 
 	if (!word)
-		return session_err(s, "expected 'with loaded', 'with preset NAME' or 'with FILE'");
+		return session_err(s, "expected 'with loaded', 'with topology', 'with preset NAME' or 'with FILE'");
 	if (q->nwith == MAX_WITH)
 		return session_err(s, "at most %d designs after 'with'", MAX_WITH);
 	(*i)++;
 	w->kind = strcasecmp(word, "loaded") == 0 ? WITH_LOADED :
+	          strcasecmp(word, "topology") == 0 ? WITH_TOPOLOGY :
 	          strcasecmp(word, "preset") == 0 ? WITH_PRESET : WITH_FILE;
 	w->arg = word;
 	if (w->kind == WITH_PRESET || strcasecmp(word, "file") == 0) {
@@ -295,59 +298,6 @@ struct subject {
 	char name[160];
 };
 
-/* Build a design from a preset's text or a design file, in a session of
- * its own; errors (with file:line) go to s's sink. */
-static int build_design(struct session *s, const struct preset *p, const char *path,
-                        struct design *out)
-{
-	struct session o;
-	char name[96];
-	int rc;
-
-	session_init_child(&o, s);
-	design_init(&o.d);
-	o.depth++;
-	if (p) {
-		snprintf(name, sizeof name, "preset %s", p->name);
-		rc = script_run_text(&o, p->text, name);
-	} else {
-		rc = script_run_file(&o, path);
-	}
-	*out = o.d;
-	session_free(&o);
-	return rc;
-}
-
-/* A file's name without its directories: what a title or legend shows. */
-static const char *file_base(const char *path)
-{
-	const char *slash = strrchr(path, '/');
-
-	return slash && slash[1] ? slash + 1 : path;
-}
-
-/* A name for the design as loaded: its file's base name, the preset it
- * equals, or "design". */
-static void base_name(struct session *s, char *buf, size_t size)
-{
-	size_t n;
-	const struct preset *p = preset_table(&n);
-	struct sink quiet = s->sink;
-
-	snprintf(buf, size, "%s", s->file ? file_base(s->file) : "design");
-	if (s->file)
-		return;
-	s->sink = (struct sink){ 0 };
-	for (size_t i = 0; i < n; i++) {
-		struct design d;
-		if (build_design(s, &p[i], NULL, &d) == 0 && design_equal(&d, &s->base)) {
-			snprintf(buf, size, "%s", p[i].name);
-			break;
-		}
-	}
-	s->sink = quiet;
-}
-
 static int load_with(struct session *s, const struct with *w, const char *base, struct subject *sj)
 {
 	const struct preset *p = NULL;
@@ -357,11 +307,19 @@ static int load_with(struct session *s, const struct with *w, const char *base, 
 		snprintf(sj->name, sizeof sj->name, "%s (as loaded)", base);
 		return 0;
 	}
+	if (w->kind == WITH_TOPOLOGY) { /* the other topology: kept or built (cmd-topo.h) */
+		enum geom_kind k = (enum geom_kind)((s->d.g.kind + 1) % GEOM_NKINDS);
+		enum topo_done done;
+		if (topo_other(s, k, &sj->d, &done) < 0)
+			return -1;
+		snprintf(sj->name, sizeof sj->name, "%s as %s", base, kind_name(k));
+		return 0;
+	}
 	if (w->kind == WITH_PRESET && !(p = preset_find(w->arg)))
 		return session_err(s, "unknown preset '%.40s' (type 'preset' for the list)", w->arg);
-	if (build_design(s, p, w->arg, &sj->d) != 0)
+	if (design_build(s, p, w->arg, &sj->d) != 0)
 		return -1; /* build_design's script reported why, with file:line */
-	snprintf(sj->name, sizeof sj->name, "%s", p ? p->name : file_base(w->arg));
+	snprintf(sj->name, sizeof sj->name, "%s", p ? p->name : design_file_base(w->arg));
 	return 0;
 }
 
@@ -370,9 +328,9 @@ static int load_subjects(struct session *s, const struct request *q, struct subj
 {
 	char base[120];
 
-	base_name(s, base, sizeof base);
+	design_base_name(s, 0, base, sizeof base);
 	sj[0].d = s->d;
-	snprintf(sj[0].name, sizeof sj[0].name, "%s%s", base, session_dirty(s) ? " (modified)" : "");
+	design_base_name(s, 1, sj[0].name, sizeof sj[0].name);
 	for (int i = 0; i < q->nwith; i++)
 		if (load_with(s, &q->with[i], base, &sj[i + 1]) < 0)
 			return -1;

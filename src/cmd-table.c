@@ -64,7 +64,7 @@ static const struct cmd table[] = {
 	  .min_args = 0, .max_args = 4, .summary = "steering column and rack over time and frequency, with or without hydraulic assist",
 	  .run = cmd_dynamics, .complete = CMPL_WORDS, .words = dynamics_words },
 	/* --- plot commands (plot, replot, term) --- */
-	{ .name = "plot", .usage = "plot Y[,Y2]|steering|error [vs travel|rack|steer] [FROM TO STEP] [at rack|travel V,...] [with loaded|preset NAME|FILE]... [relative] [title TEXT] [points]",
+	{ .name = "plot", .usage = "plot Y[,Y2]|steering|error [vs travel|rack|steer] [FROM TO STEP] [at rack|travel V,...] [with loaded|topology|preset NAME|FILE]... [relative] [title TEXT] [points]",
 	  .min_args = 1, .max_args = -1, .summary = "plot a characteristic or the steering curve through gnuplot",
 	  .run = cmd_plot, .complete = CMPL_WORDS, .words = plot_words, .charac = CF_PLOT },
 	{ .name = "replot", .usage = "replot", .min_args = 0, .max_args = 0,
@@ -129,7 +129,7 @@ static const struct cmd table[] = {
 	{ .name = "diff", .usage = "diff [FILE | preset NAME]", .min_args = 0, .max_args = 2,
 	  .summary = "the saved lines that differ from the loaded design, a file or a preset",
 	  .run = cmd_diff, .complete = CMPL_FILE },
-	{ .name = "compare", .usage = "compare FILE | preset NAME", .min_args = 1, .max_args = 2,
+	{ .name = "compare", .usage = "compare FILE | preset NAME | topology [TYPE]", .min_args = 1, .max_args = 2,
 	  .summary = "statics and characteristic ranges beside another design's, with differences",
 	  .run = cmd_compare, .complete = CMPL_FILE },
 	{ .name = "source", .usage = "source FILE", .min_args = 1, .max_args = 1,

@@ -8,6 +8,7 @@
 #include "charac.h"
 #include "cmd.h"
 #include "cmd-topo.h"
+#include "compare.h"
 #include "handlers.h"
 #include "kind.h"
 #include "report.h"
@@ -148,5 +149,51 @@ int cmd_type(struct session *s, int argc, char **argv)
 		return session_err(s, "cannot build the %s: %s (type %s keep reads the points as they are)",
 		                   kind_name((enum geom_kind)k), why, kind_name((enum geom_kind)k));
 	report(s, &before, done);
+	return 0;
+}
+
+int topo_other(struct session *s, enum geom_kind k, struct design *out, enum topo_done *done)
+{
+	const char *why;
+
+	*out = s->d;
+	why = topo_view(&s->d.g, &s->d.topo, &s->d.equiv, k, &out->g, done);
+	if (why)
+		return session_err(s, "cannot build the %s: %s", kind_name(k), why);
+	if (*done == TOPO_LITERAL)
+		return session_err(s, "the design has none of its own points to build the %s from",
+		                   kind_name(k));
+	topo_store_init(&out->topo);
+	return 0;
+}
+
+int compare_topology(struct session *s, int argc, char **argv)
+{
+	struct design other;
+	enum topo_done done;
+	enum geom_kind k = (enum geom_kind)((s->d.g.kind + 1) % GEOM_NKINDS);
+	struct strbuf b;
+	int rc;
+
+	(void)argv;
+	if (argc > 2)
+		return session_err(s, "expected at most a topology after 'compare topology'");
+	if (argc == 2) {
+		int f = kind_find(argv[1]);
+		if (f < 0)
+			return session_err(s, "unknown type '%.40s'; expected %s", argv[1], kind_list());
+		k = (enum geom_kind)f;
+	}
+	if (topo_other(s, k, &other, &done) < 0)
+		return -1;
+	if ((rc = compare_report(s, &s->d, kind_name(s->d.g.kind), &other, kind_name(k))) < 0)
+		return rc;
+	sb_init(&b);
+	sb_printf(&b, "the %s: %s\n", kind_name(k), done == TOPO_BUILT
+	          ? "built as the equivalent design (type builds the same)"
+	          : "its kept points (type restores them)");
+	topo_table(&b, &s->d.g, &other.g, &s->d.veh);
+	session_out(s, "%s", sb_str(&b));
+	sb_free(&b);
 	return 0;
 }

@@ -4,6 +4,7 @@
 #define HP_CMD_TOPO_H
 
 #include "geom.h"
+#include "session.h"
 #include "strbuf.h"
 #include "vehicle.h"
 
@@ -12,5 +13,13 @@
  * height at -80 and +80 mm, which it does not. */
 void topo_table(struct strbuf *b, const struct geom *a, const struct geom *g,
                 const struct vehicle *v);
+
+/* The design as kind k (its kept points, or built), for the commands
+ * that set the topologies side by side: 0, or -1 after one error line. */
+int topo_other(struct session *s, enum geom_kind k, struct design *out, enum topo_done *done);
+
+/* compare topology [KIND]: the live design beside itself as KIND (the
+ * next topology by default), then topo_table.  argv[0] is "topology". */
+int compare_topology(struct session *s, int argc, char **argv);
 
 #endif

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "evaluate.h"
 #include "report.h"
 #include "steer.h"
 #include "strbuf.h"
@@ -38,6 +39,8 @@ struct side {
 	size_t tfail, rfail;
 	double tie_rod;
 	double lock[LOCK_N];
+	double cost[3];     /* total, travel part, steering part */
+	size_t cost_failed; /* grid poses the cost could not solve */
 };
 
 static void minmax(const struct table *t, const int *ids, size_t n, double *lo, double *hi,
@@ -75,6 +78,20 @@ static void left_lock(const struct design *d, double *v)
 	v[LOCK_ACK] = p.ack_angle;
 }
 
+/* The cost of d under ref's weights and grid. */
+static void cost_under(const struct design *d, const struct design *ref, struct side *out)
+{
+	struct design w = *d;
+	struct cost_result c;
+
+	w.cost = ref->cost;
+	cost_eval(&w, &c);
+	out->cost[0] = c.ok ? c.total : NAN;
+	out->cost[1] = c.ok ? c.travel_part : NAN;
+	out->cost[2] = c.ok ? c.steer_part : NAN;
+	out->cost_failed = c.ok ? c.failed : 0;
+}
+
 /* Sweep design d over the ranges of ref (rack 0, then travel 0). */
 static int measure(const struct design *d, const struct design *ref, struct side *out,
                    const char **why)
@@ -104,6 +121,7 @@ static int measure(const struct design *d, const struct design *ref, struct side
 	}
 	table_free(&t);
 	left_lock(d, out->lock);
+	cost_under(d, ref, out);
 	return rc;
 }
 
@@ -160,6 +178,11 @@ static void print_sides(struct strbuf *b, const struct design *a, const struct s
 	sb_add(b, "at full left lock (each design's own turn-radius; Ackermann % by angle)\n");
 	for (int i = 0; i < LOCK_N; i++)
 		row(b, lock_rows[i].label, lock_rows[i].unit, x->lock[i], y->lock[i], lock_rows[i].dec);
+	sb_add(b, "cost, both under the first design's weights (help cost)\n");
+	row(b, "cost", "", x->cost[0], y->cost[0], 6);
+	row(b, "travel part", "", x->cost[1], y->cost[1], 6);
+	row(b, "steering part", "", x->cost[2], y->cost[2], 6);
+	row(b, "unsolved poses", "", (double)x->cost_failed, (double)y->cost_failed, 0);
 }
 
 int compare_report(struct session *s, const struct design *a, const char *la,
@@ -174,7 +197,8 @@ int compare_report(struct session *s, const struct design *a, const char *la,
 	if (measure(b, a, &y, &why) != 0)
 		return session_err(s, "%s cannot be solved: %s", lb, why ? why : "bad design");
 	sb_init(&out);
-	sb_printf(&out, "%-25s %13.13s %13.13s %13s\n", "compare", la, lb, "difference");
+	sb_printf(&out, "compare %s with %s\n", la, lb);
+	sb_printf(&out, "%-25s %13.13s %13.13s %13s\n", "quantity", la, lb, "difference");
 	print_sides(&out, a, &x, &y);
 	session_out(s, "%s", sb_str(&out));
 	sb_free(&out);

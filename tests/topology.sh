@@ -7,8 +7,10 @@
 # back to the same bytes; an old one-topology file loads, and its other
 # topology is built; `keep` reads the points literally; the built
 # wishbone's C lies on the strut's steering axis A-C0 (checked here from
-# the printed coordinates); bad input fails in one line, with file:line in
-# a command file, and leaves the design unchanged.
+# the printed coordinates); compare topology's second column is what type
+# builds, matched figures differ by 0; compare names the live design by
+# its file or preset; bad input fails in one line, with file:line in a
+# command file, and leaves the design unchanged.
 #
 # Environment (Makefile.am): HARDPOINT, srcdir.
 
@@ -81,6 +83,51 @@ hp -c 'point C0 525.478 583.66 403.968; save now.hp' >/dev/null 2>&1
 [ $rc -ne 0 ] && grep -q 'cannot build the wishbone: strut points C and C0 coincide' err &&
 	cmp -s before.hp now.hp
 ok $? "an unbuildable design is refused with its reason ($(head -c 100 err))"
+
+# compare topology: the second column is the design that type builds (its
+# statics as show statics gives them, its cost as cost gives it); every
+# row matched at design differs by zero; the live design is unchanged.
+for p in peugeot405 suv; do
+	hp -c "preset $p; save a.hp; compare topology; save b.hp" >cmp 2>err
+	ok $? "$p: compare topology runs"
+	cmp -s a.hp b.hp
+	ok $? "$p: compare topology leaves the design as it was"
+	other=$( [ $p = suv ] && echo macpherson || echo wishbone )
+	hp -c "preset $p; type $other; show statics; cost" >ref 2>err
+	awk 'FILENAME == ARGV[1] && $1 ~ /^(caster|kpi|scrub|trail)$/ && $2 ~ /^-?[0-9.]+$/ { want[$1] = $2; next }
+		FILENAME == ARGV[1] && /^cost / { cost = $2; next }
+		FILENAME == ARGV[1] { next }
+		/^statics at design/ { sec = 1 } /^over wheel/ { sec = 0 }
+		sec && ($1 in want) { n++; if ($(NF - 1) - want[$1] > 0.0015 || want[$1] - $(NF - 1) > 0.0015) bad++ }
+		/^  cost  / { n++; if ($(NF - 1) - cost > 2e-6 || cost - $(NF - 1) > 2e-6) bad++ }
+		END { exit !(n == 5 && bad == 0) }' ref cmp
+	ok $? "$p: the other column's statics and cost are those of type $other"
+	awk '/^  at design/ { on = 1; next } /^  second order/ { on = 0 }
+		on { n++; if ($NF + 0 != 0) bad++ } END { exit !(n == 14 && bad == 0) }' cmp
+	ok $? "$p: the 14 figures matched at design differ by 0"
+	awk '/^  camber [-+]80/ { if ($NF + 0 != 0) k++ } END { exit !(k >= 1) }' cmp
+	ok $? "$p: camber at +-80 mm differs"
+done
+
+# compare names the live design by the preset it was loaded as, never "loaded".
+hp -c 'compare preset sports' >cmp 2>err && head -1 cmp | grep -q '^compare peugeot405 with sports$'
+ok $? "an unsaved design is named by its preset ($(head -1 cmp))"
+hp -c 'move A 0 0 1; compare preset sports' >cmp 2>err &&
+	head -1 cmp | grep -q '^compare peugeot405 (modified) with sports$' && ! grep -q loaded cmp
+ok $? "a changed one is marked modified ($(head -1 cmp))"
+hp -c 'save mine.hp; compare preset sports' >cmp 2>err && head -1 cmp | grep -q '^compare mine.hp with sports$'
+ok $? "a saved one is named by its file ($(head -1 cmp))"
+rc=0; hp -c 'compare topology hexapod' >cmp 2>err || rc=$?
+[ $rc -ne 0 ] && [ "$(lines err)" -eq 1 ]
+ok $? "compare topology with an unknown type fails in one line ($(head -c 100 err))"
+
+# plot ... with topology draws the other topology beside the live one.
+if command -v gnuplot >/dev/null 2>&1; then
+	hp -c 'term png p.png; plot camber with topology' >out 2>err && [ -s p.png ] && [ ! -s err ]
+	ok $? "plot camber with topology draws ($(head -c 80 err))"
+else
+	skip "gnuplot is not installed"
+fi
 
 # undo takes a switch back.
 hp -c 'save a.hp; type wishbone; undo; save u.hp' >out 2>err && cmp -s a.hp u.hp
