@@ -27,6 +27,8 @@ libengine_a_SOURCES = \
 	src/charac.h src/charac.c src/sweep.h src/sweep.c \
 	src/design.h src/design.c src/steer.h src/steer.c src/vehicle.h src/vehicle.c src/axle.h src/axle.c \
 	src/velocity.h src/velocity.c src/roll.h src/roll.c src/lookup.h src/lookup.c
+# --- accessories (engine): anti-roll bar, spring/damper, their carried points ---
+libengine_a_SOURCES += src/mount.h src/mount.c src/arb.h src/arb.c src/spring.h src/spring.c
 
 # The command layer: the language, reports and files; no terminal code.
 noinst_LIBRARIES += libcmd.a
@@ -58,6 +60,8 @@ nodist_libcmd_a_SOURCES = src/presets-data.c src/paths.h
 libengine_a_SOURCES += src/column.h src/column.c
 libcmd_a_SOURCES += src/column-gsl.h src/column-gsl.c src/cmd-dynamics.c src/dyn-state.h \
 	src/dyn-state.c src/dyn-plot.c src/param-dynamics.c
+# --- accessories (libcmd): their settings ---
+libcmd_a_SOURCES += src/param-accessory.c
 
 # The front ends.
 bin_PROGRAMS = hardpoint
@@ -115,6 +119,10 @@ tests_test_steer_LDADD = $(PRESET_LOAD_LIBS)
 
 TESTS = tests/test-solve tests/test-steer
 # --- steering ratio and column dynamics tests ---
+check_PROGRAMS += tests/test-arb
+tests_test_arb_SOURCES = tests/test-arb.c tests/tap.h
+tests_test_arb_LDADD = $(PRESET_LOAD_LIBS)
+TESTS += tests/test-arb
 check_PROGRAMS += tests/test-ratio
 tests_test_ratio_SOURCES = tests/test-ratio.c tests/tap.h tests/preset-load.h
 tests_test_ratio_LDADD = $(PRESET_LOAD_LIBS)

@@ -7,6 +7,7 @@
 #include "charac.h"
 
 #include "kind.h"
+#include "spring.h"
 
 #include <ctype.h>
 #include <string.h>
@@ -73,6 +74,24 @@ static const struct charac_info info[CH_COUNT] = {
 	[CH_ARM_FVIC_Z] = { "arm_fvic_z", "mm", "arm_fvic_z_mm", "FVIC by the arm planes (wishbone, classical): z",
 		CF_PLOT },
 	[CH_ARM_RC_HEIGHT] = { "arm_rc", "mm", "arm_rc_height_mm", "roll-centre height by the arm planes (wishbone, classical)",
+		CF_PLOT },
+	[CH_ARB_DZ] = { "arb_dz", "mm", "arb_dz_mm", "anti-roll bar attachment L: vertical movement relative to the body (help arb)",
+		CF_PLOT },
+	[CH_ARB_DZ_RATIO] = { "arb_dz_ratio", "", "arb_dz_ratio", "d(arb_dz)/d(travel), exact: the attachment's vertical motion ratio",
+		CF_PLOT },
+	[CH_ARB_TWIST_EQ] = { "arb_twist_eq", "deg", "arb_twist_eq_deg", "bar twist by eq. 3-28, asin(arb_dz / arb-lever), this wheel alone moving",
+		CF_PLOT },
+	[CH_ARB_TWIST] = { "arb_twist", "deg", "arb_twist_deg", "bar twist by the drop link L-L0 and the lever about K, this wheel alone moving",
+		CF_PLOT },
+	[CH_ARB_TWIST_RATE] = { "arb_dtwist", "deg/mm", "arb_dtwist_deg_per_mm", "d(arb_twist)/d(travel), exact",
+		CF_PLOT },
+	[CH_ARB_LINK] = { "arb_link", "deg", "arb_link_deg", "drop link L-L0: lean from the vertical",
+		CF_PLOT },
+	[CH_SPRING] = { "spring", "mm", "spring_mm", "spring/damper length S to S0 (help spring)",
+		CF_PLOT },
+	[CH_SPRING_RATIO] = { "spring_ratio", "", "spring_ratio", "spring/damper motion ratio d(spring length)/d(travel), exact",
+		CF_PLOT },
+	[CH_WHEEL_RATE] = { "wheel_rate", "N/mm", "wheel_rate_n_per_mm", "the spring's rate at the wheel: spring-rate x spring_ratio^2",
 		CF_PLOT },
 };
 
@@ -203,6 +222,31 @@ void charac_pair(const struct rig *r, struct charac *c, const struct charac *oth
 		vel_roll_centre(c->rc_arm, barm, r->veh.centre_y, left, &c->v[CH_ARM_RC_HEIGHT], &lat);
 }
 
+/* The anti-roll bar's and the spring's (arb.h, spring.h). */
+static void accessory_terms(const struct rig *r, const struct chain *c, double *v)
+{
+	struct arb_wheel w;
+
+	arb_wheel(r, c, &w);
+	v[CH_ARB_DZ] = w.dz;
+	v[CH_ARB_DZ_RATIO] = w.dz_ratio;
+	v[CH_ARB_TWIST_EQ] = w.twist_eq;
+	v[CH_ARB_TWIST] = w.twist;
+	v[CH_ARB_TWIST_RATE] = w.dtwist;
+	v[CH_ARB_LINK] = w.link;
+	spring_at(r, c, &v[CH_SPRING], &v[CH_SPRING_RATIO], &v[CH_WHEEL_RATE]);
+}
+
+void charac_arb(const struct charac *c, struct arb_wheel *w)
+{
+	w->dz = c->v[CH_ARB_DZ];
+	w->dz_ratio = c->v[CH_ARB_DZ_RATIO];
+	w->twist_eq = c->v[CH_ARB_TWIST_EQ];
+	w->twist = c->v[CH_ARB_TWIST];
+	w->dtwist = c->v[CH_ARB_TWIST_RATE];
+	w->link = c->v[CH_ARB_LINK];
+}
+
 void charac_compute(const struct rig *r, const struct pose *p, struct charac *out)
 {
 	double *v = out->v;
@@ -222,6 +266,7 @@ void charac_compute(const struct rig *r, const struct pose *p, struct charac *ou
 	v[CH_STRUT] = p->c.strut; /* NaN for a kind without a strut */
 	v[CH_STRUT_RATIO] = p->c.dstrut / p->c.dTz;
 	velocity_terms(r, &p->c, out);
+	accessory_terms(r, &p->c, v);
 	if (p->rack == 0)
 		charac_pair(r, out, NULL, out);
 }

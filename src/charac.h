@@ -6,6 +6,7 @@
 #ifndef HP_CHARAC_H
 #define HP_CHARAC_H
 
+#include "arb.h"
 #include "solve.h"
 #include "velocity.h"
 
@@ -15,7 +16,9 @@ enum charac_id {
 	CH_STRUT_RATIO, CH_WHEELBASE, CH_THETA,
 	CH_FVIC_Y, CH_FVIC_Z, CH_FVSA, CH_SVIC_X, CH_SVIC_Z, CH_SVSA,
 	CH_RC_HEIGHT, CH_RC_LATERAL, CH_ANTI_DIVE, CH_ANTI_LIFT,
-	CH_ARM_FVIC_Y, CH_ARM_FVIC_Z, CH_ARM_RC_HEIGHT, CH_COUNT
+	CH_ARM_FVIC_Y, CH_ARM_FVIC_Z, CH_ARM_RC_HEIGHT,
+	CH_ARB_DZ, CH_ARB_DZ_RATIO, CH_ARB_TWIST_EQ, CH_ARB_TWIST, CH_ARB_TWIST_RATE, CH_ARB_LINK,
+	CH_SPRING, CH_SPRING_RATIO, CH_WHEEL_RATE, CH_COUNT
 };
 
 struct charac {
@@ -65,6 +68,9 @@ void charac_compute(const struct rig *r, const struct pose *p, struct charac *ou
  * the two.  NaN if either pose failed. */
 void charac_pair(const struct rig *r, struct charac *c, const struct charac *other,
                  const struct charac *mirror_of);
+
+/* The anti-roll bar of c's wheel (arb_dz .. arb_link), for arb.h. */
+void charac_arb(const struct charac *c, struct arb_wheel *w);
 
 /* Solve one pose with every characteristic: charac_compute, and for rack
  * not 0 the pose at the opposite rack for the roll centre.  warm may be

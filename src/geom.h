@@ -32,6 +32,11 @@ enum geom_pt {
 
 enum geom_side { SIDE_LEFT, SIDE_RIGHT };
 
+/* The body an accessory's suspension-side point (L, S) is rigid with: the
+ * lower arm (turning about D-E) or the upright (on a MacPherson, the
+ * upright and the strut's lower tube, one body). */
+enum geom_carrier { CARRIER_ARM, CARRIER_UPRIGHT };
+
 struct geom_frame {
 	int fwd;  /* +1: forward is +x, -1: forward is -x */
 	int out;  /* +1: outward (for the modelled wheel) is +y, -1: -y */
@@ -45,6 +50,9 @@ struct geom {
 	double radius;           /* loaded wheel radius R, mm */
 	double camber0, toe0;    /* static camber and toe at design, deg */
 	struct geom_frame frame;
+	enum geom_carrier arb_carrier;    /* carries L (anti-roll bar, arb.h) */
+	enum geom_carrier spring_carrier; /* carries S (spring/damper, spring.h) */
+	double arb_lever;        /* l_effective of eq. 3-28, mm; 0 = from L0 and K */
 };
 
 /* Name <-> index of hard points.  geom_point_find returns -1 if unknown;

@@ -34,6 +34,43 @@ static void roll_row(struct strbuf *b, const struct roll_pose *p)
 	sb_printf(b, "  %s\n", solve_code(p->status));
 }
 
+/* The anti-roll bar over the roll, when the design has its attachment:
+ * each side's vertical movement, the twist and ratio by eqs. 3-28/3-29
+ * and by the exact lever and drop link (help arb). */
+static void arb_table(struct strbuf *b, const struct rig *r, const struct roll_pose *rows, size_t n)
+{
+	const struct geom *g = &r->g;
+	double l = arb_lever_length(g);
+
+	if (!geom_has(g, PT_L))
+		return;
+	sb_add(b, "anti-roll bar: twist + right lever up relative to the left; ");
+	if (isnan(l))
+		sb_add(b, "l_effective not defined (arb-lever, or L0 and K)\n");
+	else
+		sb_printf(b, "l_effective %.3f mm\n", l);
+	sb_printf(b, "eq. 3-28 (_eq) and the exact lever and drop link; roll_k = arb-rate %g N.m/deg "
+	          "x ratio^2\n", r->veh.arb_rate);
+	sb_add(b, "    roll    arbzL    arbzR  twist_eq  ratio_eq     twist     ratio  roll_k_eq"
+	          "     roll_k  status\n");
+	sb_add(b, "     deg       mm       mm       deg   deg/deg       deg   deg/deg    N.m/deg"
+	          "    N.m/deg\n");
+	for (size_t i = 0; i < n; i++) {
+		const struct roll_pose *p = &rows[i];
+		int ok = p->status == SOLVE_OK;
+		report_num(b, p->roll, 8, 2);
+		report_num(b, ok ? p->wheel[WHEEL_LEFT].v[CH_ARB_DZ] : NAN, 9, 3);
+		report_num(b, ok ? p->wheel[WHEEL_RIGHT].v[CH_ARB_DZ] : NAN, 9, 3);
+		report_num(b, ok ? p->arb.twist_eq : NAN, 10, 4);
+		report_num(b, ok ? p->arb.ratio_eq : NAN, 10, 4);
+		report_num(b, ok ? p->arb.twist : NAN, 10, 4);
+		report_num(b, ok ? p->arb.ratio : NAN, 10, 4);
+		report_num(b, ok ? p->arb.roll_k_eq : NAN, 11, 1);
+		report_num(b, ok ? p->arb.roll_k : NAN, 11, 1);
+		sb_printf(b, "  %s\n", solve_code(p->status));
+	}
+}
+
 void report_roll(struct session *s, const struct steer_rig *sr, const struct roll_pose *rows,
                  size_t n)
 {
@@ -53,6 +90,7 @@ void report_roll(struct session *s, const struct steer_rig *sr, const struct rol
 		sb_printf(&b, "at 0 deg: roll camber %.4f (left) %.4f (right), roll steer %.4f (left) "
 		          "%.4f (right) deg/deg\n", cam[WHEEL_LEFT], cam[WHEEL_RIGHT],
 		          st[WHEEL_LEFT], st[WHEEL_RIGHT]);
+	arb_table(&b, &sr->axle.wheel[sr->axle.mod], rows, n);
 	session_out(s, "%s", sb_str(&b));
 	sb_free(&b);
 }

@@ -4,14 +4,16 @@
 #include <math.h>
 #include <string.h>
 
+#include "arb.h"
 #include "kind.h"
+#include "spring.h"
 
 static int decimals(int id)
 {
 	const char *u = charac_info(id)->unit;
 	if (id == CH_TRAVEL || id == CH_RACK)
 		return 2;
-	return strcmp(u, "deg") == 0 || !*u ? 4 : 3;
+	return strncmp(u, "deg", 3) == 0 || !*u ? 4 : 3; /* deg, deg/mm */
 }
 
 void report_num(struct strbuf *b, double v, int width, int dec)
@@ -130,6 +132,46 @@ static void statics_links(struct session *s, const struct rig *r, const struct p
 	            vehicle_track(&r->veh, g), r->veh.wheelbase, r->veh.turn_radius, r->veh.rear_to_cg);
 }
 
+static const char *carrier_name(enum geom_carrier c)
+{
+	return c == CARRIER_ARM ? "the lower arm" : "the upright";
+}
+
+/* The accessories at design, when the design has them (help arb, help
+ * spring); their characteristics at design are in the list above. */
+static void statics_accessories(struct session *s, const struct rig *r, const struct charac *c)
+{
+	const struct geom *g = &r->g;
+	double l = arb_lever_length(g);
+	struct arb_roll a;
+	struct arb_wheel w;
+
+	if (geom_has(g, PT_L)) {
+		session_out(s, "anti-roll bar: attachment L on %s, ", carrier_name(g->arb_carrier));
+		if (isnan(l))
+			session_out(s, "l_effective not defined (arb-lever, or L0 and K)\n");
+		else
+			session_out(s, "l_effective %.3f mm (%s)\n", l,
+			            g->arb_lever > 0 ? "arb-lever" : "L0 from the axis through K");
+		if (geom_has(g, PT_L0))
+			session_out(s, "  drop link L-L0          %.3f mm\n", v3_dist(g->pt[PT_L], g->pt[PT_L0]));
+		charac_arb(c, &w);
+		arb_at_design(r, &w, &a);
+		if (!isnan(a.ratio_eq))
+			session_out(s, "  eq. 3-29 roll ratio     %.4f deg/deg, roll stiffness %.1f N.m/deg\n",
+			            a.ratio_eq, a.roll_k_eq);
+		if (!isnan(a.ratio))
+			session_out(s, "  exact roll ratio        %.4f deg/deg, roll stiffness %.1f N.m/deg\n",
+			            a.ratio, a.roll_k);
+		session_out(s, "  (arb-rate %g N.m/deg of twist; roll stiffness = rate x ratio^2)\n",
+		            r->veh.arb_rate);
+	}
+	if (geom_has(g, PT_S) || geom_has(g, PT_S0))
+		session_out(s, "spring/damper: S on %s, S0 on the body, spring-rate %g N/mm%s\n",
+		            carrier_name(g->spring_carrier), r->veh.spring_rate,
+		            spring_defined(g) ? "" : " (needs both S and S0)");
+}
+
 int report_statics(struct session *s)
 {
 	const struct rig *r = session_rig(s);
@@ -144,7 +186,9 @@ int report_statics(struct session *s)
 	            kind_name(r->g.kind), r->g.frame.side == SIDE_LEFT ? "left" : "right",
 	            r->g.frame.fwd > 0 ? "+x" : "-x", r->g.frame.out > 0 ? "+y" : "-y");
 	report_charac(s, &c);
-	if (p.status == SOLVE_OK)
+	if (p.status == SOLVE_OK) {
 		statics_links(s, r, &p);
+		statics_accessories(s, r, &c);
+	}
 	return 0;
 }

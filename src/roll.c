@@ -22,6 +22,17 @@ static double side_sign(int wheel)
 	return wheel == WHEEL_RIGHT ? 1.0 : -1.0;
 }
 
+/* The anti-roll bar from both wheels' characteristics (arb.h). */
+static void roll_bar(const struct steer_rig *s, struct roll_pose *out)
+{
+	struct arb_wheel bar[2];
+
+	for (int i = 0; i < 2; i++)
+		charac_arb(&out->wheel[i], &bar[i]);
+	arb_roll_terms(&s->axle.wheel[s->axle.mod], &bar[WHEEL_LEFT], &bar[WHEEL_RIGHT], out->roll,
+	               0.5 * roll_width(s), &out->arb);
+}
+
 enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack,
                              struct solve_warm *warm, struct roll_pose *out)
 {
@@ -33,6 +44,8 @@ enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack
 	out->rack = rack;
 	out->status = SOLVE_OK;
 	out->track = out->rc_height = out->rc_lateral = NAN;
+	out->arb.twist = out->arb.twist_eq = out->arb.ratio = out->arb.ratio_eq = NAN;
+	out->arb.roll_k = out->arb.roll_k_eq = NAN;
 	for (int i = 0; i < 2; i++) {
 		struct pose p;
 		out->travel[i] = side_sign(i) * dz;
@@ -52,6 +65,7 @@ enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack
 	out->track = patch_width(T[0], T[1]) - roll_width(s);
 	out->rc_height = out->wheel[WHEEL_LEFT].v[CH_RC_HEIGHT];
 	out->rc_lateral = out->wheel[WHEEL_LEFT].v[CH_RC_LATERAL];
+	roll_bar(s, out);
 	return SOLVE_OK;
 }
 

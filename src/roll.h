@@ -11,6 +11,7 @@
 #ifndef HP_ROLL_H
 #define HP_ROLL_H
 
+#include "arb.h"
 #include "steer.h"
 
 struct roll_pose {
@@ -21,6 +22,7 @@ struct roll_pose {
 	double camber[2];           /* camber to the ground, deg, + top outward */
 	double track;               /* change of the patches' front-view distance, mm */
 	double rc_height, rc_lateral; /* roll centre: above the ground line, + left */
+	struct arb_roll arb;        /* the anti-roll bar's twist and ratio (NaN: not defined) */
 };
 
 /* W: the front-view distance between the two contact patches at design. */

@@ -14,6 +14,8 @@ void vehicle_init(struct vehicle *v)
 	v->brake_front = 0.7;
 	v->brakes_inboard = 0;
 	v->front_driven = 1;
+	v->spring_rate = 25.0; /* typical placeholders (help spring, help arb) */
+	v->arb_rate = 30.0;
 }
 
 double vehicle_track(const struct vehicle *v, const struct geom *g)

@@ -19,6 +19,8 @@ struct vehicle {
 	double brake_front;  /* front axle's share of the braking force, 0..1 */
 	int brakes_inboard;  /* 1: front brakes on the body, torque through the shafts */
 	int front_driven;    /* 1: the front axle is driven */
+	double spring_rate;  /* spring/damper's spring rate, N/mm (spring.h) */
+	double arb_rate;     /* anti-roll bar's torsional rate, N.m per deg of twist (arb.h) */
 };
 
 void vehicle_init(struct vehicle *v);   /* the defaults of a new design */

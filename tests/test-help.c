@@ -37,7 +37,7 @@
 
 static const char *const concept_topics[] = {
 	"conventions", "characteristics", "macpherson", "wishbone", "presets",
-	"settings", "files", "statuses", "roll-centre", "numbers", NULL,
+	"settings", "files", "statuses", "roll-centre", "numbers", "arb", "spring", NULL,
 };
 
 static char srcdir[PATH_MAX];

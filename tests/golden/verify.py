@@ -221,7 +221,13 @@ CSV_HEAD = ["travel_mm", "rack_mm", "camber_deg", "toe_deg", "steer_deg", "track
             "wc_z_mm", "strut_mm", "strut_ratio", "wheelbase_mm", "arm_deg",
             "fvic_y_mm", "fvic_z_mm", "fvsa_mm", "svic_x_mm", "svic_z_mm", "svsa_mm",
             "rc_height_mm", "rc_lateral_mm", "anti_dive_pct", "anti_lift_pct",
-            "arm_fvic_y_mm", "arm_fvic_z_mm", "arm_rc_height_mm", "status"]
+            "arm_fvic_y_mm", "arm_fvic_z_mm", "arm_rc_height_mm",
+            "arb_dz_mm", "arb_dz_ratio", "arb_twist_eq_deg", "arb_twist_deg",
+            "arb_dtwist_deg_per_mm", "arb_link_deg", "spring_mm", "spring_ratio",
+            "wheel_rate_n_per_mm", "status"]
+# the accessories' columns: the golden designs have no anti-roll bar or
+# spring points, so these must be empty (tests/test-arb.c checks values)
+ACCESSORY = ("arb_", "spring_", "wheel_rate_")
 # the velocity-derived characteristics (model.py's vehicle), and the lever
 # that scales the model's error in each: the swing-arm lengths
 VEHICLE = ["fvic_y", "fvic_z", "fvsa", "svic_x", "svic_z", "svsa", "rc_height",
@@ -254,6 +260,10 @@ def check_csv(d, data, where):
         v = model_of(d).charac(travel, rack)
         v.update(model_of(d).vehicle(travel, rack))
         for name, text in zip(head[2:-1], row[2:-1]):
+            if name.startswith(ACCESSORY):
+                if text:
+                    fail(w + " " + name + ": a value without the accessory's points")
+                continue
             key = name.rsplit("_", 1)[0] if name != "strut_ratio" else name
             if d.kind != "macpherson" and key in ("strut", "strut_ratio"):
                 if text:
