@@ -35,7 +35,7 @@ noinst_LIBRARIES += libcmd.a
 libcmd_a_SOURCES = \
 	src/session.h src/session.c \
 	src/cmd.h src/cmd.c src/cmd-args.c src/cmd-table.c src/handlers.h \
-	src/cmd-design.c src/cmd-topo.h src/cmd-topo.c src/design-name.h src/design-name.c src/cmd-show.c src/cmd-analysis.c src/cmd-file.c \
+	src/cmd-design.c src/cmd-topo.h src/cmd-topo.c src/design-name.h src/design-name.c src/cmd-topo-optim.c src/cmd-show.c src/cmd-analysis.c src/cmd-file.c \
 	src/cmd-session.c src/cmd-steer.c src/report-steer.c src/report-roll.c src/help.h src/help.c src/param.h src/param.c \
 	src/param-registry.c src/param-base.c src/param-equiv.c \
 	src/report.h src/report.c src/serial.h src/serial.c src/save.h src/save.c src/script.h src/script.c \

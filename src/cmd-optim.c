@@ -2,8 +2,10 @@
  * Table 4 (point, optimized, initial, change) and keep the result. */
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cmd.h"
+#include "cmd-topo.h"
 #include "handlers.h"
 #include "optim.h"
 
@@ -93,14 +95,17 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 	struct optim_cb cb = { on_progress, on_stop, &run };
 	static struct optim_result r;
 	const char *why;
+	int topologies = argc > 1 && strcasecmp(argv[1], "topologies") == 0;
 
 	optim_opts_init(&o);
-	if (parse_opts(s, argc, argv, &o) < 0)
+	if (parse_opts(s, argc - topologies, argv + topologies, &o) < 0)
 		return -1;
 	if (o.maxeval > s->limits.evals)
 		o.maxeval = s->limits.evals;
 	if (o.starts > s->limits.evals)
 		o.starts = (int)s->limits.evals;
+	if (topologies) /* cmd-topo-optim.c */
+		return optimize_topologies(s, &o, &cb);
 	if (optim_run(&s->d, &o, &cb, &r, &why) < 0)
 		return session_err(s, "%s", why);
 	if (s->sink.progress)

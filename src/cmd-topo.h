@@ -22,4 +22,11 @@ int topo_other(struct session *s, enum geom_kind k, struct design *out, enum top
  * next topology by default), then topo_table.  argv[0] is "topology". */
 int compare_topology(struct session *s, int argc, char **argv);
 
+/* optimize topologies (cmd-topo-optim.c): the design's problem for each
+ * topology from the equivalent start, with options o; reports which
+ * reaches the lower cost.  The design is not changed.  0 or -1. */
+struct optim_opts;
+struct optim_cb;
+int optimize_topologies(struct session *s, const struct optim_opts *o, const struct optim_cb *cb);
+
 #endif

@@ -129,6 +129,39 @@ else
 	skip "gnuplot is not installed"
 fi
 
+# optimize topologies: the live design unchanged; the active topology's
+# run is plain optimize's; the other's result, typed in by hand from the
+# printed coordinates, has the cost reported; the strut's free C frees
+# the wishbone's C, its top mount C0 the pivots F and G, each within its
+# range as an offset (100 mm, 50 mm) from its start.
+hp -c 'preset sports-study; save a.hp; free C0 50; optimize topologies; undo; save b.hp' >opt 2>err
+ok $? "optimize topologies runs on the sports study"
+cmp -s a.hp b.hp
+ok $? "optimize topologies leaves the design as it was"
+hp -c 'preset sports-study; free C0 50; optimize; cost' >plain 2>err
+awk 'FILENAME == ARGV[1] && /^cost / { want = $2; next } FILENAME == ARGV[1] { next }
+	/^macpherson: cost/ { got = $5 } END { exit !(want != "" && got == want) }' plain opt
+ok $? "the strut's run is plain optimize's (cost $(awk '/^cost .* = /{print $2}' plain))"
+awk '/^wishbone: cost/ { on = 1; next } /^[a-z]/ { on = 0 }
+	on && $1 ~ /\./ { split($1, p, "."); moved[p[1]]++; d = $4 - $2; if (d < 0) d = -d
+		lim = p[1] == "F" || p[1] == "G" ? 50 : 100; if (d > lim + 1e-4) bad++ }
+	END { exit !(moved["C"] == 3 && moved["F"] == 3 && moved["G"] == 3 && !("C0" in moved) && bad == 0) }' opt
+ok $? "the wishbone frees C for C, F and G for the top mount C0, within their offsets"
+# the wishbone's optimized points, from its section of the report
+awk '/^wishbone: cost/ { on = 1; next } /^[a-z]/ { on = 0 }
+	on && $1 ~ /\./ { split($1, p, "."); v[p[1], p[2]] = $4; n[p[1]] = 1 }
+	END { print "preset sports-study"; print "type wishbone"
+		for (k in n) print "point", k, v[k, "x"], v[k, "y"], v[k, "z"]; print "cost" }' opt > apply.hp
+hp -f apply.hp >applied 2>err
+awk 'FILENAME == ARGV[1] && /^cost / { got = $2; next } FILENAME == ARGV[1] { next }
+	/^wishbone: cost/ { want = $5 } END { r = (got - want) / want; if (r < 0) r = -r; exit !(got != "" && r < 1e-3) }' applied opt
+ok $? "the wishbone result typed in by hand costs what was reported ($(awk '/^cost /{print $2}' applied))"
+hp -c 'preset suv-study; optimize topologies maxeval 300' >opt 2>err
+awk '/^macpherson: cost/ { on = 1; next } /^[a-z]/ { on = 0 } on && $1 ~ /^C0\./ { k++ } END { exit !(k == 3) }' opt
+ok $? "the SUV wishbone's free C0 frees the strut's top mount C0"
+grep -q '^lower cost: \(macpherson\|wishbone\) (' opt
+ok $? "optimize topologies names the topology with the lower cost"
+
 # undo takes a switch back.
 hp -c 'save a.hp; type wishbone; undo; save u.hp' >out 2>err && cmp -s a.hp u.hp
 ok $? "undo takes the switch back"
