@@ -1,6 +1,7 @@
 /* lookup.c - exact name, alias, then unique prefix. */
 #include "lookup.h"
 
+#include <ctype.h>
 #include <string.h>
 #include <strings.h>
 
@@ -34,7 +35,10 @@ static void add_could(struct lookup *l, const char *name)
 
 void lookup_name(struct lookup *l, const char *name, int id)
 {
-	if (!l->len || !name)
+	/* an exact match and a prefix both start with the word's first letter:
+	 * most names are skipped without a call (this runs for every command
+	 * and setting name at every command of a file) */
+	if (!l->len || !name || tolower((unsigned char)name[0]) != tolower((unsigned char)l->word[0]))
 		return;
 	if (l->exact < 0 && strcasecmp(name, l->word) == 0)
 		l->exact = id;
@@ -47,7 +51,8 @@ void lookup_name(struct lookup *l, const char *name, int id)
 
 void lookup_alias(struct lookup *l, const char *alias, int id)
 {
-	if (l->len && alias && l->alias < 0 && strcasecmp(alias, l->word) == 0)
+	if (l->len && alias && l->alias < 0 && tolower((unsigned char)alias[0]) == tolower((unsigned char)l->word[0]) &&
+	    strcasecmp(alias, l->word) == 0)
 		l->alias = id;
 }
 

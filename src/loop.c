@@ -323,9 +323,9 @@ static int run_loop(struct session *s, const struct prog *p, size_t at)
 		argv[n] = b[n].p ? b[n].p : (char *)"";
 	}
 	if (rc == 0 && parse_header(s, argv, n, &v) == 0) {
-		if (outer * (double)v.n > LOOP_MAX_TOTAL) {
-			session_err(s, "for: %.0f iterations with the loops around it; at most %d",
-			            outer * (double)v.n, LOOP_MAX_TOTAL);
+		if (outer * (double)v.n > (double)s->limits.loops) {
+			session_err(s, "for: %.0f iterations with the loops around it; at most %ld",
+			            outer * (double)v.n, s->limits.loops);
 			rc = REFUSED;
 		} else {
 			f.name = argv[1];

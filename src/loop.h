@@ -8,9 +8,10 @@
  * loop may span lines (in a command file) or sit on one line (-c, the
  * prompt).  A program is the commands of one or more lines; it runs once
  * its braces balance.  Every loop is bounded: at most LOOP_MAX_ITER values,
- * LOOP_MAX_DEPTH nested, and LOOP_MAX_TOTAL iterations counting those of
- * the loops around it (also across `source`), all checked before the loop
- * starts.  Errors inside a loop name the iteration (session.c).  No I/O. */
+ * LOOP_MAX_DEPTH nested, and the session's limits.loops iterations
+ * (LOOP_MAX_TOTAL unless lowered, as the fuzzing harness does) counting
+ * those of the loops around it (also across `source`), all checked before
+ * the loop starts.  Errors inside a loop name the iteration (session.c).  No I/O. */
 #ifndef HP_LOOP_H
 #define HP_LOOP_H
 
@@ -20,7 +21,7 @@
 
 #define LOOP_MAX_ITER 10000
 #define LOOP_MAX_DEPTH 8
-#define LOOP_MAX_TOTAL 1000000
+/* LOOP_MAX_TOTAL (session.h): the default of the session's limits.loops */
 #define LOOP_MAX_ITEMS 100000   /* commands a program may hold */
 
 enum item_kind { ITEM_CMD, ITEM_OPEN, ITEM_CLOSE };

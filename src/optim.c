@@ -169,16 +169,19 @@ static void fd_grad(unsigned n, const double *x, double *grad, double (*f)(unsig
 }
 
 
-/* Forward differences of the cost: n + 1 evaluations per gradient. */
+/* Forward differences of the cost: n + 1 evaluations per gradient.  Once
+ * stopped (Ctrl-C, the evaluation budget), the rest of the gradient is
+ * not computed: NLopt returns at once and discards it. */
 static double objective(unsigned n, const double *x, double *grad, void *data)
 {
-	double f0 = eval_at(data, x), xs[VAR_MAX];
+	struct ctx *c = data;
+	double f0 = eval_at(c, x), xs[VAR_MAX];
 	if (grad) {
 		memcpy(xs, x, n * sizeof *x);
 		for (unsigned i = 0; i < n; i++) {
 			double h = x[i] + FD_STEP <= 1 ? FD_STEP : -FD_STEP;
 			xs[i] = x[i] + h;
-			grad[i] = (eval_at(data, xs) - f0) / h;
+			grad[i] = c->stopped ? 0 : (eval_at(c, xs) - f0) / h;
 			xs[i] = x[i];
 		}
 	}

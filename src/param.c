@@ -37,14 +37,16 @@ const struct param *param_get(size_t i)
 const struct param *param_find(const char *name, struct lookup *l)
 {
 	struct lookup mine;
-	size_t n = param_count();
+	size_t ng;
+	const struct param_group *const *g = param_groups(&ng);
 	int id;
 
 	if (!l)
 		l = &mine;
 	lookup_init(l, name);
-	for (size_t i = 0; i < n; i++)
-		lookup_name(l, param_get(i)->name, (int)i);
+	for (size_t k = 0, i = 0; k < ng; k++) /* by group: param_get(i) walks the groups */
+		for (size_t j = 0; j < g[k]->n; j++, i++)
+			lookup_name(l, g[k]->rows[j].name, (int)i);
 	id = lookup_result(l);
 	return id >= 0 ? param_get((size_t)id) : NULL;
 }

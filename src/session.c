@@ -19,7 +19,7 @@ void session_init(struct session *s)
 	table_init(&s->table);
 	s->gen = 1;
 	s->limits = (struct session_limits){
-		.rows = SWEEP_MAX_ROWS, .evals = 10000000, .loops = 10000000,
+		.rows = SWEEP_MAX_ROWS, .evals = 10000000, .loops = LOOP_MAX_TOTAL,
 		.read_bytes = SESSION_MAX_READ,
 	};
 }

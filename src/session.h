@@ -56,6 +56,7 @@ struct loop_frame {
 
 #define SESSION_HISTORY 256
 #define SESSION_MAX_READ (256LL << 20) /* bytes of one command file: 256 MiB */
+#define LOOP_MAX_TOTAL 1000000 /* iterations of the running loops in all (loop.h) */
 
 /* The most work one command may ask for, and what it may touch.  The
  * defaults (session_init) are the documented limits; the fuzzing harness
@@ -63,7 +64,7 @@ struct loop_frame {
 struct session_limits {
 	size_t rows;          /* points in one sweep, steer table or plot */
 	long evals;           /* optimizer evaluations (maxeval, starts) */
-	long loops;           /* loop iterations in command files */
+	long loops;           /* iterations of the running loops in all (LOOP_MAX_TOTAL) */
 	long long read_bytes; /* bytes of one command file or stream */
 	int no_spawn;         /* 1: never start gnuplot (plot fails) */
 	int local_files;      /* 1: file names may not contain '/' */

@@ -7,7 +7,8 @@
  * save -> load -> save.  The file written by `save` must load without an
  * error, and saving the loaded design must give the same bytes.  Numbers
  * are drawn near the edges too: moves past the free bounds, points near
- * +-1e6, tiny numbers. */
+ * +-1e6, tiny numbers.  Also: a session's lowered limits, as the fuzzing
+ * harness sets them, bound its loops (limits.loops). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,7 @@
 
 #include "cmd.h"
 #include "geom.h"
+#include "loop.h"
 #include "param.h"
 #include "preset.h"
 #include "serial.h"
@@ -127,6 +129,37 @@ static int one_sequence(int len, char *why, size_t size)
 	return ok ? 0 : -1;
 }
 
+static size_t echoed;
+static void count_lines(void *ctx, const char *text)
+{
+	(void)ctx;
+	for (; *text; text++)
+		echoed += *text == '\n';
+}
+
+/* limits.loops bounds the iterations of the running loops in all. */
+static void test_loop_limit(void)
+{
+	struct session s;
+	int rc;
+
+	session_init(&s);
+	s.sink.out = count_lines;
+	s.sink.err = quiet;
+	tap_ok(s.limits.loops == LOOP_MAX_TOTAL, "the default loop limit is LOOP_MAX_TOTAL (%d)", LOOP_MAX_TOTAL);
+	s.limits.loops = 12;
+	echoed = 0;
+	rc = cmd_run_line(&s, "for a = 1 3 1 { for b in x y z w { echo $a$b } }");
+	tap_ok(rc == 0 && echoed == 12, "limits.loops 12: 3 x 4 iterations run (%zu lines)", echoed);
+	echoed = 0;
+	rc = cmd_run_line(&s, "for a = 1 13 1 { echo $a }");
+	tap_ok(rc != 0 && echoed == 0, "limits.loops 12: a loop of 13 is refused before it runs");
+	echoed = 0;
+	rc = cmd_run_line(&s, "for a = 1 2 1 { for b = 1 7 1 { echo $a$b } }");
+	tap_ok(rc != 0 && echoed == 0, "limits.loops 12: 2 x 7 nested iterations are refused before the inner loop runs");
+	session_free(&s);
+}
+
 int main(void)
 {
 	char dir[] = "/tmp/test-roundtrip.XXXXXX", why[600] = "";
@@ -154,6 +187,7 @@ int main(void)
 		tap_ok(cmd_run_line(&s, "load b.hp") == 0, "point A 999999 ...; free A.x: the saved file loads (bounds within +-1e6)");
 		session_free(&s);
 	}
+	test_loop_limit();
 	unlink("roundtrip.hp");
 	unlink("a.hp");
 	unlink("b.hp");

@@ -7,7 +7,13 @@
 # ends: main.c, repl.c, tui*.c) and tests/fuzz/fuzz-hardpoint.c with
 # COMPILE_FLAGS into OUT.d/, then links them (and EXTRA.c, e.g. driver.c)
 # with LINK_FLAGS into OUT.  Environment: srcdir (the source tree), build
-# (the configured build tree: config.h, src/presets-data.c).
+# (the configured build tree: config.h, src/presets-data.c), and
+# engine_cflags: flags added for the engine's files only (those of
+# libengine_a_SOURCES in Makefile.am), e.g.
+# -fno-sanitize-coverage=trace-cmp: libFuzzer's comparison tracing costs
+# half the time of an input in the engine, where it cannot guide the fuzzer
+# (its comparisons are of doubles and loop counters; the name lookup's
+# strcasecmp is intercepted anyway), and helps it in the parsers.
 set -e
 out=$1 cc=$2 cflags=$3 lflags=$4
 shift 4
@@ -24,11 +30,17 @@ for f in "$srcdir"/src/*.c; do
 done >"$obj/sources"
 echo "$build/src/presets-data.c" >>"$obj/sources"
 echo "$srcdir/tests/fuzz/fuzz-hardpoint.c" >>"$obj/sources"
-export cc cflags build srcdir incs obj
+awk '/^libengine_a_SOURCES/ { on = 1 }
+	on { for (i = 1; i <= NF; i++) if ($i ~ /\.c$/) { sub(/.*\//, "", $i); print $i }; if ($NF != "\\") on = 0 }' \
+	"$srcdir/Makefile.am" >"$obj/engine"
+: "${engine_cflags:=}"
+export cc cflags build srcdir incs obj engine_cflags
 # One compiler per core.
 # shellcheck disable=SC2016
 tr '\n' '\0' <"$obj/sources" | xargs -0 -P "$(nproc 2>/dev/null || echo 2)" -n 1 sh -c '
-	$cc -std=c11 $cflags -D_GNU_SOURCE -I"$build" -I"$build/src" -I"$srcdir/src" $incs \
+	extra=
+	grep -qx "$(basename "$1")" "$obj/engine" && extra=$engine_cflags
+	$cc -std=c11 $cflags $extra -D_GNU_SOURCE -I"$build" -I"$build/src" -I"$srcdir/src" $incs \
 		-DHP_PKGDATADIR="\"$srcdir\"" -DHP_SRCDIR="\"$srcdir\"" -DHP_BUILDDIR="\"$build\"" \
 		-c "$1" -o "$obj/$(basename "$1" .c).o" || exit 255' sh
 # shellcheck disable=SC2086

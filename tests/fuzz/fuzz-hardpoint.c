@@ -6,9 +6,11 @@
  * -fsanitize=fuzzer links AFL++'s own driver) and for driver.c, which runs
  * a corpus through it under ASan/UBSan in `make check`.
  *
- * The first byte of an input picks the mode: an even byte runs the rest as
- * a command file on the default design (as -k -f would, going on after
- * errors); an odd byte loads the rest as a design file (as `load` does).
+ * The first byte of an input picks the mode: a byte 0 mod 4 runs the rest
+ * as a command file on the default design (as -k -f would, going on after
+ * errors); an odd byte loads the rest as a design file (as `load` does); a
+ * byte 2 mod 4 imports the rest as a CSV hard-point file into the default
+ * design (as `import points FILE` does).
  * Either way the design it ends with must save into a text that loads back
  * to the same text (save -> load -> save byte-identical): if not, abort()
  * so the fuzzer records the input.
@@ -37,7 +39,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 static struct design start;   /* the default design, built once */
-static char scratch[64];
+static char scratch[4096];
 static int home = -1;         /* the directory to return to after an input */
 static size_t out_bytes;      /* output is counted, not printed */
 
@@ -53,7 +55,7 @@ static void fresh(struct session *s)
 	s->sink.out = s->sink.err = count;
 	s->keep_going = 1;
 	s->limits = (struct session_limits){
-		.rows = 64, .evals = 3, .loops = 256, .read_bytes = 1 << 16,
+		.rows = 16, .evals = 1, .loops = 256, .read_bytes = 1 << 16,
 		.no_spawn = 1, .local_files = 1,
 	};
 }
@@ -81,13 +83,28 @@ static void remove_scratch(void)
 	}
 }
 
+/* Where the scratch directory goes: $HP_FUZZ_TMPDIR, else a memory file
+ * system (/dev/shm), where save's fsync costs nothing, else $TMPDIR or /tmp.
+ * On a disk, the fsyncs of one save take milliseconds: most of an input. */
+static const char *scratch_parent(void)
+{
+	const char *dir = getenv("HP_FUZZ_TMPDIR");
+
+	if (dir && *dir)
+		return dir;
+	if (access("/dev/shm", W_OK | X_OK) == 0)
+		return "/dev/shm";
+	dir = getenv("TMPDIR");
+	return dir && *dir ? dir : "/tmp";
+}
+
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
 	struct session s;
 
 	(void)argc;
 	(void)argv;
-	snprintf(scratch, sizeof scratch, "%s/hp-fuzz.XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+	snprintf(scratch, sizeof scratch, "%s/hp-fuzz.XXXXXX", scratch_parent());
 	if (!mkdtemp(scratch) || (home = open(".", O_RDONLY | O_DIRECTORY | O_CLOEXEC)) < 0) {
 		perror("hardpoint fuzz: scratch directory");
 		exit(1);
@@ -133,6 +150,18 @@ static void check_round_trip(const struct design *d)
 	session_free(&t);
 }
 
+/* The input as a CSV hard-point file, imported as `import points` does. */
+static void import_points(struct session *s, const uint8_t *data, size_t size)
+{
+	FILE *f = fopen("points.csv", "wb");
+
+	if (!f)
+		abort();
+	if (fwrite(data, 1, size, f) != size || fclose(f) != 0)
+		abort();
+	cmd_run_line(s, "import points points.csv");
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	struct session s;
@@ -147,8 +176,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	} else {
 		s.d = s.base = start;
 	}
-	f = size > 1 ? fmemopen((void *)(data + 1), size - 1, "r") : NULL;
-	if (f) {
+	if ((data[0] & 3) == 2) {
+		import_points(&s, data + 1, size - 1);
+	} else if (size > 1 && (f = fmemopen((void *)(data + 1), size - 1, "r")) != NULL) {
 		script_run_stream(&s, f, "fuzz");
 		fclose(f);
 	}
