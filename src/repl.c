@@ -5,7 +5,10 @@
  * Lines are read through readline's callback interface under pselect(), so
  * this file owns SIGINT: at the prompt Ctrl-C cancels the half-typed line;
  * while a command runs it only sets s->interrupted, which long commands
- * poll.  A signal never ends the program and never touches the design.
+ * poll.  A hang-up (SIGHUP, or SIGTERM) interrupts the command running,
+ * then the unsaved design goes to the recovery file and the program ends,
+ * as in the full-screen view (statefile.h); the next interactive start says
+ * where it is.  No other signal ends the program or touches the design.
  * Commands run through cmd_run_line and write through the session sink;
  * nothing here interprets a command or prints a result of one. */
 #include "repl.h"
@@ -44,9 +47,9 @@
 
 /* ---- signals ---------------------------------------------------------- */
 
-static volatile sig_atomic_t got_sigint, got_sigwinch, prompting;
+static volatile sig_atomic_t got_sigint, got_sigwinch, got_sighup, prompting;
 static struct session *volatile live;  /* the session the handler flags */
-static struct sigaction old_int, old_winch;
+static struct sigaction old_int, old_winch, old_hup, old_term;
 static int tty_out;                    /* stdout is a terminal */
 
 /* During a command the terminal has echoed ^C: end that line so the
@@ -58,9 +61,13 @@ static void on_signal(int sig)
 		got_sigwinch = 1;
 		return;
 	}
-	got_sigint = 1;
 	if (live)
 		live->interrupted = 1;
+	if (sig == SIGHUP || sig == SIGTERM) {
+		got_sighup = 1;
+		return;
+	}
+	got_sigint = 1;
 	if (!prompting && tty_out)
 		(void)!write(STDOUT_FILENO, "\n", 1);
 }
@@ -79,18 +86,22 @@ static void signals_install(struct session *s)
 	tty_out = isatty(STDOUT_FILENO);
 	sigaction(SIGINT, &sa, &old_int);
 	sigaction(SIGWINCH, &sa, &old_winch);
+	sigaction(SIGHUP, &sa, &old_hup);
+	sigaction(SIGTERM, &sa, &old_term);
 }
 
 static void signals_restore(void)
 {
 	sigaction(SIGINT, &old_int, NULL);
 	sigaction(SIGWINCH, &old_winch, NULL);
+	sigaction(SIGHUP, &old_hup, NULL);
+	sigaction(SIGTERM, &old_term, NULL);
 	live = NULL;
 }
 
 /* ---- reading one line ------------------------------------------------- */
 
-enum got { GOT_LINE, GOT_EOF, GOT_INTR };
+enum got { GOT_LINE, GOT_EOF, GOT_INTR, GOT_HUP };
 
 static char *line_read;
 static int line_done;
@@ -139,8 +150,9 @@ static int wait_input(const sigset_t *mask)
 }
 
 /* Edit one line after prompt.  GOT_LINE: *out is the line (malloc'd, the
- * caller frees it); GOT_EOF / GOT_INTR: *out is NULL.  SIGINT is blocked
- * except inside pselect(), so a Ctrl-C is never missed between checks.
+ * caller frees it); GOT_EOF / GOT_INTR / GOT_HUP: *out is NULL.  The
+ * signals are blocked except inside pselect(), so none is missed between
+ * checks.
  * With fresh, its interrupted flag is cleared as a line is accepted, so a
  * Ctrl-C typed after Enter belongs to the command that line runs. */
 static enum got prompt_read(const char *prompt, char **out, struct session *fresh)
@@ -151,6 +163,8 @@ static enum got prompt_read(const char *prompt, char **out, struct session *fres
 	sigemptyset(&block);
 	sigaddset(&block, SIGINT);
 	sigaddset(&block, SIGWINCH);
+	sigaddset(&block, SIGHUP);
+	sigaddset(&block, SIGTERM);
 	sigprocmask(SIG_BLOCK, &block, &old);
 	prompting = 1;
 	got_sigint = 0;
@@ -164,7 +178,12 @@ static enum got prompt_read(const char *prompt, char **out, struct session *fres
 	}
 	rl_callback_handler_install(prompt, on_line);
 	for (;;) {
-		int r = wait_input(&old);
+		int r = got_sighup ? -1 : wait_input(&old);
+		if (got_sighup) { /* the terminal is gone: give back its modes, read no more */
+			rl_callback_handler_remove();
+			got = GOT_HUP;
+			break;
+		}
 		if (got_sigwinch) {
 			got_sigwinch = 0;
 			rl_resize_terminal();
@@ -559,10 +578,12 @@ int repl_run(struct session *s, int quiet)
 	repl_setup(s);
 	if (!quiet)
 		printf("hardpoint %s: Peugeot 405 loaded. Type 'help' for commands.\n", PACKAGE_VERSION);
-	while (!s->quit) {
+	while (!s->quit && !got_sighup) {
 		char *line;
 		enum got g = prompt_read(session_dirty(s) ? "hardpoint*> " : "hardpoint> ", &line, s);
 
+		if (g == GOT_HUP)
+			break;
 		if (g == GOT_EOF && eof_leaves(s))
 			break;
 		if (g != GOT_LINE)
@@ -572,6 +593,8 @@ int repl_run(struct session *s, int quiet)
 		free(line);
 		fflush(stdout);
 	}
+	if (got_sighup)
+		recover_hung_up(s);
 	repl_teardown();
 	return 0;
 }

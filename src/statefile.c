@@ -90,3 +90,14 @@ int recover_save(struct session *s, char *buf, size_t size)
 	sb_free(&b);
 	return rc == 0 ? 1 : -1;
 }
+
+void recover_hung_up(struct session *s)
+{
+	char path[PATH_MAX];
+	int r = recover_save(s, path, sizeof path);
+
+	if (r > 0)
+		fprintf(stderr, "hardpoint: hung up; the unsaved design is in %s\n", path);
+	else if (r < 0)
+		fprintf(stderr, "hardpoint: hung up; could not keep the unsaved design\n");
+}

@@ -19,5 +19,9 @@ int recover_path(char *buf, size_t size);
 /* After a hang-up: the live design, if it has unsaved changes, goes to
  * the recovery file (path in buf).  1 saved, 0 nothing unsaved, -1 failed. */
 int recover_save(struct session *s, char *buf, size_t size);
+/* The terminal is gone (SIGHUP, SIGTERM): recover_save, then one line on
+ * standard error (it may outlive the terminal) saying where the design
+ * is, or that it could not be kept.  Both front ends call it. */
+void recover_hung_up(struct session *s);
 
 #endif

@@ -549,13 +549,7 @@ static void leave(struct tui *t, const struct outside *o)
  * (stderr may survive the terminal), and end the program. */
 static void hung_up(struct session *s)
 {
-	char path[4096];
-	int r = recover_save(s, path, sizeof path);
-
-	if (r > 0)
-		fprintf(stderr, "hardpoint: hung up; the unsaved design is in %s\n", path);
-	else if (r < 0)
-		fprintf(stderr, "hardpoint: hung up; could not keep the unsaved design\n");
+	recover_hung_up(s);
 	s->quit = 1;
 	sig_hup = 0;
 }
