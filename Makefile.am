@@ -201,11 +201,12 @@ EXTRA_DIST += tests/study.sh
 # --- suites: fast and slow ---
 # `make check` runs every suite.  `make check-fast` leaves out the slow
 # ones (terminals driven through tmux, gnuplot, the optimizer and the
-# studies, the python check of the golden numbers), which `make
-# check-slow` runs alone.  `make check-valgrind` runs the command-level
+# studies, the python check of the golden numbers, the fuzzing harness,
+# which builds itself with sanitizers), which `make check-slow` runs
+# alone.  `make check-valgrind` runs the command-level
 # suites with every run of the program under valgrind (CI does).
 SLOW_TESTS = tests/repl.sh tests/tui.sh tests/plot.sh tests/test-optim tests/test-study \
-	tests/study.sh tests/verify.sh tests/install.sh
+	tests/study.sh tests/verify.sh tests/install.sh tests/signals.sh tests/fuzz.sh
 check-fast: all
 	$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(filter-out $(SLOW_TESTS),$(TESTS))'
 check-slow: all

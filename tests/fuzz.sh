@@ -46,8 +46,8 @@ if [ ! -f "$build/src/presets-data.c" ] || [ ! -f "$build/config.h" ]; then
 	exit 0
 fi
 cov=
-[ $libfuzzer = yes ] && cov=-fsanitize=fuzzer-no-link
-export srcdir build
+[ $libfuzzer = yes ] && cov=-fsanitize=fuzzer-no-link engine_cflags=-fno-sanitize-coverage=trace-cmp
+export srcdir build engine_cflags
 sh "$srcdir/tests/fuzz/build.sh" "$tmp/replay" "$cc" "-g -O1 -fno-omit-frame-pointer $cov $san" \
 	"$san" "$srcdir/tests/fuzz/driver.c" >"$tmp/cc.log" 2>&1
 st=$?
@@ -84,8 +84,9 @@ ok $? "the seed corpus and every crash input run clean ($(cat "$tmp/replay.out")
 if [ $libfuzzer = no ]; then
 	skip "libFuzzer smoke run: clang's fuzzer runtime (libclang-rt-14-dev) is not installed"
 else
-	sh "$srcdir/tests/fuzz/build.sh" "$tmp/libfuzzer" clang "-g -O1 -fno-omit-frame-pointer $cov $san" \
-		"-fsanitize=fuzzer,address,undefined" >>"$tmp/cc.log" 2>&1 || echo "# link failed" >>"$tmp/cc.log"
+	obj=$tmp/replay.d reuse=1 sh "$srcdir/tests/fuzz/build.sh" "$tmp/libfuzzer" clang \
+		"-g -O1 -fno-omit-frame-pointer $cov $san" "-fsanitize=fuzzer,address,undefined" >>"$tmp/cc.log" 2>&1 ||
+		echo "# link failed" >>"$tmp/cc.log"
 	mkdir "$tmp/corpus" "$tmp/found"
 	cp "$srcdir"/tests/fuzz/corpus/* "$tmp/corpus/"
 	rm -f "$tmp"/logs/*

@@ -5,8 +5,10 @@
 #
 # Compiles the command layer and the engine (every src/*.c but the front
 # ends: main.c, repl.c, tui*.c) and tests/fuzz/fuzz-hardpoint.c with
-# COMPILE_FLAGS into OUT.d/, then links them (and EXTRA.c, e.g. driver.c)
-# with LINK_FLAGS into OUT.  Environment: srcdir (the source tree), build
+# COMPILE_FLAGS into OUT.d/ (or $obj), then links them (and EXTRA.c, e.g.
+# driver.c) with LINK_FLAGS into OUT.  With reuse=1, objects that $obj
+# holds from the same compiler and flags ($obj/flags) are linked as they
+# are, not compiled again (fuzz.sh links two programs from one build).  Environment: srcdir (the source tree), build
 # (the configured build tree: config.h, src/presets-data.c), and
 # engine_cflags: flags added for the engine's files only (those of
 # libengine_a_SOURCES in Makefile.am), e.g.
@@ -18,7 +20,7 @@ set -e
 out=$1 cc=$2 cflags=$3 lflags=$4
 shift 4
 : "${srcdir:=.}" "${build:=.}"
-obj=$out.d
+: "${obj:=$out.d}"
 mkdir -p "$obj"
 incs=$(pkg-config --cflags-only-I nlopt gsl 2>/dev/null || true)
 libs="$(pkg-config --libs nlopt gsl 2>/dev/null || echo -lnlopt -lgsl -lgslcblas) -lm"
@@ -35,6 +37,12 @@ awk '/^libengine_a_SOURCES/ { on = 1 }
 	"$srcdir/Makefile.am" >"$obj/engine"
 : "${engine_cflags:=}"
 export cc cflags build srcdir incs obj engine_cflags
+key="$cc $cflags / $engine_cflags"
+if [ "${reuse:-0}" = 1 ] && [ -f "$obj/flags" ] && [ "$(cat "$obj/flags")" = "$key" ]; then
+	"$cc" $lflags "$obj"/*.o "$@" $libs -o "$out"
+	exit 0
+fi
+rm -f "$obj/flags"
 # One compiler per core.
 # shellcheck disable=SC2016
 tr '\n' '\0' <"$obj/sources" | xargs -0 -P "$(nproc 2>/dev/null || echo 2)" -n 1 sh -c '
@@ -43,5 +51,6 @@ tr '\n' '\0' <"$obj/sources" | xargs -0 -P "$(nproc 2>/dev/null || echo 2)" -n 1
 	$cc -std=c11 $cflags $extra -D_GNU_SOURCE -I"$build" -I"$build/src" -I"$srcdir/src" $incs \
 		-DHP_PKGDATADIR="\"$srcdir\"" -DHP_SRCDIR="\"$srcdir\"" -DHP_BUILDDIR="\"$build\"" \
 		-c "$1" -o "$obj/$(basename "$1" .c).o" || exit 255' sh
+echo "$key" >"$obj/flags"
 # shellcheck disable=SC2086
 "$cc" $lflags "$obj"/*.o "$@" $libs -o "$out"
