@@ -7,6 +7,7 @@
 #include "charac.h"
 
 #include "kind.h"
+#include "lookup.h"
 #include "spring.h"
 
 #include <ctype.h>
@@ -127,6 +128,24 @@ int charac_find(const char *name)
 		if (same_name(name, info[i].name) || same_name(name, info[i].column))
 			return i;
 	return -1;
+}
+
+void charac_offer(struct lookup *l, unsigned flag)
+{
+	for (int i = 0; i < CH_COUNT; i++)
+		if ((info[i].flags & flag) == flag) {
+			lookup_name(l, info[i].name, i);
+			lookup_alias(l, info[i].column, i);
+		}
+}
+
+const char *charac_key(const char *word, char *buf, size_t size)
+{
+	size_t i = 0;
+	for (; word[i] && i + 1 < size; i++)
+		buf[i] = word[i] == '-' ? '_' : word[i];
+	buf[i] = '\0';
+	return buf;
 }
 
 /* Steering-axis angles and its ground offsets from the contact patch. */

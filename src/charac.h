@@ -6,6 +6,8 @@
 #ifndef HP_CHARAC_H
 #define HP_CHARAC_H
 
+#include <stddef.h>
+
 #include "arb.h"
 #include "solve.h"
 #include "velocity.h"
@@ -54,6 +56,14 @@ const struct charac_info *charac_info(int id);
 int charac_list(unsigned flag, int ids[CH_COUNT]);
 /* Find by short name or CSV column name, ignoring case; -1 if unknown. */
 int charac_find(const char *name);
+
+/* Offer the characteristics with every bit of flag to a lookup in
+ * progress (lookup.h): each name, and its CSV column as an alias, so that
+ * a caller can mix them with words of its own.  Start the lookup on
+ * charac_key(word) so that '-' is typed for '_' (rc-height). */
+struct lookup;
+void charac_offer(struct lookup *l, unsigned flag);
+const char *charac_key(const char *word, char *buf, size_t size);
 
 /* Characteristics of pose p of rig r.  A failed pose gives its status and
  * NaN for everything but travel and rack.  The roll centre needs the

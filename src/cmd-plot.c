@@ -39,7 +39,7 @@
 
 /* ---- the request ---- */
 
-enum { Y_STEERING = CH_COUNT, Y_ERROR };
+enum { Y_STEERING = CH_COUNT, Y_ERROR, Y_STUDY /* + study_plot_name's index */ };
 enum xaxis { X_TRAVEL, X_RACK, X_STEER, X_INNER };
 enum with_kind { WITH_LOADED, WITH_PRESET, WITH_FILE, WITH_TOPOLOGY };
 enum keyword { K_VS, K_AT, K_WITH, K_TITLE, K_POINTS, K_RELATIVE };
@@ -89,13 +89,29 @@ static int is_number(const char *t)
 
 static int steering_y(int y) { return y == Y_STEERING || y == Y_ERROR; }
 
-static int charac_y(struct session *s, const char *w)
+/* What a Y word of plot names: a plottable characteristic, and for the
+ * first word also steering, error or a study plot (Y_STUDY + k).  One
+ * lookup over all of them, so a prefix two of them share is ambiguous. */
+static int plot_word(struct session *s, const char *w, int first)
 {
-	int id = charac_find(w);
+	struct lookup l;
+	char key[64];
+	int id;
 
-	if (id < 0 || id == CH_TRAVEL || id == CH_RACK)
+	lookup_init(&l, charac_key(w, key, sizeof key));
+	charac_offer(&l, CF_PLOT);
+	if (first) {
+		lookup_name(&l, "steering", Y_STEERING);
+		lookup_alias(&l, "outer", Y_STEERING);
+		lookup_name(&l, "error", Y_ERROR);
+		for (int k = 0; study_plot_name(k); k++)
+			lookup_name(&l, study_plot_name(k), Y_STUDY + k);
+	}
+	if ((id = lookup_result(&l)) == LOOKUP_AMBIGUOUS)
+		return lookup_error(s, "quantity", id, &l, w, NULL);
+	if (id < 0)
 		return session_err(s, "cannot plot '%.40s': expected a characteristic (camber, toe, "
-		                   "... 'help characteristics'), steering or error", w);
+		                   "... 'help characteristics')%s", w, first ? ", steering or error" : "");
 	return id;
 }
 
@@ -115,12 +131,10 @@ static int parse_y(struct session *s, int argc, char **argv, int *i, struct requ
 		*i += 2;
 	}
 	q->y2 = -1;
-	if (strcasecmp(first, "steering") == 0 || strcasecmp(first, "outer") == 0)
-		q->y = Y_STEERING;
-	else if (strcasecmp(first, "error") == 0)
-		q->y = Y_ERROR;
-	else if ((q->y = charac_y(s, first)) < 0)
+	if ((q->y = plot_word(s, first, 1)) < 0)
 		return -1;
+	if (q->y >= Y_STUDY)
+		return session_err(s, "'%s' is a plot of its own: plot %s ...", first, study_plot_name(q->y - Y_STUDY));
 	q->x = steering_y(q->y) ? X_INNER : X_TRAVEL;
 	if (!second)
 		return 0;
@@ -129,7 +143,7 @@ static int parse_y(struct session *s, int argc, char **argv, int *i, struct requ
 		                   " such as camber,toe", first);
 	if (strchr(second, ','))
 		return session_err(s, "at most %d quantities in one figure, got '%.60s'", MAX_Y, w);
-	if ((q->y2 = charac_y(s, second)) < 0)
+	if ((q->y2 = plot_word(s, second, 0)) < 0)
 		return -1;
 	return 0;
 }
@@ -182,21 +196,31 @@ static int parse_at(struct session *s, int argc, char **argv, int *i, struct req
 	return 0;
 }
 
+/* The word after with: loaded, topology, preset, file or a file name.  As any word
+ * not a keyword is a file name, the keywords are whole words only
+ * (choice_exact): a file called "pre" is a file. */
+enum { WITH_FILE_WORD = WITH_TOPOLOGY + 1 };
+static const struct choice with_words[] = {
+	{ "loaded", WITH_LOADED }, { "topology", WITH_TOPOLOGY }, { "preset", WITH_PRESET },
+	{ "file", WITH_FILE_WORD }, { NULL, 0 },
+};
+
 static int parse_with(struct session *s, int argc, char **argv, int *i, struct request *q)
 {
 	struct with *w = &q->with[q->nwith];
 	const char *word = *i < argc ? argv[*i] : NULL;
+	int k;
 
 	if (!word)
 		return session_err(s, "expected 'with loaded', 'with topology', 'with preset NAME' or 'with FILE'");
 	if (q->nwith == MAX_WITH)
 		return session_err(s, "at most %d designs after 'with'", MAX_WITH);
 	(*i)++;
-	w->kind = strcasecmp(word, "loaded") == 0 ? WITH_LOADED :
-	          strcasecmp(word, "topology") == 0 ? WITH_TOPOLOGY :
-	          strcasecmp(word, "preset") == 0 ? WITH_PRESET : WITH_FILE;
+	if (choice_exact(with_words, word, &k) < 0)
+		k = WITH_FILE;
+	w->kind = k == WITH_FILE_WORD ? WITH_FILE : (enum with_kind)k;
 	w->arg = word;
-	if (w->kind == WITH_PRESET || strcasecmp(word, "file") == 0) {
+	if (k == WITH_PRESET || k == WITH_FILE_WORD) {
 		if (*i >= argc)
 			return session_err(s, "expected a name after 'with %s'", word);
 		w->arg = argv[(*i)++];
@@ -753,10 +777,12 @@ int cmd_plot(struct session *s, int argc, char **argv)
 {
 	struct request q;
 	struct figure f;
-	int rc;
+	int rc, y = 0;
 
-	if (argc > 1 && study_plot_kind(argv[1]) >= 0) { /* sensitivity, tolerance, study */
-		rc = study_plot(s, argc, argv);
+	if (!strchr(argv[1], ',') && (y = plot_word(s, argv[1], 1)) < 0) /* else parse_y splits it */
+		return -1;
+	if (y >= Y_STUDY) { /* sensitivity, tolerance, study */
+		rc = study_plot(s, y - Y_STUDY, argc, argv);
 		remember(state(s), argc, argv);
 		return rc;
 	}

@@ -20,9 +20,9 @@ int plot_send(struct session *s, const char *script);
 struct figure;
 int plot_send_figure(struct session *s, const struct figure *f);
 
-/* The kind of study plot argv[1] of plot names ("sensitivity",
- * "tolerance", "study", whole words), or -1; and that plot. */
-int study_plot_kind(const char *word);
-int study_plot(struct session *s, int argc, char **argv);
+/* The names of the study plots ("sensitivity", "tolerance", "study"):
+ * name k, NULL past the end; and study plot k of `plot NAME ...`. */
+const char *study_plot_name(int k);
+int study_plot(struct session *s, int kind, int argc, char **argv);
 
 #endif

@@ -273,16 +273,25 @@ static int parse_seed(struct session *s, const char *text, uint64_t *seed)
 
 struct tol_args { double all; int have_all, free_only, nmetric; size_t named; char *metric[CMD_MAX_ARGS]; };
 
+enum { TW_NORMAL, TW_UNIFORM, TW_SEED, TW_FREE };
+static const struct choice tol_words[] = {
+	{ "normal", TW_NORMAL }, { "uniform", TW_UNIFORM }, { "seed", TW_SEED }, { "free", TW_FREE },
+	{ NULL, 0 },
+};
+
 /* One word after N; *i may advance past a value. */
 static int tol_word(struct session *s, int argc, char **argv, int *i, struct tol_spec *sp,
                     struct tol_args *a)
 {
 	const char *w = argv[*i];
-	if (!strcasecmp(w, "normal") || !strcasecmp(w, "uniform"))
-		sp->dist = !strcasecmp(w, "uniform") ? TOL_UNIFORM : TOL_NORMAL;
-	else if (!strcasecmp(w, "seed"))
+	int k = -1;
+
+	choice_exact(tol_words, w, &k); /* whole words: they share the line with points */
+	if (k == TW_NORMAL || k == TW_UNIFORM)
+		sp->dist = k == TW_UNIFORM ? TOL_UNIFORM : TOL_NORMAL;
+	else if (k == TW_SEED)
 		return *i + 1 < argc ? parse_seed(s, argv[++*i], &sp->seed) : session_err(s, "seed needs a number");
-	else if (!strcasecmp(w, "free"))
+	else if (k == TW_FREE)
 		a->free_only = 1;
 	else if (is_tol(w)) {
 		a->have_all = 1;
@@ -298,8 +307,8 @@ static int tol_word(struct session *s, int argc, char **argv, int *i, struct tol
 			return session_err(s, "expected +-MM after %s", w);
 		if (parse_tol_value(s, argv[++*i], &v) < 0)
 			return -1;
-		for (size_t k = n0; k < sp->nc; k++)
-			sp->tol[k] = v;
+		for (size_t j = n0; j < sp->nc; j++)
+			sp->tol[j] = v;
 		a->named = sp->nc;
 	}
 	return 0;

@@ -225,19 +225,25 @@ static int show_topic(struct session *s, const char *word)
 	return 0;
 }
 
+static const struct optdef help_opts[] = { { "-k", 1 }, { NULL, 0 } };
+
 int cmd_help(struct session *s, int argc, char **argv)
 {
 	const char *cmd = s->cmd;
+	struct optargs a;
 	int rc;
 
+	if (opts_parse(s, help_opts, argc - 1, argv + 1, &a) < 0)
+		return -1;
 	s->cmd = NULL;
-	if (argc == 1)
+	if (a.given[0] && a.npos == 0)
+		rc = search_topics(s, a.val[0][0]);
+	else if (a.given[0])
+		rc = session_err(s, "help: usage: help -k WORD");
+	else if (a.npos == 0)
 		rc = list_topics(s);
-	else if (strcmp(argv[1], "-k") == 0)
-		rc = argc == 3 ? search_topics(s, argv[2])
-		               : session_err(s, "help: usage: help -k WORD");
 	else
-		rc = show_topic(s, argv[1]);
+		rc = show_topic(s, a.pos[0]);
 	s->cmd = cmd;
 	return rc;
 }

@@ -102,6 +102,20 @@ int choice_lookup(const struct choice *c, const char *word, int *value, struct l
 	return 0;
 }
 
+int choice_exact(const struct choice *c, const char *word, int *value)
+{
+	struct lookup l;
+	int id;
+
+	lookup_init(&l, word);
+	for (int i = 0; c[i].name; i++)
+		lookup_alias(&l, c[i].name, i);
+	if ((id = lookup_result(&l)) < 0)
+		return id;
+	*value = c[id].value;
+	return 0;
+}
+
 const char *choice_name(const struct choice *c, int value)
 {
 	for (; c->name; c++)

@@ -52,6 +52,10 @@ struct choice { const char *name; int value; };
 /* 0 with *value set, or LOOKUP_NONE / LOOKUP_AMBIGUOUS; l (may be NULL)
  * keeps the lookup for the message. */
 int choice_lookup(const struct choice *c, const char *word, int *value, struct lookup *l);
+/* The same for keywords that share their place on the line with free
+ * names (file names, hard points): whole words only, never a prefix, so
+ * a point S is not the keyword seed.  0 with *value set, or LOOKUP_NONE. */
+int choice_exact(const struct choice *c, const char *word, int *value);
 /* The first name of a value, or NULL. */
 const char *choice_name(const struct choice *c, int value);
 /* The names of the distinct values joined by sep ("a|b|c"), or, when last

@@ -13,7 +13,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 #include "cmd.h"
 #include "cmd-plot.h"
@@ -24,12 +23,9 @@
 enum { SP_SENS, SP_TOL, SP_STUDY };
 static const char *const kinds[] = { "sensitivity", "tolerance", "study", NULL };
 
-int study_plot_kind(const char *word)
+const char *study_plot_name(int k)
 {
-	for (int i = 0; kinds[i]; i++)
-		if (strcasecmp(word, kinds[i]) == 0)
-			return i;
-	return -1;
+	return k >= 0 && k < SP_STUDY + 1 ? kinds[k] : NULL;
 }
 
 /* Preamble, data, plot: run it, or report the terminal's bad file name. */
@@ -293,9 +289,9 @@ static int plot_param(struct session *s, int argc, char **argv)
 	return plot_map(s, st, k, &f);
 }
 
-int study_plot(struct session *s, int argc, char **argv)
+int study_plot(struct session *s, int kind, int argc, char **argv)
 {
-	switch (study_plot_kind(argv[1])) {
+	switch (kind) {
 	case SP_SENS: return plot_sens(s, argc, argv);
 	case SP_TOL: return plot_tol(s, argc, argv);
 	default: return plot_param(s, argc, argv);
