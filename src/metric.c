@@ -49,6 +49,22 @@ static const struct metric_info info[MT_COUNT] = {
 	[MT_STEER_ERROR] = { "steer-error", "deg", "steer_error_deg",
 		"steering error (outer angle minus the target's) at full left lock", MN_LOCK },
 	[MT_COST] = { "cost", "", "cost", "the weighted cost (see 'help cost'), with its penalties", MN_COST },
+	[MT_ARB_DZ_RATIO] = { "arb-dz-ratio", "", "arb_dz_ratio",
+		"anti-roll bar attachment's vertical motion ratio at design (point L; help arb)", MN_DESIGN },
+	[MT_ARB_DTWIST] = { "arb-dtwist", "deg/mm", "arb_dtwist_deg_per_mm",
+		"d(bar twist)/d(travel) of one wheel at design, exact drop link (L, L0, K)", MN_DESIGN },
+	[MT_ARB_RATIO_EQ] = { "arb-ratio-eq", "", "arb_ratio_eq",
+		"anti-roll bar roll motion ratio d(twist)/d(roll) at design by eqs. 3-28/3-29", MN_DESIGN },
+	[MT_ARB_RATIO] = { "arb-ratio", "", "arb_ratio",
+		"anti-roll bar roll motion ratio d(twist)/d(roll) at design, exact drop link", MN_DESIGN },
+	[MT_ARB_ROLL_K_EQ] = { "arb-roll-k-eq", "N.m/deg", "arb_roll_k_eq_nm_per_deg",
+		"roll stiffness the bar adds at design, arb-rate x arb-ratio-eq^2", MN_DESIGN },
+	[MT_ARB_ROLL_K] = { "arb-roll-k", "N.m/deg", "arb_roll_k_nm_per_deg",
+		"roll stiffness the bar adds at design, arb-rate x arb-ratio^2", MN_DESIGN },
+	[MT_SPRING_RATIO] = { "spring-ratio", "", "spring_ratio",
+		"spring/damper motion ratio at design (points S, S0; help spring)", MN_DESIGN },
+	[MT_WHEEL_RATE] = { "wheel-rate", "N/mm", "wheel_rate_n_per_mm",
+		"the spring's rate at the wheel at design, spring-rate x spring-ratio^2", MN_DESIGN },
 };
 
 const struct metric_info *metric_info(int id)
@@ -82,6 +98,31 @@ static void fail(struct ctx *x, unsigned needs, const char *why)
 		x->why = why;
 }
 
+/* The anti-roll bar's and the spring's at design (arb.h, spring.h). */
+static void accessories(struct ctx *x, const struct charac *ch)
+{
+	struct arb_wheel w;
+	struct arb_roll a;
+
+	charac_arb(ch, &w);
+	arb_at_design(x->r, &w, &a);
+	x->out[MT_ARB_DZ_RATIO] = w.dz_ratio;
+	x->out[MT_ARB_DTWIST] = w.dtwist;
+	x->out[MT_ARB_RATIO_EQ] = a.ratio_eq;
+	x->out[MT_ARB_RATIO] = a.ratio;
+	x->out[MT_ARB_ROLL_K_EQ] = a.roll_k_eq;
+	x->out[MT_ARB_ROLL_K] = a.roll_k;
+	x->out[MT_SPRING_RATIO] = ch->v[CH_SPRING_RATIO];
+	x->out[MT_WHEEL_RATE] = ch->v[CH_WHEEL_RATE];
+	if (!x->why && (x->want & METRIC_ACCESSORY))
+		for (int i = MT_ARB_DZ_RATIO; i < MT_COUNT; i++)
+			if ((x->want & METRIC_BIT(i)) && isnan(x->out[i])) {
+				x->why = i < MT_SPRING_RATIO ? "the anti-roll bar's points do not define it (help arb)"
+				                             : "the design has no spring/damper (points S and S0)";
+				break;
+			}
+}
+
 static void design_pose(struct ctx *x, struct charac *ch)
 {
 	struct pose p;
@@ -101,6 +142,7 @@ static void design_pose(struct ctx *x, struct charac *ch)
 	x->out[MT_RC_HEIGHT] = ch->v[CH_RC_HEIGHT];
 	x->out[MT_ANTI_DIVE] = ch->v[CH_ANTI_DIVE];
 	x->out[MT_ANTI_LIFT] = ch->v[CH_ANTI_LIFT];
+	accessories(x, ch);
 }
 
 static void travel_sweep(struct ctx *x, const struct charac *at0)

@@ -18,6 +18,8 @@ enum metric_id {
 	MT_CASTER, MT_KPI, MT_SCRUB, MT_TRAIL,
 	MT_RC_HEIGHT, MT_RC_MIGRATION, MT_ANTI_DIVE, MT_ANTI_LIFT,
 	MT_ACKERMANN, MT_STEER_ERROR, MT_COST,
+	MT_ARB_DZ_RATIO, MT_ARB_DTWIST, MT_ARB_RATIO_EQ, MT_ARB_RATIO, MT_ARB_ROLL_K_EQ, MT_ARB_ROLL_K,
+	MT_SPRING_RATIO, MT_WHEEL_RATE,
 	MT_COUNT
 };
 
@@ -40,7 +42,12 @@ struct metric_info {
 /* A set of metrics: bit i is metric i. */
 typedef unsigned long metric_set;
 #define METRIC_BIT(id) (1ul << (id))
-#define METRIC_ALL ((1ul << MT_COUNT) - 1)
+/* The accessories' metrics (anti-roll bar, spring/damper): defined only
+ * for a design with their points, so asked for by name, and not in
+ * METRIC_ALL, the set every design has (`metrics`, `all`, the studies'
+ * default). */
+#define METRIC_ACCESSORY (((1ul << MT_COUNT) - 1) & ~((1ul << MT_ARB_DZ_RATIO) - 1))
+#define METRIC_ALL (((1ul << MT_COUNT) - 1) & ~METRIC_ACCESSORY)
 
 const struct metric_info *metric_info(int id); /* NULL if out of range */
 /* By name or CSV column, ignoring case; -1 if unknown. */

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "arb.h"
+#include "metric.h"
 #include "mount.h"
 #include "roll.h"
 #include "script.h"
@@ -315,6 +316,41 @@ static void test_absent(void)
 	tap_ok(isnan(c.v[CH_ARB_TWIST]), "L and arb-lever: no exact twist without L0 and K");
 }
 
+/* --- the metrics (constraint operands) are the values at design -------- */
+
+static void test_metrics(const struct subject *sj)
+{
+	char text[512];
+	struct design d;
+	struct rig r;
+	struct charac c;
+	struct arb_wheel w;
+	struct arb_roll a;
+	double m[MT_COUNT];
+	const char *why = NULL;
+	int bad;
+
+	snprintf(text, sizeof text, "%s; %s", sj->base, sj->points);
+	if (design_of(text, &d) < 0 || !rig_of(&d, &r) || !at(&r, 0, 0, &c))
+		return;
+	charac_arb(&c, &w);
+	arb_at_design(&r, &w, &a);
+	bad = metric_eval(&d, METRIC_ACCESSORY, m, &why);
+	tap_ok(bad == 0 && m[MT_ARB_DZ_RATIO] == c.v[CH_ARB_DZ_RATIO] &&
+	       m[MT_ARB_DTWIST] == c.v[CH_ARB_TWIST_RATE] && m[MT_SPRING_RATIO] == c.v[CH_SPRING_RATIO] &&
+	       m[MT_WHEEL_RATE] == c.v[CH_WHEEL_RATE] && m[MT_ARB_RATIO] == a.ratio &&
+	       m[MT_ARB_RATIO_EQ] == a.ratio_eq && m[MT_ARB_ROLL_K] == a.roll_k &&
+	       m[MT_ARB_ROLL_K_EQ] == a.roll_k_eq,
+	       "%s: the accessories' metrics are their values at design (%d NaN)", sj->name, bad);
+	design_of(sj->base, &d);
+	bad = metric_eval(&d, METRIC_ACCESSORY, m, &why);
+	tap_ok(bad == __builtin_popcountl(METRIC_ACCESSORY) && why != NULL,
+	       "%s without the points: every accessory metric NaN, with a reason (%s)", sj->name,
+	       why ? why : "none");
+	bad = metric_eval(&d, METRIC_ALL, m, &why);
+	tap_ok(bad == 0, "%s without the points: METRIC_ALL has no NaN (%d)", sj->name, bad);
+}
+
 int main(void)
 {
 	test_hand();
@@ -323,6 +359,7 @@ int main(void)
 	for (size_t i = 0; i < sizeof subjects / sizeof subjects[0]; i++) {
 		test_rates(&subjects[i]);
 		test_roll_rates(&subjects[i]);
+		test_metrics(&subjects[i]);
 	}
 	test_strut_spring();
 	test_absent();

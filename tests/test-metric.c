@@ -134,6 +134,8 @@ static void check_subsets(void)
 	preset_load_wheel(&d, "peugeot405");
 	metric_eval(&d, METRIC_ALL, all, NULL);
 	for (int i = 0; i < MT_COUNT; i++) {
+		if (!(METRIC_ALL & METRIC_BIT(i)))
+			continue; /* an accessory's: not defined on the preset (test-arb) */
 		for (int k = 0; k < MT_COUNT; k++)
 			one[k] = -12345;
 		metric_eval(&d, METRIC_BIT(i), one, NULL);
@@ -177,7 +179,8 @@ static void check_failures(void)
 	preset_load_wheel(&d, "peugeot405");
 	d.g.pt[PT_B0] = d.g.pt[PT_B];
 	bad = metric_eval(&d, METRIC_ALL, m, &why);
-	tap_ok(bad == MT_COUNT && why, "a tie rod that cannot close: every metric NaN (%s)", why);
+	tap_ok(bad == __builtin_popcountl(METRIC_ALL) && why,
+	       "a tie rod that cannot close: every metric NaN (%s)", why);
 }
 
 int main(void)

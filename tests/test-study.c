@@ -55,6 +55,8 @@ static void test_sensitivity(const char *name)
 		own_diff(&d, c[i], 0.005, a);
 		own_diff(&d, c[i], 0.02, b);
 		for (int k = 0; k < MT_COUNT; k++) {
+			if (!(METRIC_ALL & METRIC_BIT(k)))
+				continue; /* the accessories' are asked for by name */
 			double v = s[i * MT_COUNT + (size_t)k], scale = fabs(a[k] - b[k]) + 1e-9 * (1 + fabs(v));
 			double err = fmax(fabs(v - a[k]), fabs(v - b[k])) / scale;
 			worst = fmax(worst, fabs(v - a[k]) / (1e-4 + fabs(v))); /* 1e-4: the smallest of interest */
@@ -80,7 +82,7 @@ static void test_zeros(void)
 	geom_set_point(&d.g, PT_F, v3(500, 500, 500)); /* a wishbone's point on a strut */
 	sens_eval(&d, c, 2, METRIC_ALL, SENS_STEP, s, base);
 	for (int k = 0; k < MT_COUNT; k++)
-		all_zero &= s[k] == 0;
+		all_zero &= !(METRIC_ALL & METRIC_BIT(k)) || s[k] == 0;
 	tap_ok(all_zero, "F.x (upper-arm point of the other topology) gives exactly zero on every metric");
 	tap_ok(s[MT_COUNT + MT_KPI] == 0 && s[MT_COUNT + MT_CASTER] == 0,
 	       "P.x gives zero on the KPI (%.2g) and caster (%.2g): the axis does not pass through P",
@@ -218,7 +220,7 @@ static void test_param(void)
 	w.g.pt[PT_B].z = 290;
 	metric_eval(&w, METRIC_ALL, m, NULL);
 	for (int k = 0; k < MT_COUNT; k++)
-		same &= r.m[2 * MT_COUNT + (size_t)k] == m[k];
+		same &= !(METRIC_ALL & METRIC_BIT(k)) || r.m[2 * MT_COUNT + (size_t)k] == m[k];
 	tap_ok(same && r.x[4] == 290, "the study at B.z = 290 equals the design with B.z = 290");
 	param_free(&r);
 	sp.ndim = 2;
