@@ -161,6 +161,8 @@ enum solve_status arm_chain(const struct rig *r, double theta, double rack,
 	enum solve_status s;
 
 	c->theta = theta;
+	c->ct = ct;
+	c->st = st;
 	c->A = theta == 0 ? r->g.pt[PT_A]
 	                  : v3_add(r->A0, v3_add(v3_scale(r->rA1, ct), v3_scale(r->rA2, st)));
 	c->dA = v3_sub(v3_scale(r->rA2, ct), v3_scale(r->rA1, st));
@@ -175,15 +177,18 @@ enum solve_status arm_chain(const struct rig *r, double theta, double rack,
  * 1e-12 mm for |d| < LINEAR_STEP, far under the self-check's tolerance,
  * and it saves the closures of the last chain evaluation of most poses in
  * a sweep.  The velocity state is then solved again at the moved points,
- * so the instant centres (velocity.c) are those of the pose itself. */
+ * so the instant centres (velocity.c) are those of the pose itself.  The
+ * cosine and sine of the new angle are the old ones turned by d (cos d and
+ * sin d to within 1e-28 at that size), not two more libm calls. */
 static void chain_advance(const struct rig *r, struct chain *c, double d)
 {
 	vec3 w = v3_scale(c->omega, d), a0 = c->A;
-	double ct, st;
+	double cd = 1 - 0.5 * d * d, sd = d - d * d * d / 6;
+	double ct = c->ct * cd - c->st * sd, st = c->st * cd + c->ct * sd;
 
 	c->theta += d;
-	ct = cos(c->theta);
-	st = sin(c->theta);
+	c->ct = ct;
+	c->st = st;
 	c->A = v3_add(r->A0, v3_add(v3_scale(r->rA1, ct), v3_scale(r->rA2, st)));
 	c->dA = v3_sub(v3_scale(r->rA2, ct), v3_scale(r->rA1, st));
 #define MOVE(X) (X) = v3_add(v3_add((X), v3_sub(c->A, a0)), v3_cross(w, v3_sub((X), a0)))

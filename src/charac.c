@@ -167,13 +167,6 @@ static void axis_terms(const struct rig *r, const struct chain *c, double *v)
 	v[CH_TRAIL] = -v3_dot(d, h);
 }
 
-/* Camber and toe of a spin axis, as the angles themselves. */
-static double camber_of(vec3 s) { return atan2(-s.z, sqrt(s.x * s.x + s.y * s.y)) * DEG; }
-static double toe_of(const struct rig *r, vec3 s)
-{
-	return atan2(v3_dot(s, r->fwd), v3_dot(s, r->out)) * DEG;
-}
-
 /* Camber and toe are the design's static values plus the change of the
  * spin axis from its design direction: at design that change is exactly
  * 0, so the design pose reports static-camber and static-toe themselves
@@ -182,9 +175,9 @@ static void wheel_terms(const struct rig *r, const struct chain *c, double *v)
 {
 	const struct geom *g = &r->g;
 	vec3 s = c->spin, dp = v3_sub(c->P, g->pt[PT_P]);
-	double dtoe = toe_of(r, s) - toe_of(r, r->spin0);
+	double dtoe = geom_toe_of(r->fwd, r->out, s) - r->toe_s0;
 
-	v[CH_CAMBER] = g->camber0 + (camber_of(s) - camber_of(r->spin0));
+	v[CH_CAMBER] = g->camber0 + (geom_camber_of(s) - r->camber_s0);
 	v[CH_TOE] = g->toe0 + dtoe;
 	v[CH_STEER] = dtoe * (g->frame.side == SIDE_LEFT ? -1 : 1);
 	v[CH_TRACK] = v3_dot(v3_sub(c->T, r->T0), r->out);
@@ -207,10 +200,8 @@ static void velocity_terms(const struct rig *r, const struct chain *c, struct ch
 		return;
 	f = vel_fvic(&s);
 	sv = vel_svic(&s);
-	vpt_coords(f, s.T.y, s.T.z, &v[CH_FVIC_Y], &v[CH_FVIC_Z]);
-	v[CH_FVSA] = vpt_dist(f, s.T.y, s.T.z);
-	vpt_coords(sv, s.T.x, s.T.z, &v[CH_SVIC_X], &v[CH_SVIC_Z]);
-	v[CH_SVSA] = vpt_dist(sv, s.T.x, s.T.z);
+	v[CH_FVSA] = vpt_place(f, s.T.y, s.T.z, &v[CH_FVIC_Y], &v[CH_FVIC_Z]);
+	v[CH_SVSA] = vpt_place(sv, s.T.x, s.T.z, &v[CH_SVIC_X], &v[CH_SVIC_Z]);
 	v[CH_ANTI_DIVE] = vel_anti_pct(vel_anti_tan(&s, g->frame.fwd, veh->brakes_inboard),
 	                               veh->brake_front, veh->wheelbase, veh->cg_height);
 	if (veh->front_driven)

@@ -30,7 +30,7 @@ struct rig;
  * upright rotation from design, and the derivatives along the mechanism's
  * path with respect to the lower-arm angle theta. */
 struct chain {
-	double theta;
+	double theta, ct, st; /* and its cosine and sine */
 	vec3 A, dA;      /* lower ball joint and d/dtheta */
 	vec3 Q;          /* upper steering-axis point: C0 (strut) or C (wishbone) */
 	vec3 k;          /* unit steering axis, A towards Q */
@@ -59,6 +59,7 @@ struct rig {
 	double k0;                  /* dTz/dtheta at design */
 	double dAD, dAE;            /* lower-arm link lengths */
 	vec3 fwd, out;              /* vehicle directions in the hard-point frame */
+	double camber_s0, toe_s0;   /* geom_camber_of and geom_toe_of spin0 */
 	union { struct rig_mac mac; struct rig_dw dw; } u;
 };
 

@@ -53,6 +53,8 @@ enum solve_status solve_setup(struct rig *r, const struct geom *g, const struct 
 			*why = solve_reason(s);
 		return SOLVE_BAD_GEOM;
 	}
+	r->camber_s0 = geom_camber_of(r->spin0);
+	r->toe_s0 = geom_toe_of(r->fwd, r->out, r->spin0);
 	*why = NULL;
 	return SOLVE_OK;
 }

@@ -44,17 +44,7 @@ vec3 vel_point(const struct vstate *s, vec3 x)
 	return v3_add(s->vT, v3_cross(s->w, v3_sub(x, s->T)));
 }
 
-struct vpt vel_fvic(const struct vstate *s)
-{
-	struct vpt p = { s->T.y * s->w.x - s->vT.z, s->T.z * s->w.x + s->vT.y, s->w.x };
-	return p;
-}
 
-struct vpt vel_svic(const struct vstate *s)
-{
-	struct vpt p = { s->T.x * s->w.y + s->vT.z, s->T.z * s->w.y - s->vT.x, s->w.y };
-	return p;
-}
 
 /* The trace in the plane x = x0 of the plane with normal n through q, as a
  * homogeneous line (a, b, c): a y + b z + c = 0. */
@@ -106,7 +96,7 @@ static double at_infinity(double d, double len, double w, double base)
 	return copysign(INFINITY, d) * copysign(1.0, w);
 }
 
-void vpt_coords(struct vpt p, double u0, double v0, double *u, double *v)
+double vpt_place(struct vpt p, double u0, double v0, double *u, double *v)
 {
 	double du, dv, len;
 
@@ -114,25 +104,27 @@ void vpt_coords(struct vpt p, double u0, double v0, double *u, double *v)
 	len = len2(du, dv);
 	if (!(len > 0) && !(fabs(p.w) > 0)) {
 		*u = *v = NAN; /* no point at all */
-		return;
+		return NAN;
 	}
 	if (far_off(du, dv, p.w)) {
 		*u = at_infinity(du, len, p.w, u0);
 		*v = at_infinity(dv, len, p.w, v0);
-		return;
+		return INFINITY;
 	}
 	*u = u0 + du / p.w;
 	*v = v0 + dv / p.w;
+	return len / fabs(p.w);
+}
+
+void vpt_coords(struct vpt p, double u0, double v0, double *u, double *v)
+{
+	(void)vpt_place(p, u0, v0, u, v);
 }
 
 double vpt_dist(struct vpt p, double u0, double v0)
 {
-	double du, dv;
-
-	offset(p, u0, v0, &du, &dv);
-	if (!(len2(du, dv) > 0) && !(fabs(p.w) > 0))
-		return NAN;
-	return far_off(du, dv, p.w) ? INFINITY : len2(du, dv) / fabs(p.w);
+	double u, v;
+	return vpt_place(p, u0, v0, &u, &v);
 }
 
 struct vline vline_through(double u0, double v0, struct vpt p)
@@ -157,17 +149,7 @@ struct vpt vline_meet(struct vline a, struct vline b)
 	return meet3(la, lb);
 }
 
-struct vline vline_mirror(struct vline a, double c)
-{
-	struct vline m = { 2 * c - a.u0, a.v0, -a.du, a.dv };
-	return m;
-}
 
-struct vline vel_rc_line(const struct vstate *s)
-{
-	struct vline l = { s->T.y, s->T.z, -s->vT.z, s->vT.y };
-	return l;
-}
 
 /* Height above the ground line through both contact patches and lateral
  * offset from the centre plane of a finite point (y, z). */
@@ -220,10 +202,6 @@ double vel_anti_tan(const struct vstate *s, int fwd, int at_centre)
 	return -fwd * dv / du;
 }
 
-double vel_anti_pct(double tan_theta, double share, double wheelbase, double cg_height)
-{
-	return 100.0 * share * wheelbase / cg_height * tan_theta;
-}
 
 #define DEG (180.0 / M_PI)
 

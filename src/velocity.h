@@ -44,8 +44,16 @@ vec3 vel_point(const struct vstate *s, vec3 x);
  * plane through the contact patch whose y and z velocities vanish.
  * Side-view instant centre (u = x, v = z): the same in the longitudinal
  * plane through the contact patch, x and z velocities. */
-struct vpt vel_fvic(const struct vstate *s);
-struct vpt vel_svic(const struct vstate *s);
+static inline struct vpt vel_fvic(const struct vstate *s)
+{
+	struct vpt p = { s->T.y * s->w.x - s->vT.z, s->T.z * s->w.x + s->vT.y, s->w.x };
+	return p;
+}
+static inline struct vpt vel_svic(const struct vstate *s)
+{
+	struct vpt p = { s->T.x * s->w.y + s->vT.z, s->T.z * s->w.y - s->vT.x, s->w.y };
+	return p;
+}
 
 /* The classical front-view construction of a double wishbone: the traces
  * of the two arm planes (each through its pivot axis and its ball joint)
@@ -60,19 +68,29 @@ int vel_arm_fvic(const struct rig *r, const struct chain *c, struct vpt *out);
 void vpt_coords(struct vpt p, double u0, double v0, double *u, double *v);
 /* Distance of p from (u0, v0); inf at infinity. */
 double vpt_dist(struct vpt p, double u0, double v0);
+/* Both at once: vpt_coords into *u, *v, and returns vpt_dist. */
+double vpt_place(struct vpt p, double u0, double v0, double *u, double *v);
 
 /* The line through (u0, v0) and p (p may be at infinity). */
 struct vline vline_through(double u0, double v0, struct vpt p);
 /* Where two lines meet; w = 0 when they are parallel. */
 struct vpt vline_meet(struct vline a, struct vline b);
 /* The line mirrored in the plane y = c (front view). */
-struct vline vline_mirror(struct vline a, double c);
+static inline struct vline vline_mirror(struct vline a, double c)
+{
+	struct vline m = { 2 * c - a.u0, a.v0, -a.du, a.dv };
+	return m;
+}
 
 /* The roll-centre line of one wheel (front view): through the contact
  * patch, perpendicular to the front-view velocity of the upright-fixed
  * point there.  It passes through the FVIC and stays defined when that
  * is at infinity. */
-struct vline vel_rc_line(const struct vstate *s);
+static inline struct vline vel_rc_line(const struct vstate *s)
+{
+	struct vline l = { s->T.y, s->T.z, -s->vT.z, s->vT.y };
+	return l;
+}
 
 /* The roll centre of two wheels' roll-centre lines a and b (front view),
  * each through its contact patch.  height: distance above the ground line
@@ -97,6 +115,9 @@ double vel_camber_rate(const struct chain *c);
 double vel_toe_rate(const struct chain *c, vec3 fwd, vec3 out);
 
 /* Anti-dive or anti-lift, %: 100 share (wheelbase / cg_height) tan. */
-double vel_anti_pct(double tan_theta, double share, double wheelbase, double cg_height);
+static inline double vel_anti_pct(double tan_theta, double share, double wheelbase, double cg_height)
+{
+	return 100.0 * share * wheelbase / cg_height * tan_theta;
+}
 
 #endif
