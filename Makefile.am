@@ -54,7 +54,7 @@ libengine_a_SOURCES += src/cost.h src/cost.c src/problem.h src/problem.c src/eva
 # --- study sources (engine: metrics, studies) ---
 libengine_a_SOURCES += src/metric.h src/metric.c src/rng.h src/rng.c src/study.h src/study.c
 libcmd_a_SOURCES += src/cmd-study.h src/cmd-metric.c src/cmd-study.c src/cmd-plot.h src/study-plot.c
-libcmd_a_SOURCES += src/cost-cmd.h src/cmd-cost.c src/optim.h src/optim.c src/cmd-optim.c
+libcmd_a_SOURCES += src/cost-cmd.h src/cmd-cost.c src/cost-report.c src/optim.h src/optim-opts.h src/optim-eval.h src/optim.c src/optim-eval.c src/cmd-optim.c
 nodist_libcmd_a_SOURCES = src/presets-data.c src/paths.h
 # --- steering-column dynamics (engine: the model; libcmd: GSL in column-gsl.c alone) ---
 libengine_a_SOURCES += src/column.h src/column.c
@@ -247,8 +247,14 @@ EXTRA_PROGRAMS += bench/bench
 bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
 bench_bench_CFLAGS = $(AM_CFLAGS) -O2
+# The trust benchmark (issue 15): ./bench/trust [-n STARTS] [-t TASK] [-a ALGO]
+EXTRA_PROGRAMS += bench/trust
+bench_trust_SOURCES = bench/trust.c bench/trust-tasks.h bench/trust-tasks.c
+bench_trust_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
+bench_trust_CFLAGS = $(AM_CFLAGS) -O2
 .PHONY: bench
-bench: bench/bench$(EXEEXT) bench/tui-frame$(EXEEXT)
+bench: bench/bench$(EXEEXT) bench/tui-frame$(EXEEXT) bench/trust$(EXEEXT)
 	./bench/bench$(EXEEXT)
 	./bench/tui-frame$(EXEEXT)
-CLEANFILES += bench/bench$(EXEEXT)
+	./bench/trust$(EXEEXT)
+CLEANFILES += bench/bench$(EXEEXT) bench/trust$(EXEEXT)

@@ -395,5 +395,6 @@ int cmd_cost(struct session *s, int argc, char **argv)
 	print_cells(s, &r, c);
 	session_out(s, "  steering target %s, weight %g: %.6g\n", steer_target_name(s->d.steer.target),
 	            c->w_steer, r.steer_part);
+	cost_print_shares(s, &r, c, 1);
 	return 0;
 }

@@ -1,12 +1,18 @@
 /* cmd-optim.c - optimize: run the optimizer, report like the thesis's
- * Table 4 (point, optimized, initial, change) and keep the result. */
+ * Table 4 (point, optimized, initial, change), then every metric before
+ * and after, the cost's make-up and the optimality measure, and keep the
+ * result. */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
 
 #include "cmd.h"
 #include "cmd-topo.h"
+#include "cost-cmd.h"
+#include "evaluate.h"
 #include "handlers.h"
+#include "metric.h"
 #include "optim.h"
 
 /* The callbacks' context: the session, and the evaluations so far (each
@@ -30,11 +36,33 @@ static int on_stop(void *ctx)
 	return session_interrupted(r->s) || ++r->evals >= r->s->limits.evals;
 }
 
-enum { O_LOCAL, O_GLOBAL, O_MAXEVAL, O_TOL, O_STARTS, O_ALGO };
+enum { O_LOCAL, O_GLOBAL, O_MAXEVAL, O_TOL, O_STARTS, O_ALGO, O_MINIMIZE, O_MINIMAX };
 static const struct optdef options[] = {
 	[O_LOCAL] = { "local", 0 }, [O_GLOBAL] = { "global", 0 }, [O_MAXEVAL] = { "maxeval", 1 },
-	[O_TOL] = { "tol", 1 }, [O_STARTS] = { "starts", 1 }, [O_ALGO] = { "algo", 1 }, { NULL, 0 },
+	[O_TOL] = { "tol", 1 }, [O_STARTS] = { "starts", 1 }, [O_ALGO] = { "algo", 1 },
+	[O_MINIMIZE] = { "minimize", 1 }, [O_MINIMAX] = { "minimax", 1 }, { NULL, 0 },
 };
+
+/* minimize METRIC or minimax CHARACTERISTIC. */
+static int parse_objective(struct session *s, const struct optargs *a, struct objective *ob)
+{
+	if (a->given[O_MINIMIZE] && a->given[O_MINIMAX])
+		return session_err(s, "either minimize or minimax, not both");
+	if (a->given[O_MINIMIZE]) {
+		ob->kind = OBJ_METRIC;
+		ob->metric = metric_find(a->val[O_MINIMIZE][0]);
+		if (ob->metric < 0)
+			return session_err(s, "minimize: no metric called '%.40s' (help metrics)", a->val[O_MINIMIZE][0]);
+	}
+	if (a->given[O_MINIMAX]) {
+		ob->kind = OBJ_MINIMAX;
+		ob->charac = cost_char_find(a->val[O_MINIMAX][0]);
+		if (ob->charac < 0)
+			return session_err(s, "minimax: expected toe, camber, track, caster or kpi, got '%.40s'",
+			                   a->val[O_MINIMAX][0]);
+	}
+	return 0;
+}
 
 static int parse_opts(struct session *s, int argc, char **argv, struct optim_opts *o)
 {
@@ -71,7 +99,40 @@ static int parse_opts(struct session *s, int argc, char **argv, struct optim_opt
 	}
 	if (a.given[O_ALGO])
 		o->algo = a.val[O_ALGO][0];
-	return 0;
+	return parse_objective(s, &a, &o->obj);
+}
+
+static const char *objective_name(const struct objective *ob, char *buf, size_t n)
+{
+	if (ob->kind == OBJ_METRIC)
+		snprintf(buf, n, "%s", metric_info(ob->metric)->name);
+	else if (ob->kind == OBJ_MINIMAX)
+		snprintf(buf, n, "max |%s change - desired| over the travel sweep", cost_char_name(ob->charac));
+	else
+		snprintf(buf, n, "cost");
+	return buf;
+}
+
+/* The first-order optimality measure, said plainly when it is not small. */
+#define GAIN_SMALL 1e-6
+static void print_optimality(struct session *s, const struct optim_result *r)
+{
+	if (r->interrupted) {
+		session_out(s, "optimality: not measured (stopped)\n");
+		return;
+	}
+	if (!isnan(r->pgrad))
+		session_out(s, "optimality: projected gradient %.3g per mm (%s)\n", r->pgrad,
+		            r->pgrad <= GAIN_SMALL * fmax(fabs(r->cost), 1e-12) ? "small"
+		                                                                 : "NOT small: not a local optimum");
+	if (isnan(r->optimality))
+		return;
+	if (r->optimality <= GAIN_SMALL)
+		session_out(s, "optimality: a restart from the result gains %.2g of it (small: a local optimum)\n",
+		            fmax(r->optimality, 0));
+	else
+		session_out(s, "optimality: NOT converged: a restart from the result still gains %.2g of it; "
+		            "run optimize again or raise maxeval\n", r->optimality);
 }
 
 static void print_table(struct session *s, const struct design *a, const struct design *b)
@@ -88,6 +149,20 @@ static void print_table(struct session *s, const struct design *a, const struct 
 	}
 }
 
+/* The result's cost (when it was not the objective) and its make-up. */
+static void print_makeup(struct session *s, const struct design *d, int objective)
+{
+	struct cost_result c;
+
+	cost_eval(d, &c);
+	if (!c.ok)
+		return;
+	if (objective != OBJ_COST)
+		session_out(s, "cost of the result %.6g = wheel travel %.6g + steering %.6g\n", c.total,
+		            c.travel_part, c.steer_part);
+	cost_print_shares(s, &c, &d->cost, objective == OBJ_COST);
+}
+
 int cmd_optimize(struct session *s, int argc, char **argv)
 {
 	struct optim_opts o;
@@ -96,6 +171,7 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 	static struct optim_result r;
 	const char *why;
 	int topologies = argc > 1 && strcasecmp(argv[1], "topologies") == 0;
+	char name[96];
 
 	optim_opts_init(&o);
 	if (parse_opts(s, argc - topologies, argv + topologies, &o) < 0)
@@ -111,8 +187,10 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 	if (s->sink.progress)
 		s->sink.progress(s->sink.ctx, NULL);
 	print_table(s, &s->d, &r.best);
-	session_out(s, "cost %.6g -> %.6g (%s); %ld evaluations in %.2f s (%.0f /s), %d free coordinates, ",
-	            r.cost0, r.cost, r.feasible ? "feasible" : "NO feasible design found, kept the start",
+	metrics_print_change(s, &s->d, &r.best, o.obj.kind == OBJ_METRIC ? o.obj.metric : -1);
+	session_out(s, "%s %.6g -> %.6g (%s); %ld evaluations in %.2f s (%.0f /s), %d free coordinates, ",
+	            objective_name(&o.obj, name, sizeof name), r.cost0, r.cost,
+	            r.feasible ? "feasible" : "NO feasible design found, kept the start",
 	            r.evals, r.seconds, r.evals / (r.seconds > 0 ? r.seconds : 1), r.nvar);
 	if (o.global)
 		session_out(s, "global: best of %d starts from start %d, %s\n", r.starts, r.best_start, r.reason);
@@ -120,6 +198,8 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 		session_out(s, "local: %s\n", r.reason);
 	if (r.viol > 1e-6)
 		session_out(s, "largest constraint violation %.4g\n", r.viol);
+	print_optimality(s, &r);
+	print_makeup(s, &r.best, o.obj.kind);
 	if (r.feasible)
 		s->d = r.best;
 	return 0;

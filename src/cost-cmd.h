@@ -1,5 +1,6 @@
 /* cost-cmd.h - shared pieces of the cost and optimizer commands: coordinate
- * names and the weight listing (their save-file form is serial.h's). */
+ * names, the weight listing (their save-file form is serial.h's) and the
+ * cost's make-up (cost-report.c). */
 #ifndef HP_COST_CMD_H
 #define HP_COST_CMD_H
 
@@ -10,6 +11,15 @@
 int coord_parse(struct session *s, const char *text, int *pt, int *axis);
 
 int cmd_weight_list(struct session *s);
+
+/* The share of each term of cost r (spec c) on one line, and (warn) a
+ * warning when one term is over 90 % of the cost. */
+void cost_print_shares(struct session *s, const struct cost_result *r, const struct cost_spec *c, int warn);
+
+/* Every metric (metric.h) and the tie-rod length of design before and
+ * after, with the change; metric mark (or -1) is flagged the objective. */
+void metrics_print_change(struct session *s, const struct design *before, const struct design *after,
+                          int mark);
 
 /* Keep the design one a file can hold after any change: a coordinate past
  * +-1e6 is an error (-1, reported); a coordinate moved outside its free

@@ -317,3 +317,27 @@ void cost_statics_rig(const struct steer_rig *sr, double out[ST_COUNT])
 	out[ST_TIE_ROD] = v3_dist(r->g.pt[PT_B], r->g.pt[PT_B0]);
 	out[ST_LOCK_RACK] = steer_full_lock(sr, 1, &q) == NULL ? fabs(q) : NAN;
 }
+
+int cost_sweep_errors(const struct cost_spec *c, const struct steer_rig *sr,
+                      const struct range *travel, int cc, double *e, int max)
+{
+	const struct rig *r = &sr->axle.wheel[sr->axle.mod];
+	size_t n = sweep_count(travel);
+	struct solve_warm w = { 0 };
+	struct pose p;
+	struct charac ch;
+	double ref;
+
+	if (cc < 0 || cc >= CC_COUNT || n == 0 || n > (size_t)max || solve_pose(r, 0, 0, NULL, &p) != SOLVE_OK)
+		return -1;
+	charac_compute(r, &p, &ch);
+	ref = cc == CC_TRACK ? 0 : ch.v[cc_charac[cc]];
+	for (size_t i = 0; i < n; i++) {
+		double t = sweep_at(travel, i);
+		if (solve_pose(r, t, 0, &w, &p) != SOLVE_OK)
+			return -1;
+		charac_compute(r, &p, &ch);
+		e[i] = ch.v[cc_charac[cc]] - ref - desired_at(&c->want[cc], t);
+	}
+	return (int)n;
+}

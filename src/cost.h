@@ -14,6 +14,7 @@
 #include <stddef.h>
 
 #include "steer.h"
+#include "sweep.h"
 
 enum cost_char { CC_TOE, CC_CAMBER, CC_TRACK, CC_CASTER, CC_KPI, CC_COUNT };
 enum cost_form { FORM_SQUARES, FORM_LITERAL };
@@ -64,6 +65,14 @@ void cost_spec_init(struct cost_spec *c);  /* the thesis's family-car weights */
  * Failed grid poses add COST_FAIL_PENALTY each. */
 #define COST_FAIL_PENALTY 1e6
 void cost_eval_rig(const struct cost_spec *c, const struct steer_rig *sr, struct cost_result *out);
+
+/* The deviations of characteristic cc over the travel sweep at rack 0:
+ * its change from travel 0 minus its desired change (track: from design),
+ * in the characteristic's unit (deg, or mm for track), into e.  Returns
+ * their number, or -1 (cc unknown, more than max poses, a pose cannot be
+ * solved).  A min-max objective minimises the largest |e|. */
+int cost_sweep_errors(const struct cost_spec *c, const struct steer_rig *sr,
+                      const struct range *travel, int cc, double *e, int max);
 
 /* Every design static of the design sr was prepared from (NaN where it
  * cannot be computed). */

@@ -145,20 +145,29 @@ static void design_pose(struct ctx *x, struct charac *ch)
 	accessories(x, ch);
 }
 
+/* The range metrics: largest minus smallest of a characteristic over the
+ * travel sweep. */
+static const struct { int metric, ch; } ranges[] = {
+	{ MT_TOE_RANGE, CH_TOE }, { MT_TRACK_RANGE, CH_TRACK }, { MT_RC_MIGRATION, CH_RC_HEIGHT },
+};
+#define NRANGES ((int)(sizeof ranges / sizeof ranges[0]))
+
 static void travel_sweep(struct ctx *x, const struct charac *at0)
 {
 	const struct range *tr = &x->d->travel;
 	size_t n = sweep_count(tr);
 	struct solve_warm w = { 0 };
-	double lo[4] = { INFINITY, INFINITY, INFINITY, INFINITY };
-	double hi[4] = { -INFINITY, -INFINITY, -INFINITY, -INFINITY };
+	double lo[NRANGES], hi[NRANGES];
 	double end[2][2]; /* [rebound, bump][toe, camber] */
-	static const int ch[4] = { CH_TOE, CH_CAMBER, CH_TRACK, CH_RC_HEIGHT };
 	int up = tr->to >= tr->from;
 
 	if (n == 0) {
 		fail(x, MN_SWEEP, "the travel sweep range is not valid");
 		return;
+	}
+	for (int k = 0; k < NRANGES; k++) {
+		lo[k] = INFINITY;
+		hi[k] = -INFINITY;
 	}
 	for (size_t i = 0; i < n; i++) {
 		struct pose p;
@@ -168,9 +177,9 @@ static void travel_sweep(struct ctx *x, const struct charac *at0)
 			return;
 		}
 		charac_compute(x->r, &p, &c);
-		for (int k = 0; k < 4; k++) {
-			lo[k] = dmin(lo[k], c.v[ch[k]]);
-			hi[k] = dmax(hi[k], c.v[ch[k]]);
+		for (int k = 0; k < NRANGES; k++) {
+			lo[k] = dmin(lo[k], c.v[ranges[k].ch]);
+			hi[k] = dmax(hi[k], c.v[ranges[k].ch]);
 		}
 		if (i == 0 || i == n - 1) {
 			int e = (i == 0) != up; /* 1: the bump end */
@@ -178,14 +187,43 @@ static void travel_sweep(struct ctx *x, const struct charac *at0)
 			end[e][1] = c.v[CH_CAMBER];
 		}
 	}
-	x->out[MT_TOE_RANGE] = hi[0] - lo[0];
-	x->out[MT_TRACK_RANGE] = hi[2] - lo[2];
-	x->out[MT_RC_MIGRATION] = hi[3] - lo[3];
+	for (int k = 0; k < NRANGES; k++)
+		x->out[ranges[k].metric] = hi[k] - lo[k];
 	x->out[MT_CAMBER_CHANGE] = end[1][1] - end[0][1];
 	if (at0->status == SOLVE_OK) {
 		x->out[MT_TOE_BUMP] = end[1][0] - at0->v[CH_TOE];
 		x->out[MT_TOE_REBOUND] = end[0][0] - at0->v[CH_TOE];
 	}
+}
+
+int metric_range_values(const struct design *d, const struct steer_rig *sr, int id, double *y, int max)
+{
+	const struct rig *r = &sr->axle.wheel[sr->axle.mod];
+	size_t n = sweep_count(&d->travel);
+	struct solve_warm w = { 0 };
+	int k = 0;
+
+	while (k < NRANGES && ranges[k].metric != id)
+		k++;
+	if (k == NRANGES || n == 0 || n > (size_t)max)
+		return -1;
+	for (size_t i = 0; i < n; i++) {
+		struct pose p;
+		struct charac c;
+		if (solve_pose(r, sweep_at(&d->travel, i), 0, &w, &p) != SOLVE_OK)
+			return -1;
+		charac_compute(r, &p, &c);
+		y[i] = c.v[ranges[k].ch];
+	}
+	return (int)n;
+}
+
+int metric_is_range(int id)
+{
+	for (int k = 0; k < NRANGES; k++)
+		if (ranges[k].metric == id)
+			return 1;
+	return 0;
 }
 
 static void full_lock(struct ctx *x)

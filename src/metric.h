@@ -60,6 +60,15 @@ int metric_find(const char *name);
  * first of them. */
 int metric_eval(const struct design *d, metric_set want, double out[MT_COUNT],
                 const char **why);
+/* A range metric (toe-range, track-range, rc-migration: the largest minus
+ * the smallest of a characteristic over the travel sweep) is non-smooth;
+ * an optimizer minimises it through the values themselves.  metric_is_range
+ * says whether id is one; metric_range_values puts the values over the
+ * design's travel sweep into y and returns their number, or -1 (id is no
+ * range metric, more than max poses, a pose cannot be solved). */
+int metric_is_range(int id);
+int metric_range_values(const struct design *d, const struct steer_rig *sr, int id, double *y, int max);
+
 /* The same over the rig sr prepared from d (steer_setup). */
 int metric_eval_rig(const struct design *d, const struct steer_rig *sr, metric_set want,
                     double out[MT_COUNT], const char **why);

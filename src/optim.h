@@ -13,33 +13,21 @@
 #define HP_OPTIM_H
 
 #include "design.h"
-
-struct optim_opts {
-	int global;        /* multi-start */
-	int starts;        /* global: number of local runs */
-	long maxeval;      /* total evaluation budget */
-	double xtol;       /* mm: stop when every coordinate moves less */
-	double ftol;       /* relative cost change to stop at */
-	const char *algo;  /* "slsqp", "cobyla", "bobyqa", "sbplx" */
-};
-
-struct optim_progress { long evals; double cost, best, viol; int start; };
-
-struct optim_cb {
-	void (*progress)(void *ctx, const struct optim_progress *p);
-	int (*stop)(void *ctx);  /* nonzero: stop now, keep the best */
-	void *ctx;
-};
+#include "optim-opts.h"
 
 struct optim_result {
 	int nvar;
-	double cost0, cost;     /* at the start, and of the result */
+	double cost0, cost;     /* the objective at the start, and of the result */
 	double viol;            /* largest constraint violation of the result */
 	long evals;
 	double seconds;
 	int feasible;           /* the result holds every constraint */
 	int interrupted;
 	const char *reason;     /* why the local run that found the result stopped */
+	double optimality;      /* relative gain of the last polish restart; NaN: none made */
+	int polishes;           /* polish restarts made */
+	int explored;           /* bound-flip restarts made */
+	double pgrad;           /* projected gradient norm, objective per mm; NaN with constraints */
 	int starts, best_start; /* local runs made, and which found the result (1-based) */
 	struct design best;     /* the result (the start if nothing better) */
 };

@@ -1,9 +1,47 @@
-/* problem.c - the empty problem: nothing free, no constraints. */
+/* problem.c - the empty problem, and keep-tie-rod by elimination. */
 #include "problem.h"
 
+#include <math.h>
 #include <string.h>
 
 void problem_init(struct problem *p)
 {
 	memset(p, 0, sizeof *p);
+}
+
+int tie_dep_choose(const struct problem *p, const struct geom *g, double len, struct tie_dep *t)
+{
+	vec3 d = v3_sub(g->pt[PT_B0], g->pt[PT_B]);
+	int a = 0;
+
+	if (!p->keep_tie_rod || !(len > 0))
+		return -1;
+	for (int k = 1; k < 3; k++)
+		if (fabs(v3_get(d, k)) > fabs(v3_get(d, a)))
+			a = k;
+	t->axis = a;
+	t->len = len;
+	if (p->free[PT_B0][a]) {
+		t->pt = PT_B0;
+		t->sign = v3_get(d, a) >= 0 ? 1 : -1;
+	} else if (p->free[PT_B][a]) {
+		t->pt = PT_B;
+		t->sign = v3_get(d, a) >= 0 ? -1 : 1;
+	} else
+		return -1;
+	return 0;
+}
+
+double tie_dep_apply(const struct tie_dep *t, struct geom *g)
+{
+	int other = t->pt == PT_B0 ? PT_B : PT_B0;
+	vec3 d = v3_sub(g->pt[t->pt], g->pt[other]);
+	double off = 0, rad;
+
+	for (int k = 0; k < 3; k++)
+		if (k != t->axis)
+			off += v3_get(d, k) * v3_get(d, k);
+	rad = t->len * t->len - off;
+	*v3_at(&g->pt[t->pt], t->axis) = v3_get(g->pt[other], t->axis) + (rad > 0 ? t->sign * sqrt(rad) : 0);
+	return rad >= 0 ? 0 : sqrt(off) - t->len;
 }

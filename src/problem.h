@@ -36,4 +36,24 @@ struct problem {
 
 void problem_init(struct problem *p);
 
+/* keep-tie-rod by elimination: the coordinate of B or B0 along which the
+ * tie rod mostly runs is solved from the others, so that |B B0| stays
+ * len.  The equality leaves the problem, and with it the curved
+ * constraint surface a local method crawls along. */
+struct tie_dep {
+	int pt, axis;      /* the dependent coordinate (PT_B0 or PT_B) */
+	double sign;       /* its side of the other end along axis */
+	double len;        /* the tie-rod length kept */
+};
+
+/* The dependent coordinate for geometry g: the rod's largest component,
+ * taken at B0 if that coordinate is free there, else at B.  Returns 0, or
+ * -1 if keep-tie-rod is off or neither end is free along that axis. */
+int tie_dep_choose(const struct problem *p, const struct geom *g, double len, struct tie_dep *t);
+
+/* Set the dependent coordinate of g.  Returns how far the other
+ * coordinates hold the ends apart beyond len (mm, > 0: the length cannot
+ * be kept; the coordinate is then level with the other end), else 0. */
+double tie_dep_apply(const struct tie_dep *t, struct geom *g);
+
 #endif

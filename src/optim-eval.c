@@ -1,0 +1,290 @@
+/* optim-eval.c - the optimizer's points: variables, objective,
+ * constraints, the best design so far, progress.  No NLopt here. */
+#include "optim-eval.h"
+
+#include <string.h>
+#include <time.h>
+
+#include "evaluate.h"
+#include "metric.h"
+
+double optim_now(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+int optim_collect(struct ctx *c, const struct design *d)
+{
+	c->tie0 = v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]);
+	c->have_dep = c->o->tie_elim && tie_dep_choose(&d->prob, &d->g, c->tie0, &c->dep) == 0;
+	c->equality = d->prob.keep_tie_rod && !c->have_dep;
+	c->n = 0;
+	for (int i = 0; i < PT_COUNT; i++)
+		for (int a = 0; a < 3; a++) {
+			if (!d->prob.free[i][a] || !geom_has(&d->g, i))
+				continue;
+			if (c->have_dep && i == c->dep.pt && a == c->dep.axis) {
+				c->dep_lo = d->prob.lo[i][a];
+				c->dep_hi = d->prob.hi[i][a];
+				continue;
+			}
+			c->pt[c->n] = i;
+			c->axis[c->n] = a;
+			c->lo[c->n] = d->prob.lo[i][a];
+			c->hi[c->n] = d->prob.hi[i][a];
+			c->n++;
+		}
+	c->nx = c->n;
+	c->ncons = d->prob.ncons + (c->have_dep ? 3 : 0);
+	return c->n;
+}
+
+int optim_epi_values(const struct ctx *c, const struct design *d, const struct steer_rig *sr, double *y)
+{
+	const struct objective *ob = &c->o->obj;
+	int n;
+
+	if (ob->kind == OBJ_MINIMAX) { /* max |e| is half the range of {e, -e} */
+		n = cost_sweep_errors(&d->cost, sr, &d->travel, ob->charac, y, EPI_MAX);
+		for (int i = 0; i < n; i++)
+			y[n + i] = -y[i];
+		return n < 0 ? -1 : 2 * n;
+	}
+	n = metric_range_values(d, sr, ob->metric, y, EPI_MAX);
+	for (int i = n - 1; i >= 0; i--) /* the range of the changes from the first */
+		y[i] -= y[0];
+	return n;
+}
+
+int optim_epi_setup(struct ctx *c, const struct design *d, const struct steer_rig *sr)
+{
+	const struct objective *ob = &c->o->obj;
+	double y[2 * EPI_MAX], big = 0;
+	int n;
+
+	if (!(ob->kind == OBJ_MINIMAX || (ob->kind == OBJ_METRIC && metric_is_range(ob->metric))))
+		return 0;
+	if ((n = optim_epi_values(c, d, sr, y)) < 0)
+		return -1;
+	for (int i = 0; i < n; i++)
+		big = fmax(big, fabs(y[i]));
+	c->epi = n;
+	c->epi_k = ob->kind == OBJ_MINIMAX ? 0.5 : 1;
+	c->epi_span = 5 * big + 1;
+	c->epi_base = c->ncons;
+	c->ncons += 2 * n;
+	for (int k = 0; k < 2; k++) {
+		c->lo[c->n] = -c->epi_span;
+		c->hi[c->n] = c->epi_span;
+		c->n++;
+	}
+	return 0;
+}
+
+void optim_apply(struct ctx *c, const double *x)
+{
+	for (int i = 0; i < c->nx; i++)
+		*v3_at(&c->d.g.pt[c->pt[i]], c->axis[i]) = c->lo[i] + x[i] * (c->hi[i] - c->lo[i]);
+	if (c->have_dep)
+		tie_dep_apply(&c->dep, &c->d.g);
+}
+
+/* A variable's scaled value. */
+static double scaled(const struct ctx *c, int i, double v)
+{
+	return (v - c->lo[i]) / (c->hi[i] - c->lo[i]);
+}
+
+void optim_scaled_of(const struct ctx *c, const struct design *d, double *x)
+{
+	struct steer_rig sr;
+	double y[2 * EPI_MAX], lo = 0, hi = 0;
+	int n;
+
+	for (int i = 0; i < c->nx; i++)
+		x[i] = scaled(c, i, v3_get(d->g.pt[c->pt[i]], c->axis[i]));
+	if (!c->epi)
+		return;
+	/* the epigraph's lo and hi: the values' own extremes at d */
+	if (steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL) == SOLVE_OK && (n = optim_epi_values(c, d, &sr, y)) > 0)
+		for (int i = 0; i < n; i++) {
+			lo = fmin(lo, y[i]);
+			hi = fmax(hi, y[i]);
+		}
+	x[c->nx] = fmax(0, scaled(c, c->nx, lo));
+	x[c->nx + 1] = fmin(1, scaled(c, c->nx + 1, hi));
+}
+
+/* The epigraph's objective and constraints at x. */
+static double epi_point(struct ctx *c, const struct steer_rig *sr, const double *x, double *cons)
+{
+	double y[2 * EPI_MAX];
+	double lo = c->lo[c->nx] + x[c->nx] * (c->hi[c->nx] - c->lo[c->nx]);
+	double hi = c->lo[c->nx + 1] + x[c->nx + 1] * (c->hi[c->nx + 1] - c->lo[c->nx + 1]);
+
+	if (optim_epi_values(c, &c->d, sr, y) != c->epi)
+		return NAN;
+	for (int i = 0; i < c->epi; i++) {
+		cons[2 * i] = y[i] - hi;
+		cons[2 * i + 1] = lo - y[i];
+	}
+	return c->epi_k * (hi - lo);
+}
+
+double optim_objective(const struct ctx *c, const struct design *d, const struct steer_rig *sr,
+                       struct cost_result *r)
+{
+	const struct objective *ob = &c->o->obj;
+	double m[MT_COUNT], v;
+
+	cost_eval_rig(&d->cost, sr, r);
+	if (!r->ok)
+		return NAN;
+	switch (ob->kind) {
+	case OBJ_METRIC:
+		metric_eval_rig(d, sr, METRIC_BIT(ob->metric), m, NULL);
+		v = m[ob->metric];
+		break;
+	case OBJ_MINIMAX: {
+		double e[EPI_MAX];
+		int n = cost_sweep_errors(&d->cost, sr, &d->travel, ob->charac, e, EPI_MAX);
+		v = n > 0 ? 0 : NAN;
+		for (int k = 0; k < n; k++)
+			v = fmax(v, fabs(e[k]));
+		break;
+	}
+	default:
+		return r->total;
+	}
+	return isnan(v) ? NAN : v + r->penalty;
+}
+
+static int inside(const struct ctx *c, const double *x)
+{
+	for (int i = 0; i < c->n; i++)
+		if (!(x[i] >= 0 && x[i] <= 1))
+			return 0;
+	return 1;
+}
+
+/* The tie-rod constraints of the elimination: the length shortfall, and
+ * the dependent coordinate inside its bounds. */
+static void dep_cons(struct ctx *c, double *out)
+{
+	double v;
+	out[0] = tie_dep_apply(&c->dep, &c->d.g);
+	v = v3_get(c->d.g.pt[c->dep.pt], c->dep.axis);
+	out[1] = c->dep_lo - v;
+	out[2] = v - c->dep_hi;
+}
+
+static void evaluate(struct ctx *c, struct point *q)
+{
+	struct steer_rig sr;
+	struct cost_result r;
+	int nc = c->d.prob.ncons;
+
+	optim_apply(c, q->x);
+	q->ok = 0;
+	q->f = NAN;
+	for (int i = 0; i < c->ncons; i++)
+		q->cons[i] = 1e6;
+	if (steer_setup(&sr, &c->d.g, &c->d.veh, &c->d.steer, NULL) != SOLVE_OK)
+		return;
+	q->f = optim_objective(c, &c->d, &sr, &r);
+	c->evals++;
+	if (c->epi && r.ok)
+		q->f = epi_point(c, &sr, q->x, &q->cons[c->epi_base]) + r.penalty;
+	if (!r.ok || isnan(q->f))
+		return;
+	q->ok = r.failed == 0;
+	if (!r.have_statics)
+		cost_statics_rig(&sr, r.statics);
+	for (int i = 0; i < nc; i++)
+		q->cons[i] = constraint_violation_rig(&c->d, &sr, &c->d.prob.cons[i], r.statics);
+	if (c->have_dep)
+		dep_cons(c, &q->cons[nc]);
+}
+
+static void note_best(struct ctx *c, const struct point *q)
+{
+	double viol = optim_violation(c, q->x);
+	if (q->ok && viol <= FEAS_TOL && inside(c, q->x) && (!c->have_best || q->f < c->best)) {
+		c->best = q->f;
+		optim_apply(c, q->x);
+		c->best_d = c->d;
+		c->have_best = 1;
+		c->best_start = c->start;
+	}
+	optim_report(c, q->f, viol, 0);
+	if (c->cb && c->cb->stop && c->cb->stop(c->cb->ctx))
+		c->stopped = 1;
+}
+
+const struct point *optim_point(struct ctx *c, const double *x)
+{
+	struct point *q;
+
+	for (int i = 0; i < c->ncache; i++)
+		if (memcmp(x, c->cache[i].x, (size_t)c->n * sizeof *x) == 0)
+			return &c->cache[i];
+	q = &c->cache[c->next];
+	c->next = (c->next + 1) % CACHE;
+	if (c->ncache < CACHE)
+		c->ncache++;
+	memcpy(q->x, x, (size_t)c->n * sizeof *x);
+	evaluate(c, q);
+	note_best(c, q);
+	return q;
+}
+
+double optim_tie_error(struct ctx *c, const double *x)
+{
+	optim_apply(c, x);
+	return v3_dist(c->d.g.pt[PT_B], c->d.g.pt[PT_B0]) - c->tie0;
+}
+
+double optim_violation(struct ctx *c, const double *x)
+{
+	const struct point *q = optim_point(c, x);
+	double v = 0;
+
+	for (int i = 0; i < c->ncons; i++)
+		v = fmax(v, q->cons[i]);
+	if (c->equality)
+		v = fmax(v, fabs(optim_tie_error(c, x)));
+	return v;
+}
+
+void optim_report(struct ctx *c, double f, double viol, int force)
+{
+	struct optim_progress p = { c->evals, f, c->have_best ? c->best : NAN, viol, c->start };
+	double t = optim_now();
+	if (c->cb && c->cb->progress && (force || t - c->last_report > 0.1)) {
+		c->last_report = t;
+		c->cb->progress(c->cb->ctx, &p);
+	}
+}
+
+double optim_pgrad(struct ctx *c, const double *x)
+{
+	double xs[VAR_MAX], sum = 0, h = 1e-5;
+
+	memcpy(xs, x, (size_t)c->n * sizeof *x);
+	for (int i = 0; i < c->n; i++) {
+		double a = fmax(0, x[i] - h), b = fmin(1, x[i] + h), fp, fm, g;
+		xs[i] = b;
+		fp = optim_point(c, xs)->f;
+		xs[i] = a;
+		fm = optim_point(c, xs)->f;
+		xs[i] = x[i];
+		g = (fp - fm) / (b - a);
+		if ((x[i] <= 0 && g > 0) || (x[i] >= 1 && g < 0))
+			g = 0;
+		g /= c->hi[i] - c->lo[i]; /* per mm */
+		sum += g * g;
+	}
+	return sqrt(sum);
+}

@@ -1,0 +1,79 @@
+/* optim-eval.h - the optimizer's run state, shared by its NLopt driver
+ * (optim.c) and its evaluation of points (optim-eval.c).  One heap value
+ * per run: nothing is static, so runs may nest or run side by side. */
+#ifndef HP_OPTIM_EVAL_H
+#define HP_OPTIM_EVAL_H
+
+#include "design.h"
+#include "optim-opts.h"
+
+#define EPI_MAX 64      /* sweep values of a range or min-max objective */
+#define VAR_MAX (PT_COUNT * 3 + 2)
+#define FEAS_TOL 1e-6
+#define CACHE 64
+/* constraints of a point: the declared ones; with the tie rod eliminated
+ * its length shortfall and the dependent coordinate's bounds; with an
+ * epigraph objective, lo <= y_i <= hi for each sweep value */
+#define CONS_MAX (CONSTRAINT_MAX + 3 + 4 * EPI_MAX)
+
+struct point {
+	double x[VAR_MAX];
+	double f;                /* the objective (penalties included) */
+	double cons[CONS_MAX];   /* each constraint's violation, <= 0 holds */
+	int ok;                  /* the cost grid could be evaluated */
+};
+
+struct ctx {
+	const struct optim_cb *cb;
+	const struct optim_opts *o;
+	struct design d;             /* work copy: the variables applied */
+	int n, pt[VAR_MAX], axis[VAR_MAX];   /* n variables: the coordinates, then the epigraph's */
+	int nx;                      /* the free coordinates among them */
+	double lo[VAR_MAX], hi[VAR_MAX];
+	/* Epigraph: a range or min-max objective over sweep values y (non-smooth)
+	 * is minimised as epi_k (hi - lo) under lo <= y_i <= hi, with lo and hi
+	 * two more variables, scaled over [-epi_span, epi_span]. */
+	int epi;
+	double epi_k, epi_span;
+	int epi_base;                /* the first epigraph constraint */
+	double tie0;                 /* tie-rod length at the start */
+	int have_dep;                /* keep-tie-rod by elimination (problem.h) */
+	struct tie_dep dep;
+	double dep_lo, dep_hi;       /* the dependent coordinate's bounds */
+	int ncons;                   /* entries of point.cons in use */
+	int equality;                /* keep-tie-rod as an NLopt equality */
+	long evals;
+	double best, last_report;
+	int have_best, start, stopped, best_start, nstarts;
+	struct design best_d;
+	void *nl;                    /* the running NLopt problem (optim.c's) */
+	struct point cache[CACHE];   /* recent points */
+	int ncache, next;
+};
+
+double optim_now(void);
+/* Set up the variables of start (scaled to [0, 1] over their bounds). */
+int optim_collect(struct ctx *c, const struct design *start);
+void optim_apply(struct ctx *c, const double *x);
+void optim_scaled_of(const struct ctx *c, const struct design *d, double *x);
+/* Everything at x, cached; a new point counts one evaluation, keeps the
+ * best feasible design and asks the stop callback. */
+const struct point *optim_point(struct ctx *c, const double *x);
+/* Largest violation at x, the tie-rod equality included. */
+double optim_violation(struct ctx *c, const double *x);
+double optim_tie_error(struct ctx *c, const double *x);
+void optim_report(struct ctx *c, double f, double viol, int force);
+/* Set up the epigraph for a range or min-max objective (nothing for the
+ * others): two more variables and their constraints.  -1 if the sweep
+ * values cannot be computed at d. */
+int optim_epi_setup(struct ctx *c, const struct design *d, const struct steer_rig *sr);
+/* The epigraph's sweep values at design d (n or -1). */
+int optim_epi_values(const struct ctx *c, const struct design *d, const struct steer_rig *sr, double *y);
+/* The objective's value for design d, and its cost evaluation. */
+double optim_objective(const struct ctx *c, const struct design *d, const struct steer_rig *sr,
+                       struct cost_result *r);
+/* Projected gradient norm at x (objective per mm, central differences,
+ * one-sided at a bound; components pushing out of the box dropped). */
+double optim_pgrad(struct ctx *c, const double *x);
+
+#endif
