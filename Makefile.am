@@ -173,6 +173,11 @@ check_PROGRAMS += tests/test-optim
 tests_test_optim_SOURCES = tests/test-optim.c tests/tap.h
 tests_test_optim_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
 TESTS += tests/test-optim
+check_PROGRAMS += tests/test-trust
+tests_test_trust_SOURCES = tests/test-trust.c tests/tap.h bench/trust-tasks.h bench/trust-tasks.c
+tests_test_trust_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/bench
+tests_test_trust_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
+TESTS += tests/test-trust
 # --- study tests ---
 check_PROGRAMS += tests/test-metric
 tests_test_metric_SOURCES = tests/test-metric.c tests/tap.h tests/preset-load.h
@@ -205,7 +210,7 @@ EXTRA_DIST += tests/study.sh
 # which builds itself with sanitizers), which `make check-slow` runs
 # alone.  `make check-valgrind` runs the command-level
 # suites with every run of the program under valgrind (CI does).
-SLOW_TESTS = tests/repl.sh tests/tui.sh tests/plot.sh tests/test-optim tests/test-study \
+SLOW_TESTS = tests/repl.sh tests/tui.sh tests/plot.sh tests/test-optim tests/test-trust tests/test-study \
 	tests/study.sh tests/verify.sh tests/install.sh tests/signals.sh tests/fuzz.sh
 check-fast: all
 	$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(filter-out $(SLOW_TESTS),$(TESTS))'

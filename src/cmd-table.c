@@ -95,8 +95,8 @@ static const struct cmd table[] = {
 	  .flags = CMD_CHANGES, .run = cmd_unconstrain },
 	{ .name = "cost", .usage = "cost", .min_args = 0, .max_args = 0,
 	  .summary = "the cost of the design, by characteristic and interval", .run = cmd_cost },
-	{ .name = "optimize", .alias = "optimise", .usage = "optimize [topologies] [local|global] [maxeval N] [tol MM] [starts N] [algo NAME]",
-	  .min_args = 0, .max_args = 10, .summary = "move the free coordinates to minimise the cost",
+	{ .name = "optimize", .alias = "optimise", .usage = "optimize [topologies] [local|global] [maxeval N] [tol MM] [starts N] [algo NAME] [minimize METRIC | minimax NAME]",
+	  .min_args = 0, .max_args = 14, .summary = "move the free coordinates to minimise the cost",
 	  .flags = CMD_CHANGES, .run = cmd_optimize },
 	/* --- design studies (metrics, sensitivity, tolerance, study) --- */
 	{ .name = "metrics", .usage = "metrics [METRIC...]", .min_args = 0, .max_args = -1,

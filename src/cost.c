@@ -28,20 +28,25 @@
 #include "sweep.h"
 
 
-static const char *const cc_names[CC_COUNT] = { "toe", "camber", "track", "caster", "kpi" };
-static const int cc_charac[CC_COUNT] = { CH_TOE, CH_CAMBER, CH_TRACK, CH_CASTER, CH_KPI };
 /* to SI: degrees to radians, millimetres to metres */
 #define RAD_PER_DEG (M_PI / 180.0)
-static const double cc_si[CC_COUNT] = { RAD_PER_DEG, RAD_PER_DEG, 1e-3, RAD_PER_DEG, RAD_PER_DEG };
+static const struct { const char *name; int charac; double si; } cc[CC_COUNT] = {
+	[CC_TOE] = { "toe", CH_TOE, RAD_PER_DEG },
+	[CC_CAMBER] = { "camber", CH_CAMBER, RAD_PER_DEG },
+	[CC_TRACK] = { "track", CH_TRACK, 1e-3 },
+	[CC_CASTER] = { "caster", CH_CASTER, RAD_PER_DEG },
+	[CC_KPI] = { "kpi", CH_KPI, RAD_PER_DEG },
+	[CC_RC] = { "rc-height", CH_RC_HEIGHT, 1e-3 },
+};
 static const char *const st_names[ST_COUNT] = { "caster", "kpi", "scrub", "trail", "tie-rod", "lock-rack" };
 
-const char *cost_char_name(int c) { return c >= 0 && c < CC_COUNT ? cc_names[c] : "?"; }
+const char *cost_char_name(int c) { return c >= 0 && c < CC_COUNT ? cc[c].name : "?"; }
 const char *static_name(enum static_id id) { return id < ST_COUNT ? st_names[id] : "?"; }
 
 int cost_char_find(const char *name)
 {
 	for (int i = 0; i < CC_COUNT; i++)
-		if (strcasecmp(name, cc_names[i]) == 0)
+		if (strcasecmp(name, cc[i].name) == 0)
 			return i;
 	return -1;
 }
@@ -57,7 +62,7 @@ int static_find(const char *name)
 void cost_spec_init(struct cost_spec *c)
 {
 	static const double table3[3][3] = { { 1.5, 4.5, 2.5 }, { 3, 9, 5 }, { 1, 3, 1.5 } };
-	static const double w2[CC_COUNT] = { 10, 1, 5, 0, 0 };
+	static const double w2[CC_COUNT] = { 10, 1, 5, 0, 0, 0 };
 
 	memset(c, 0, sizeof *c);
 	for (int k = 0; k < CC_COUNT; k++) {
@@ -155,7 +160,7 @@ static void zero_travel(const struct steer_rig *sr, int mod, struct grid *g, str
 			continue;
 		}
 		for (int k = 0; k < CC_COUNT; k++)
-			rf->v[j][k] = p.wheel[mod].v[cc_charac[k]];
+			rf->v[j][k] = p.wheel[mod].v[cc[k].charac];
 		if (g->r[j] == 0) { /* the design pose */
 			out->statics[ST_CASTER] = p.wheel[mod].v[CH_CASTER];
 			out->statics[ST_KPI] = p.wheel[mod].v[CH_KPI];
@@ -177,13 +182,22 @@ static int node_errors(const struct cost_spec *c, const struct rig *r, const str
 	struct pose p;
 	struct charac ch;
 
-	if (!rf->ok[j] || solve_pose(r, t, rack, w, &p) != SOLVE_OK)
+	if (!rf->ok[j])
 		return 0;
-	charac_compute(r, &p, &ch);
+	if (c->w[CC_RC] != 0) { /* the roll centre needs the other wheel too */
+		if (charac_solve(r, t, rack, w, &p, &ch) != SOLVE_OK || !isfinite(ch.v[CH_RC_HEIGHT]))
+			return 0;
+	} else {
+		if (solve_pose(r, t, rack, w, &p) != SOLVE_OK)
+			return 0;
+		charac_compute(r, &p, &ch);
+	}
 	for (int k = 0; k < CC_COUNT; k++) {
 		double ref = k == CC_TRACK ? 0 : rf->v[j][k];
-		e[k] = (ch.v[cc_charac[k]] - ref - desired_at(&c->want[k], t)) * cc_si[k];
+		e[k] = (ch.v[cc[k].charac] - ref - desired_at(&c->want[k], t)) * cc[k].si;
 	}
+	if (c->w[CC_RC] == 0)
+		e[CC_RC] = 0; /* not solved: weighs nothing */
 	return 1;
 }
 
@@ -319,7 +333,7 @@ void cost_statics_rig(const struct steer_rig *sr, double out[ST_COUNT])
 }
 
 int cost_sweep_errors(const struct cost_spec *c, const struct steer_rig *sr,
-                      const struct range *travel, int cc, double *e, int max)
+                      const struct range *travel, int k, double *e, int max)
 {
 	const struct rig *r = &sr->axle.wheel[sr->axle.mod];
 	size_t n = sweep_count(travel);
@@ -328,16 +342,16 @@ int cost_sweep_errors(const struct cost_spec *c, const struct steer_rig *sr,
 	struct charac ch;
 	double ref;
 
-	if (cc < 0 || cc >= CC_COUNT || n == 0 || n > (size_t)max || solve_pose(r, 0, 0, NULL, &p) != SOLVE_OK)
+	if (k < 0 || k >= CC_COUNT || n == 0 || n > (size_t)max || solve_pose(r, 0, 0, NULL, &p) != SOLVE_OK)
 		return -1;
 	charac_compute(r, &p, &ch);
-	ref = cc == CC_TRACK ? 0 : ch.v[cc_charac[cc]];
+	ref = k == CC_TRACK ? 0 : ch.v[cc[k].charac];
 	for (size_t i = 0; i < n; i++) {
 		double t = sweep_at(travel, i);
 		if (solve_pose(r, t, 0, &w, &p) != SOLVE_OK)
 			return -1;
 		charac_compute(r, &p, &ch);
-		e[i] = ch.v[cc_charac[cc]] - ref - desired_at(&c->want[cc], t);
+		e[i] = ch.v[cc[k].charac] - ref - desired_at(&c->want[k], t);
 	}
 	return (int)n;
 }

@@ -16,7 +16,10 @@
 #include "steer.h"
 #include "sweep.h"
 
-enum cost_char { CC_TOE, CC_CAMBER, CC_TRACK, CC_CASTER, CC_KPI, CC_COUNT };
+/* The characteristics the cost weighs.  The roll-centre height (issue
+ * 11) weighs its change with travel at each rack node, like toe; its
+ * weight is 0 by default, so the thesis's case studies are unchanged. */
+enum cost_char { CC_TOE, CC_CAMBER, CC_TRACK, CC_CASTER, CC_KPI, CC_RC, CC_COUNT };
 enum cost_form { FORM_SQUARES, FORM_LITERAL };
 enum desired_kind { DESIRED_ZERO, DESIRED_GAIN, DESIRED_TABLE };
 

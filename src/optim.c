@@ -21,8 +21,8 @@ void optim_opts_init(struct optim_opts *o)
 	memset(o, 0, sizeof *o);
 	o->starts = 8;
 	o->maxeval = 3000;
-	o->xtol = 1e-2;
-	o->ftol = 1e-9;
+	o->xtol = 1e-4;
+	o->ftol = 1e-14;
 	o->algo = "slsqp";
 	o->tie_elim = 1;
 	o->polish = 1;
@@ -339,7 +339,7 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 	}
 	optim_scaled_of(c, start, x0);
 	budget = o->maxeval / (o->global && o->starts > 0 ? o->starts : 1);
-	budget = budget > 20 ? budget : 20;
+	budget = budget > 1 ? budget : 1;
 	res = run_starts(c, alg, x0, budget);
 	memset(out, 0, sizeof *out);
 	out->reason = reason_of(res, c->stopped);

@@ -11,8 +11,9 @@
 #include <math.h>
 #include <string.h>
 
-#include "evaluate.h"
+#include "axle.h"
 #include "cost.h"
+#include "evaluate.h"
 #include "design.h"
 #include "preset-load.h"
 #include "steer.h"
@@ -151,9 +152,55 @@ static void test_constraints(void)
 	         "caster > 2 holds by the hand-computed caster");
 }
 
+/* The roll-centre term against a trapezoid of its own: both wheels
+ * solved as an axle (the cost pairs each node with its mirror image at
+ * the opposite rack instead), the change from zero travel at the same
+ * rack, in metres, every cell weighted 1. */
+static void test_rc_term(void)
+{
+	struct design d;
+	struct cost_result r;
+	struct axle a;
+	double J = 0, rc[13][17], lock;
+	int mod;
+
+	parallelogram(&d);
+	d.g.pt[PT_D].z = -20; /* arms that converge: the roll centre moves with travel */
+	d.g.pt[PT_E].z = -20;
+	memset(d.cost.w, 0, sizeof d.cost.w);
+	d.cost.w[CC_RC] = 1;
+	for (int i = 0; i < 9; i++)
+		d.cost.grid[CC_RC][i / 3][i % 3] = 1;
+	cost_eval(&d, &r);
+	tap_ok(r.ok && r.failed == 0 && d.cost.nodes == 13, "rc term: %zu grid poses, none failed", r.poses);
+	axle_setup(&a, &d.g, &d.veh, NULL);
+	mod = a.mod;
+	lock = r.lock;
+	for (int j = 0; j < 13; j++) {
+		double rack = lock * (-1 + j / 6.0), at0 = NAN;
+		struct charac ch[2];
+		axle_solve(&a, 0, 0, rack, NULL, ch);
+		at0 = ch[mod].v[CH_RC_HEIGHT];
+		for (int i = 0; i < 17; i++) {
+			double t = -80 + 10 * i;
+			axle_solve(&a, t, t, rack, NULL, ch);
+			rc[j][i] = 1e-3 * (ch[mod].v[CH_RC_HEIGHT] - at0);
+		}
+	}
+	for (int j = 0; j < 12; j++)
+		for (int i = 0; i < 16; i++)
+			J += 0.25 * 1e-3 * 10 * (1 / 6.0) *
+			     (rc[j][i] * rc[j][i] + rc[j][i + 1] * rc[j][i + 1] + rc[j + 1][i] * rc[j + 1][i] +
+			      rc[j + 1][i + 1] * rc[j + 1][i + 1]);
+	tap_ok(J > 1e-9, "rc term: the roll centre moves with travel (%.3g)", J);
+	tap_near(r.by_char[CC_RC], J, 1e-9 * J, "rc term: W w e^2 of the roll-centre change, integrated over an axle");
+	tap_near(r.total, J, 1e-9 * J, "rc term: all of the cost");
+}
+
 int main(void)
 {
 	test_parallelogram();
+	test_rc_term();
 	test_desired();
 	test_steer_part();
 	test_constraints();
