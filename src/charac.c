@@ -63,7 +63,7 @@ static const struct charac_info info[CH_COUNT] = {
 	[CH_SVSA] = { "svsa", "mm", "svsa_mm", "side-view swing-arm length: contact patch to the SVIC",
 		CF_TUI | CF_PLOT },
 	[CH_RC_HEIGHT] = { "rc_height", "mm", "rc_height_mm", "roll centre above the ground, both wheels at this travel and rack",
-		CF_TUI | CF_PLOT | CF_CONSTRAIN },
+		CF_TUI | CF_PLOT | CF_COST | CF_CONSTRAIN },
 	[CH_RC_LATERAL] = { "rc_lateral", "mm", "rc_lateral_mm", "roll centre offset from the vehicle centre plane, + left",
 		CF_PLOT },
 	[CH_ANTI_DIVE] = { "anti_dive", "%", "anti_dive_pct", "anti-dive under braking, + resists dive (cg-height, brake-front, brakes)",

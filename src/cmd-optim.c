@@ -58,7 +58,7 @@ static int parse_objective(struct session *s, const struct optargs *a, struct ob
 		ob->kind = OBJ_MINIMAX;
 		ob->charac = cost_char_find(a->val[O_MINIMAX][0]);
 		if (ob->charac < 0)
-			return session_err(s, "minimax: expected toe, camber, track, caster or kpi, got '%.40s'",
+			return session_err(s, "minimax: '%.40s' is not a characteristic of the cost (help weight)",
 			                   a->val[O_MINIMAX][0]);
 	}
 	return 0;

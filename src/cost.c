@@ -30,23 +30,25 @@
 
 /* to SI: degrees to radians, millimetres to metres */
 #define RAD_PER_DEG (M_PI / 180.0)
-static const struct { const char *name; int charac; double si; } cc[CC_COUNT] = {
-	[CC_TOE] = { "toe", CH_TOE, RAD_PER_DEG },
-	[CC_CAMBER] = { "camber", CH_CAMBER, RAD_PER_DEG },
-	[CC_TRACK] = { "track", CH_TRACK, 1e-3 },
-	[CC_CASTER] = { "caster", CH_CASTER, RAD_PER_DEG },
-	[CC_KPI] = { "kpi", CH_KPI, RAD_PER_DEG },
-	[CC_RC] = { "rc-height", CH_RC_HEIGHT, 1e-3 },
+/* The cost's characteristics (their names are the characteristic
+ * table's, whose CF_COST flag marks the same set) and their SI factors. */
+static const struct { int charac; double si; } cc[CC_COUNT] = {
+	[CC_TOE] = { CH_TOE, RAD_PER_DEG },
+	[CC_CAMBER] = { CH_CAMBER, RAD_PER_DEG },
+	[CC_TRACK] = { CH_TRACK, 1e-3 },
+	[CC_CASTER] = { CH_CASTER, RAD_PER_DEG },
+	[CC_KPI] = { CH_KPI, RAD_PER_DEG },
+	[CC_RC] = { CH_RC_HEIGHT, 1e-3 },
 };
 static const char *const st_names[ST_COUNT] = { "caster", "kpi", "scrub", "trail", "tie-rod", "lock-rack" };
 
-const char *cost_char_name(int c) { return c >= 0 && c < CC_COUNT ? cc[c].name : "?"; }
+const char *cost_char_name(int c) { return c >= 0 && c < CC_COUNT ? charac_info(cc[c].charac)->name : "?"; }
 const char *static_name(enum static_id id) { return id < ST_COUNT ? st_names[id] : "?"; }
 
 int cost_char_find(const char *name)
 {
 	for (int i = 0; i < CC_COUNT; i++)
-		if (strcasecmp(name, cc[i].name) == 0)
+		if (strcasecmp(name, charac_info(cc[i].charac)->name) == 0)
 			return i;
 	return -1;
 }

@@ -434,10 +434,31 @@ static void ackermann(struct lines *l, const struct tui *t)
 	line(l, A_NORMAL, "  left: outer %.3f, err %+.3f deg", m->ack_out, m->ack_err);
 }
 
-/* The cost as `cost` reports it, in lines of at most 36 columns. */
+static double pct(double part, double total)
+{
+	return total > 0 ? 100 * part / total : 0;
+}
+
+/* The term over 90 % of the cost (as `cost` warns of it), if any: the
+ * steering part or a characteristic's (squares form). */
+static int cost_dominant(const struct cost_result *c, const char **name, double *share)
+{
+	*name = "steering";
+	*share = pct(c->steer_part, c->total);
+	for (int k = 0; k < CC_COUNT && *share <= 90; k++) {
+		*name = cost_char_name(k);
+		*share = pct(c->by_char[k], c->total);
+	}
+	return c->ok && *share > 90;
+}
+
+/* The cost as `cost` reports it, each term's share of it, in lines of at
+ * most 36 columns. */
 static void cost(struct lines *l, const struct tui *t)
 {
 	const struct cost_result *c = &t->m.cost;
+	const char *name;
+	double share;
 
 	if (!c->ok) {
 		line(l, at.head, "Cost");
@@ -445,12 +466,17 @@ static void cost(struct lines *l, const struct tui *t)
 		return;
 	}
 	line(l, at.head, "Cost %.6g%s", c->total, c->failed ? " with penalty" : "");
-	line(l, A_NORMAL, "  travel %.4g  steer %.4g", c->travel_part, c->steer_part);
+	if (cost_dominant(c, &name, &share)) /* as `cost` warns: one term over 90 % */
+		line(l, at.err, "  ! %s is %.1f %% of it", name, share);
+	else
+		line(l, A_NORMAL, "  travel %.1f %%  steer %.1f %%", pct(c->travel_part, c->total),
+		     pct(c->steer_part, c->total));
 	if (c->failed)
 		line(l, at.fail, "  %zu of %zu poses fail: +%.3g", c->failed, c->poses, c->penalty);
-	line(l, A_NORMAL, "  toe %.4g  camber %.4g", c->by_char[CC_TOE], c->by_char[CC_CAMBER]);
-	line(l, A_NORMAL, "  track %.4g  caster %.4g  kpi %.4g", c->by_char[CC_TRACK],
-	     c->by_char[CC_CASTER], c->by_char[CC_KPI]);
+	line(l, A_NORMAL, "  toe %.1f  camber %.1f  track %.1f %%", pct(c->by_char[CC_TOE], c->total),
+	     pct(c->by_char[CC_CAMBER], c->total), pct(c->by_char[CC_TRACK], c->total));
+	line(l, A_NORMAL, "  caster %.1f  kpi %.1f  rc %.1f %%", pct(c->by_char[CC_CASTER], c->total),
+	     pct(c->by_char[CC_KPI], c->total), pct(c->by_char[CC_RC], c->total));
 }
 
 /* The plausibility warnings (`check`): by name and points, one a line,

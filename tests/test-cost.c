@@ -197,8 +197,19 @@ static void test_rc_term(void)
 	tap_near(r.total, J, 1e-9 * J, "rc term: all of the cost");
 }
 
+/* The cost's characteristics are the table's CF_COST ones, by name. */
+static void test_names(void)
+{
+	int ids[CH_COUNT], n = charac_list(CF_COST, ids), same = n == CC_COUNT;
+
+	for (int i = 0; i < n && same; i++)
+		same = cost_char_find(charac_info(ids[i])->name) >= 0;
+	tap_ok(same, "the cost weighs the %d characteristics flagged CF_COST (%d)", n, CC_COUNT);
+}
+
 int main(void)
 {
+	test_names();
 	test_parallelogram();
 	test_rc_term();
 	test_desired();

@@ -120,9 +120,11 @@ camber_is "$before"
 ok $? "camber range shown ($(shown_camber)) is min..max of 'sweep travel' ($before)"
 tm capture-pane -e -p -t hp | grep -Eq -- "$colour_re"
 ok $? "with colours allowed, the screen uses colours"
-cost_line=$("$HARDPOINT" -q -c cost | head -1) # cost T = wheel travel W + steering S
+cost_line=$("$HARDPOINT" -q -c cost 2>/dev/null | head -1) # cost T = wheel travel W + steering S
 cost_total=$(echo "$cost_line" | awk '{ print $2 }')
-cost_parts=$(echo "$cost_line" | awk '{ printf "travel %.4g  steer %.4g", $6, $9 }')
+# the steering share of the cost's "shares:" line; over 90 %, the panel says so
+cost_share=$("$HARDPOINT" -q -c cost 2>/dev/null | sed -n 's/^  shares:.* steering \([0-9.]*\) %.*/\1/p')
+cost_parts="! steering is $cost_share % of it"
 grep -q "Cost $(re "$cost_total")" "$tmp/screen" && grep -q "$(re "$cost_parts")" "$tmp/screen"
 ok $? "the cost shown is the cost command's: $cost_total, $cost_parts"
 
