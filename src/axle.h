@@ -32,6 +32,12 @@ enum solve_status axle_setup(struct axle *a, const struct geom *g, const struct 
 enum solve_status axle_solve(const struct axle *a, double travel_left, double travel_right,
                              double rack, struct solve_warm *warm, struct charac out[2]);
 
+/* The same, also giving each wheel's solved pose (pose: NULL or an array
+ * of 2, its contact patch and chain). */
+enum solve_status axle_solve_poses(const struct axle *a, double travel_left, double travel_right,
+                                   double rack, struct solve_warm *warm, struct charac out[2],
+                                   struct pose pose[2]);
+
 /* The wheel travels of a body roll of phi degrees (ISO 8855: + rolls the
  * body about the forward axis, left side up): each wheel moves by
  * dz = (W/2) sin phi (eq. 3-27), the left in rebound, the right in bump.

@@ -115,7 +115,10 @@ static int sweep_roll(struct session *s, int argc, char **argv)
 	for (size_t i = 0; i < n; i++)
 		roll_solve(&sr, sweep_at(&rg, i), rack, w, &rows[i]);
 	report_roll(s, &sr, rows, n);
-	free(rows);
+	free(s->roll_rows);
+	s->roll_rows = rows;  /* for export csv */
+	s->nroll = n;
+	s->last = LAST_ROLL;
 	return 0;
 }
 
@@ -201,6 +204,8 @@ static void export_text(struct session *s, struct strbuf *out)
 	sb_init(&b);
 	if (s->last == LAST_STEER)
 		report_steer_csv(s->steer_rows, s->nsteer, &b);
+	else if (s->last == LAST_ROLL)
+		report_roll_csv(s->roll_rows, s->nroll, &b);
 	else if (s->last == LAST_STUDY)
 		sb_add(&b, sb_str(&s->study->csv));
 	else if (s->last == LAST_DYN)

@@ -71,6 +71,37 @@ static void arb_table(struct strbuf *b, const struct rig *r, const struct roll_p
 	}
 }
 
+/* A number, or an empty field for NaN; then the comma. */
+static void csv_num(struct strbuf *b, double v)
+{
+	if (!isnan(v))
+		sb_num(b, v);
+	sb_add(b, ",");
+}
+
+void report_roll_csv(const struct roll_pose *rows, size_t n, struct strbuf *b)
+{
+	sb_add(b, "roll_deg,rack_mm,travel_left_mm,travel_right_mm,camber_left_deg,camber_right_deg,"
+	          "toe_left_deg,toe_right_deg,track_mm,rc_height_mm,rc_lateral_mm,"
+	          "arb_twist_eq_deg,arb_ratio_eq,arb_twist_deg,arb_ratio,arb_roll_k_eq_nm_per_deg,"
+	          "arb_roll_k_nm_per_deg,status\n");
+	for (size_t i = 0; i < n; i++) {
+		const struct roll_pose *p = &rows[i];
+		int ok = p->status == SOLVE_OK;
+		const double v[] = {
+			p->roll, p->rack, p->travel[WHEEL_LEFT], p->travel[WHEEL_RIGHT],
+			ok ? p->camber[WHEEL_LEFT] : NAN, ok ? p->camber[WHEEL_RIGHT] : NAN,
+			ok ? p->wheel[WHEEL_LEFT].v[CH_TOE] : NAN, ok ? p->wheel[WHEEL_RIGHT].v[CH_TOE] : NAN,
+			ok ? p->track : NAN, ok ? p->rc_height : NAN, ok ? p->rc_lateral : NAN,
+			ok ? p->arb.twist_eq : NAN, ok ? p->arb.ratio_eq : NAN, ok ? p->arb.twist : NAN,
+			ok ? p->arb.ratio : NAN, ok ? p->arb.roll_k_eq : NAN, ok ? p->arb.roll_k : NAN,
+		};
+		for (size_t j = 0; j < sizeof v / sizeof v[0]; j++)
+			csv_num(b, v[j]);
+		sb_printf(b, "%s\n", solve_code(p->status));
+	}
+}
+
 void report_roll(struct session *s, const struct steer_rig *sr, const struct roll_pose *rows,
                  size_t n)
 {

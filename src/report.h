@@ -40,6 +40,9 @@ void report_steer_csv(const struct steer_pose *rows, size_t n, struct strbuf *b)
 struct roll_pose;
 void report_roll(struct session *s, const struct steer_rig *sr, const struct roll_pose *rows,
                  size_t n);
+/* Its CSV, for export csv: one row per roll angle, both wheels, the roll
+ * centre and the anti-roll bar (empty where not defined or not solved). */
+void report_roll_csv(const struct roll_pose *rows, size_t n, struct strbuf *b);
 
 /* Statics of the design pose, the mechanism and its links. */
 int report_statics(struct session *s);

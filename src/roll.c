@@ -1,4 +1,5 @@
-/* roll.c - body roll by eq. 3-27 on the two wheels of a steer_rig. */
+/* roll.c - body roll by eq. 3-27 on the two wheels of a steer_rig: the
+ * travels from axle_roll, both wheels and the roll centre by axle_solve. */
 #include "roll.h"
 
 #include <string.h>
@@ -11,9 +12,10 @@ static double patch_width(vec3 a, vec3 b)
 	return hypot(a.y - b.y, a.z - b.z);
 }
 
+/* The mirrored patches differ in y alone, so this is the axle's W. */
 double roll_width(const struct steer_rig *s)
 {
-	return patch_width(s->axle.wheel[WHEEL_LEFT].T0, s->axle.wheel[WHEEL_RIGHT].T0);
+	return s->axle.patch_w;
 }
 
 /* Roll + puts the right side down: the right wheel in bump. */
@@ -36,8 +38,7 @@ static void roll_bar(const struct steer_rig *s, struct roll_pose *out)
 enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack,
                              struct solve_warm *warm, struct roll_pose *out)
 {
-	double dz = 0.5 * roll_width(s) * sin(roll * RAD);
-	vec3 T[2];
+	struct pose p[2];
 
 	memset(out, 0, sizeof *out);
 	out->roll = roll;
@@ -46,23 +47,16 @@ enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack
 	out->track = out->rc_height = out->rc_lateral = NAN;
 	out->arb.twist = out->arb.twist_eq = out->arb.ratio = out->arb.ratio_eq = NAN;
 	out->arb.roll_k = out->arb.roll_k_eq = NAN;
-	for (int i = 0; i < 2; i++) {
-		struct pose p;
-		out->travel[i] = side_sign(i) * dz;
-		solve_pose(&s->axle.wheel[i], out->travel[i], rack, warm ? &warm[i] : NULL, &p);
-		charac_compute(&s->axle.wheel[i], &p, &out->wheel[i]);
-		out->camber[i] = out->wheel[i].v[CH_CAMBER] + side_sign(i) * roll;
-		T[i] = p.c.T;
-		if (p.status != SOLVE_OK && out->status == SOLVE_OK)
-			out->status = p.status;
-	}
+	axle_roll(&s->axle, roll, out->travel);
+	out->status = axle_solve_poses(&s->axle, out->travel[WHEEL_LEFT], out->travel[WHEEL_RIGHT], rack,
+	                               warm, out->wheel, p);
 	if (out->status != SOLVE_OK) {
 		out->camber[0] = out->camber[1] = NAN;
 		return out->status;
 	}
 	for (int i = 0; i < 2; i++)
-		charac_pair(&s->axle.wheel[i], &out->wheel[i], &out->wheel[1 - i], NULL);
-	out->track = patch_width(T[0], T[1]) - roll_width(s);
+		out->camber[i] = out->wheel[i].v[CH_CAMBER] + side_sign(i) * roll;
+	out->track = patch_width(p[0].c.T, p[1].c.T) - roll_width(s);
 	out->rc_height = out->wheel[WHEEL_LEFT].v[CH_RC_HEIGHT];
 	out->rc_lateral = out->wheel[WHEEL_LEFT].v[CH_RC_LATERAL];
 	roll_bar(s, out);

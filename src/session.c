@@ -52,6 +52,7 @@ void session_free(struct session *s)
 {
 	table_free(&s->table);
 	free(s->steer_rows);
+	free(s->roll_rows);
 	free(s->hist_block);
 	free(s->file);
 	free(s->data_header);

@@ -86,7 +86,9 @@ struct session {
 	int have_table;
 	struct steer_pose *steer_rows; /* the last steering table */
 	size_t nsteer, steer_cap;
-	enum { LAST_NONE, LAST_SWEEP, LAST_STEER, LAST_STUDY, LAST_DYN } last; /* what export writes */
+	struct roll_pose *roll_rows; /* the last body-roll sweep (roll.h) */
+	size_t nroll;
+	enum { LAST_NONE, LAST_SWEEP, LAST_STEER, LAST_ROLL, LAST_STUDY, LAST_DYN } last; /* what export writes */
 
 	struct sink sink;
 	struct frontend fe;

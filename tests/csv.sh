@@ -103,5 +103,43 @@ done
 [ $? -eq 1 ] && grep -q "cannot read 'no-such.csv'" err
 ok $? "a missing points file fails in one line"
 
+# --- sweep roll ---------------------------------------------------------------
+# Each wheel of each roll row against a lone-wheel solve at that wheel's
+# travel (a travel sweep of one pose, at rack 0, where the mirrored wheel
+# has the modelled wheel's camber and toe): camber to the ground is camber
+# to the body -roll on the left, +roll on the right; toe is to the body.
+# The travels are eq. 3-27 with the printed W, and the CSV rounds to the
+# printed table.
+for p in peugeot405 suv; do
+	"$HARDPOINT" --csv -c "preset $p; sweep roll -4 4 1; export csv -" >roll 2>rolltab
+	ok $? "$p: sweep roll exports with --csv"
+	clean_csv roll 9 && head -1 roll | grep -q '^roll_deg,rack_mm,travel_left_mm,travel_right_mm,camber_left_deg'
+	ok $? "$p: sweep roll's CSV is a header and 9 rows of as many fields"
+	awk -F, -v p="$p" 'NR > 1 { printf "sweep travel %s %s 1; export csv - append\nsweep travel %s %s 1; export csv - append\n", $3, $3, $4, $4 }
+		BEGIN { print "preset " p }' roll >lone.hp
+	"$HARDPOINT" --csv -f lone.hp >lone 2>/dev/null
+	ok $? "$p: the lone-wheel solves run"
+	awk -F, 'NR == FNR { if (FNR > 1) { r[FNR - 1] = $0 } next }
+		FNR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+		{ k = FNR - 1; split(r[int((k + 1) / 2)], v, ","); right = k % 2 == 0
+		  cam = $col["camber_deg"]; toe = $col["toe_deg"]
+		  want_cam = right ? v[6] - v[1] : v[5] + v[1]; want_toe = right ? v[8] : v[7]
+		  e = cam - want_cam; if (e < 0) e = -e; if (e > worst) worst = e
+		  e = toe - want_toe; if (e < 0) e = -e; if (e > worst) worst = e; n++ }
+		END { printf "%d %.3g\n", n, worst; exit !(n == 18 && worst <= 1e-9) }' roll lone >err
+	ok $? "$p: both wheels' camber and toe are the lone wheel's at its travel ($(cat err))"
+	w=$(sed -n 's/.*W = \([0-9.]*\) mm.*/\1/p' rolltab)
+	awk -F, -v w="$w" 'NR > 1 { s = sin($1 * 3.14159265358979 / 180); e = $4 - w / 2 * s
+		if (e < 0) e = -e; if (e > 0.05 / 2 + 1e-9 || $3 != -$4) bad = 1 } END { exit bad || w == "" }' roll
+	ok $? "$p: travels are -+(W/2) sin(roll), W = $w mm"
+	awk -F, 'NR == FNR { if (FNR > 1) c[FNR - 1] = $0; next }
+		/^ *-?[0-9.]+ +-?[0-9.]+ +-?[0-9.]+ .* ok$/ && !done { k++; split(c[k], v, ","); split($0, t, " ")
+		  n = split("1 3 4 5 6 7 8 9 10 11", ci, " "); split("2 3 3 4 4 4 4 3 3 3", dec, " ")
+		  for (j = 1; j <= n; j++) { e = t[j] - v[ci[j]]; if (e < 0) e = -e
+		    if (e > 0.5 * 10 ^ -dec[j] + 1e-12) bad = 1 }
+		  if (k == 9) done = 1 }
+		END { exit bad || k != 9 }' roll rolltab
+	ok $? "$p: every CSV value rounds to the printed table's"
+done
 echo "1..$n"
 [ "$failed" -eq 0 ]
