@@ -85,10 +85,18 @@ PRESETS = $(patsubst $(srcdir)/%,%,$(sort $(wildcard $(srcdir)/presets/*.hp)))
 presetsdir = $(pkgdatadir)/presets
 dist_presets_DATA = $(PRESETS)
 
-src/presets-data.c: $(PRESETS) $(srcdir)/presets/embed.sh
+# The embedded presets depend on the files and on their list: a removed or
+# renamed preset changes no file's time, so the list is a file of its own,
+# rewritten (and so newer) only when the set of presets changes.
+src/presets.list: FORCE
+	@$(MKDIR_P) src && echo '$(PRESETS)' >$@.tmp && \
+	if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; fi
+FORCE:
+.PHONY: FORCE
+src/presets-data.c: $(PRESETS) src/presets.list $(srcdir)/presets/embed.sh
 	$(AM_V_GEN)$(MKDIR_P) src && sh $(srcdir)/presets/embed.sh $@ $(addprefix $(srcdir)/,$(PRESETS))
 BUILT_SOURCES = src/presets-data.c src/paths.h
-CLEANFILES = src/presets-data.c src/paths.h
+CLEANFILES = src/presets-data.c src/presets.list src/paths.h
 
 helpdir = $(pkgdatadir)/help
 dist_help_DATA = $(wildcard $(srcdir)/help/*.txt)
