@@ -31,7 +31,7 @@ int cmd_solve(struct session *s, int argc, char **argv)
 	charac_solve(r, travel, rack, NULL, &p, &c);
 	report_charac(s, &c);
 	if (p.status == SOLVE_OK)
-		report_points(s, &p);
+		report_points(s, r, &p);
 	return 0;
 }
 

@@ -6,6 +6,7 @@
 
 #include "arb.h"
 #include "kind.h"
+#include "mount.h"
 #include "spring.h"
 
 static int decimals(int id)
@@ -48,9 +49,20 @@ void report_charac(struct session *s, const struct charac *c)
 	sb_free(&b);
 }
 
-void report_points(struct session *s, const struct pose *p)
+/* An accessory's point where its carrier has moved it, if defined. */
+static void carried_point(struct session *s, const struct rig *r, const struct chain *c, int pt,
+                          enum geom_carrier on)
+{
+	vec3 x, v;
+
+	if (geom_has(&r->g, pt) && mount_point(r, c, on, r->g.pt[pt], &x, &v))
+		session_out(s, "  %-5s %11.4f %11.4f %11.4f\n", geom_point_name(pt), x.x, x.y, x.z);
+}
+
+void report_points(struct session *s, const struct rig *r, const struct pose *p)
 {
 	const struct chain *c = &p->c;
+	const struct geom *g = &r->g;
 	struct { const char *name; vec3 v; } pts[] = {
 		{ "A", c->A }, { "B", c->B }, { "C", c->C }, { "B0", c->B0 }, { "P", c->P },
 		{ "patch", c->T },
@@ -59,6 +71,8 @@ void report_points(struct session *s, const struct pose *p)
 	for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++)
 		session_out(s, "  %-5s %11.4f %11.4f %11.4f\n", pts[i].name, pts[i].v.x,
 		            pts[i].v.y, pts[i].v.z);
+	carried_point(s, r, c, PT_L, g->arb_carrier);
+	carried_point(s, r, c, PT_S, g->spring_carrier);
 }
 
 /* The columns of the printed sweep table: the CF_TABLE characteristics. */

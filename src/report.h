@@ -20,8 +20,9 @@ void report_value(struct strbuf *b, int id, double v, int width);
 /* All characteristics of one pose, one per line. */
 void report_charac(struct session *s, const struct charac *c);
 
-/* The moved points of a pose. */
-void report_points(struct session *s, const struct pose *p);
+/* The moved points of pose p of rig r, with the accessories' L and S
+ * where the design has them. */
+void report_points(struct session *s, const struct rig *r, const struct pose *p);
 
 /* A sweep table with a header of names and units. */
 void report_table(struct session *s, const struct table *t);
