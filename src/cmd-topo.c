@@ -115,6 +115,10 @@ static void report(struct session *s, const struct geom *before, enum topo_done 
 	sb_printf(&b, " %s; the %s's own points are kept (type %s restores them)\n",
 	          done == TOPO_BUILT ? "built as the equivalent design" : "restored as kept",
 	          kind_name(before->kind), kind_name(before->kind));
+	for (int i = 0; done == TOPO_BUILT && i < PT_COUNT; i++)
+		if (own & (1u << i) && geom_has(g, i))
+			sb_printf(&b, "  %-3s %10.3f %10.3f %10.3f  %s\n", geom_point_name(i), g->pt[i].x,
+			          g->pt[i].y, g->pt[i].z, kind_point_summary(g->kind, i));
 	topo_table(&b, before, g, &s->d.veh);
 	session_out(s, "%s", sb_str(&b));
 	sb_free(&b);

@@ -317,7 +317,7 @@ static const struct tui_key keys[] = {
 	{ ']', "]", "larger step", step_up },
 	{ TK_ENTER, "Enter", "type a value for the selected coordinate", enter_value },
 	{ 'x', "x", "remove the selected optional point (F or G)", remove_point },
-	{ 't', "t", "toggle MacPherson strut / double wishbone", toggle_type },
+	{ 't', "t", "switch topology: kept or equivalent, both shown", toggle_type },
 	{ 'a', "a", "next steering target (ackermann anti parallel perfect)", next_target },
 	{ 'f', "f", "toggle the selected coordinate free / fixed for the optimizer", toggle_free },
 	{ 'w', "w", "set a cost weight (the weight command)", weight },
