@@ -169,12 +169,13 @@ static int inside(const struct ctx *c, const double *x)
 	return 1;
 }
 
-/* The tie-rod constraints of the elimination: the length shortfall, and
- * the dependent coordinate inside its bounds. */
+/* The tie-rod constraints of the elimination: the length can be kept (a
+ * smooth margin), and the dependent coordinate inside its bounds. */
 static void dep_cons(struct ctx *c, double *out)
 {
 	double v;
-	out[0] = tie_dep_apply(&c->dep, &c->d.g);
+	tie_dep_apply(&c->dep, &c->d.g);
+	out[0] = tie_dep_margin(&c->dep, &c->d.g);
 	v = v3_get(c->d.g.pt[c->dep.pt], c->dep.axis);
 	out[1] = c->dep_lo - v;
 	out[2] = v - c->dep_hi;

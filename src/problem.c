@@ -32,16 +32,32 @@ int tie_dep_choose(const struct problem *p, const struct geom *g, double len, st
 	return 0;
 }
 
-double tie_dep_apply(const struct tie_dep *t, struct geom *g)
+/* The squared distance of the rod's ends across the dependent axis. */
+static double across(const struct tie_dep *t, const struct geom *g, int *other)
 {
-	int other = t->pt == PT_B0 ? PT_B : PT_B0;
-	vec3 d = v3_sub(g->pt[t->pt], g->pt[other]);
-	double off = 0, rad;
+	vec3 d;
+	double off = 0;
 
+	*other = t->pt == PT_B0 ? PT_B : PT_B0;
+	d = v3_sub(g->pt[t->pt], g->pt[*other]);
 	for (int k = 0; k < 3; k++)
 		if (k != t->axis)
 			off += v3_get(d, k) * v3_get(d, k);
+	return off;
+}
+
+double tie_dep_apply(const struct tie_dep *t, struct geom *g)
+{
+	int other;
+	double off = across(t, g, &other), rad;
+
 	rad = t->len * t->len - off;
 	*v3_at(&g->pt[t->pt], t->axis) = v3_get(g->pt[other], t->axis) + (rad > 0 ? t->sign * sqrt(rad) : 0);
 	return rad >= 0 ? 0 : sqrt(off) - t->len;
+}
+
+double tie_dep_margin(const struct tie_dep *t, const struct geom *g)
+{
+	int other;
+	return (across(t, g, &other) - t->len * t->len) / (2 * t->len);
 }

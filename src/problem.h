@@ -56,4 +56,10 @@ int tie_dep_choose(const struct problem *p, const struct geom *g, double len, st
  * be kept; the coordinate is then level with the other end), else 0. */
 double tie_dep_apply(const struct tie_dep *t, struct geom *g);
 
+/* A smooth margin of the same condition for a constraint: (the squared
+ * distance of the ends across axis - len^2) / (2 len), mm; <= 0 when the
+ * length can be kept.  (The shortfall is 0 wherever it can, a constraint
+ * active everywhere with no gradient, which stalls SLSQP.) */
+double tie_dep_margin(const struct tie_dep *t, const struct geom *g);
+
 #endif

@@ -140,6 +140,21 @@ static void test_named(void)
 	       problem_violation(&r->best));
 	tap_near(v3_dist(r->best.g.pt[PT_B], r->best.g.pt[PT_B0]), len0, 1e-6, "minimize toe-range: the tie-rod length is kept");
 	free(r);
+	trust_load(task("family-step1"), d); /* a case study: 21 constraints, keep-tie-rod */
+	len0 = v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]);
+	toe_sweep(d, &range0, &dev0);
+	r = run(d, &o);
+	toe_sweep(&r->best, &range1, &dev1);
+	tap_ok(r->feasible && range1 < 0.1 * range0, "family-step1, minimize toe-range: %.4g -> %.4g deg", range0, range1);
+	tap_ok(problem_violation(&r->best) <= 1e-6, "family-step1, minimize toe-range: every constraint holds (%.1e)",
+	       problem_violation(&r->best));
+	tap_near(v3_dist(r->best.g.pt[PT_B], r->best.g.pt[PT_B0]), len0, 1e-6,
+	         "family-step1, minimize toe-range: the tie-rod length is kept");
+	free(r);
+	trust_load(task("bump-peugeot"), d);
+	d->prob.keep_tie_rod = 1;
+	d->prob.cons[d->prob.ncons++] = ack;
+	toe_sweep(d, &range0, &dev0);
 	o.obj.kind = OBJ_MINIMAX;
 	o.obj.charac = CC_TOE;
 	r = run(d, &o);
