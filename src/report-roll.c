@@ -83,7 +83,7 @@ void report_roll_csv(const struct roll_pose *rows, size_t n, struct strbuf *b)
 {
 	sb_add(b, "roll_deg,rack_mm,travel_left_mm,travel_right_mm,camber_left_deg,camber_right_deg,"
 	          "toe_left_deg,toe_right_deg,track_mm,rc_height_mm,rc_lateral_mm,"
-	          "arb_twist_eq_deg,arb_ratio_eq,arb_twist_deg,arb_ratio,arb_roll_k_eq_nm_per_deg,"
+	          "arb_dz_left_mm,arb_dz_right_mm,arb_twist_eq_deg,arb_ratio_eq,arb_twist_deg,arb_ratio,arb_roll_k_eq_nm_per_deg,"
 	          "arb_roll_k_nm_per_deg,status\n");
 	for (size_t i = 0; i < n; i++) {
 		const struct roll_pose *p = &rows[i];
@@ -93,6 +93,7 @@ void report_roll_csv(const struct roll_pose *rows, size_t n, struct strbuf *b)
 			ok ? p->camber[WHEEL_LEFT] : NAN, ok ? p->camber[WHEEL_RIGHT] : NAN,
 			ok ? p->wheel[WHEEL_LEFT].v[CH_TOE] : NAN, ok ? p->wheel[WHEEL_RIGHT].v[CH_TOE] : NAN,
 			ok ? p->track : NAN, ok ? p->rc_height : NAN, ok ? p->rc_lateral : NAN,
+			ok ? p->wheel[WHEEL_LEFT].v[CH_ARB_DZ] : NAN, ok ? p->wheel[WHEEL_RIGHT].v[CH_ARB_DZ] : NAN,
 			ok ? p->arb.twist_eq : NAN, ok ? p->arb.ratio_eq : NAN, ok ? p->arb.twist : NAN,
 			ok ? p->arb.ratio : NAN, ok ? p->arb.roll_k_eq : NAN, ok ? p->arb.roll_k : NAN,
 		};
