@@ -1,7 +1,7 @@
 /* optim.h - minimise the cost over the free coordinates (NLopt).
  *
  * The only file that includes NLopt is optim.c.  Local: SLSQP with
- * central-difference gradients (default), COBYLA, BOBYQA or Sbplx (bounds
+ * forward-difference gradients (default), COBYLA, BOBYQA or Sbplx (bounds
  * only).
  * Global: multi-start of the local method from the start design and
  * pseudo-random points around it, spreading wider with each start, within

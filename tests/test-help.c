@@ -26,6 +26,7 @@
 
 #include "charac.h"
 #include "cmd.h"
+#include "kind.h"
 #include "metric.h"
 #include "param.h"
 #include "preset.h"
@@ -35,8 +36,10 @@
 #include "strbuf.h"
 #include "tap.h"
 
+/* The concept topics besides one per topology (the registry's names,
+ * is_concept adds them). */
 static const char *const concept_topics[] = {
-	"conventions", "characteristics", "macpherson", "wishbone", "presets",
+	"conventions", "characteristics", "presets",
 	"settings", "files", "statuses", "roll-centre", "numbers", "arb", "spring", NULL,
 };
 
@@ -210,7 +213,33 @@ static int is_concept(const char *name)
 	for (int i = 0; concept_topics[i]; i++)
 		if (strcmp(concept_topics[i], name) == 0)
 			return 1;
+	for (int k = 0; k < GEOM_NKINDS; k++)
+		if (strcmp(kind_name((enum geom_kind)k), name) == 0)
+			return 1;
 	return 0;
+}
+
+/* Where prose names the topologies, it names the registry's: a help topic
+ * per kind, its name in the usage of `type` (in registry order) and in
+ * the man page.  (The TUI's t key cycles the registry and names none.) */
+static void check_kinds(void)
+{
+	int amb;
+	const struct cmd *c = cmd_find("type", &amb);
+	char want[256] = "type [";
+	char *man = read_src("man", "hardpoint", ".1");
+
+	for (int k = 0; k < GEOM_NKINDS; k++) {
+		const char *name = kind_name((enum geom_kind)k);
+		char *text = read_src("help", name, ".txt");
+		tap_ok(text != NULL, "topology %s has its help topic help/%s.txt", name, name);
+		tap_ok(man && strstr(man, name), "the man page names topology %s", name);
+		free(text);
+		snprintf(want + strlen(want), sizeof want - strlen(want), "%s%s", k ? "|" : "", name);
+	}
+	tap_ok(c && strncmp(c->usage, want, strlen(want)) == 0 && c->usage[strlen(want)] == ' ',
+	       "type's usage lists the registry's topologies: %s", c ? c->usage : "no type command");
+	free(man);
 }
 
 /* help NAME through the command layer prints the topic, usage first. */
@@ -600,6 +629,7 @@ int main(void)
 	check_command_topics();
 	check_topic_files();
 	check_manual();
+	check_kinds();
 	check_examples();
 	return tap_done();
 }
