@@ -323,6 +323,8 @@ static int parse_tol(struct session *s, int argc, char **argv, struct tol_spec *
 	sp->seed = 1;
 	if (arg_count(s, "N", argv[1], 1, TOL_MAX_SAMPLES, &n) < 0)
 		return -1;
+	if ((size_t)n > s->limits.rows) /* the fuzzing harness's sessions */
+		return session_err(s, "%ld samples is more than this session's limit of %zu", n, s->limits.rows);
 	sp->n = (size_t)n;
 	for (int i = 2; i < argc; i++)
 		if (tol_word(s, argc, argv, &i, sp, &a) < 0)

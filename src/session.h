@@ -62,7 +62,7 @@ struct loop_frame {
  * defaults (session_init) are the documented limits; the fuzzing harness
  * (tests/fuzz/) lowers them so that every input runs in microseconds. */
 struct session_limits {
-	size_t rows;          /* points in one sweep, steer table or plot */
+	size_t rows;          /* points in one sweep, steer table or plot; tolerance samples */
 	long evals;           /* optimizer evaluations (maxeval, starts) */
 	long loops;           /* iterations of the running loops in all (LOOP_MAX_TOTAL) */
 	long long read_bytes; /* bytes of one command file or stream */

@@ -8,7 +8,8 @@
  * error, and saving the loaded design must give the same bytes.  Numbers
  * are drawn near the edges too: moves past the free bounds, points near
  * +-1e6, tiny numbers.  Also: a session's lowered limits, as the fuzzing
- * harness sets them, bound its loops (limits.loops). */
+ * harness sets them, bound its loops (limits.loops) and tolerance studies
+ * (limits.rows). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -157,6 +158,16 @@ static void test_loop_limit(void)
 	echoed = 0;
 	rc = cmd_run_line(&s, "for a = 1 2 1 { for b = 1 7 1 { echo $a$b } }");
 	tap_ok(rc != 0 && echoed == 0, "limits.loops 12: 2 x 7 nested iterations are refused before the inner loop runs");
+	session_free(&s);
+	/* limits.rows bounds a tolerance study's samples (the campaign's timeout) */
+	session_init(&s);
+	s.sink.out = s.sink.err = quiet;
+	s.depth++;
+	script_run_text(&s, preset_find(PRESET_DEFAULT)->text, "preset");
+	s.depth--;
+	s.limits.rows = 16;
+	tap_ok(cmd_run_line(&s, "tolerance 17") != 0, "limits.rows 16: tolerance 17 is refused");
+	tap_ok(cmd_run_line(&s, "tolerance 16") == 0, "limits.rows 16: tolerance 16 runs");
 	session_free(&s);
 }
 

@@ -12,8 +12,7 @@
 # Crashes go to $FUZZ_DIR/crashes/: add each to tests/fuzz/crashes/ with
 # its fix.  Each worker's log ends with its figures: executions
 # (stat::number_of_executed_units), exec/s, and coverage (cov: edges, ft:
-# features); the script sums them over the workers, with the CPU time they
-# used.  Paths are made absolute: the harness works in a scratch directory
+# features); the script sums them over the workers, with the wall time.  Paths are made absolute: the harness works in a scratch directory
 # of its own.
 #
 # FUZZ_MAX_LEN (default 256) bounds an input: its work grows with its
@@ -54,7 +53,5 @@ done
 cat $logs 2>/dev/null | awk -v wall=$((t1 - t0)) -v w="$workers" '
 	/stat::number_of_executed_units/ { n += $2 } /stat::average_exec_per_sec/ { r += $2 }
 	END { printf "executions %d in %d s wall with %d worker(s), exec/s %d (all workers)\n", n, wall, w, r }'
-echo "CPU time of the workers (user, system):"
-times | tail -n 1
 ls crashes | sed 's/^/crash: /'
 exit "${st:-0}"
