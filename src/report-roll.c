@@ -71,14 +71,6 @@ static void arb_table(struct strbuf *b, const struct rig *r, const struct roll_p
 	}
 }
 
-/* A number, or an empty field for NaN; then the comma. */
-static void csv_num(struct strbuf *b, double v)
-{
-	if (!isnan(v))
-		sb_num(b, v);
-	sb_add(b, ",");
-}
-
 void report_roll_csv(const struct roll_pose *rows, size_t n, struct strbuf *b)
 {
 	sb_add(b, "roll_deg,rack_mm,travel_left_mm,travel_right_mm,camber_left_deg,camber_right_deg,"
@@ -98,7 +90,7 @@ void report_roll_csv(const struct roll_pose *rows, size_t n, struct strbuf *b)
 			ok ? p->arb.ratio : NAN, ok ? p->arb.roll_k_eq : NAN, ok ? p->arb.roll_k : NAN,
 		};
 		for (size_t j = 0; j < sizeof v / sizeof v[0]; j++)
-			csv_num(b, v[j]);
+			report_csv_num(b, v[j]);
 		sb_printf(b, "%s\n", solve_code(p->status));
 	}
 }

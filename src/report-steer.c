@@ -40,13 +40,6 @@ void report_steer_table(struct session *s, const struct steer_pose *rows, size_t
 	sb_free(&b);
 }
 
-static void csv_num(struct strbuf *b, double v)
-{
-	if (!isnan(v))
-		sb_num(b, v);
-	sb_add(b, ",");
-}
-
 void report_steer_csv(const struct steer_pose *rows, size_t n, struct strbuf *b)
 {
 	sb_add(b, "travel_mm,rack_mm,left_steer_deg,right_steer_deg,inner,inner_deg,outer_deg,"
@@ -56,25 +49,25 @@ void report_steer_csv(const struct steer_pose *rows, size_t n, struct strbuf *b)
 	for (size_t i = 0; i < n; i++) {
 		const struct steer_pose *p = &rows[i];
 		const double *L = p->wheel[WHEEL_LEFT].v, *R = p->wheel[WHEEL_RIGHT].v;
-		csv_num(b, p->travel);
-		csv_num(b, p->rack);
-		csv_num(b, L[CH_STEER]);
-		csv_num(b, R[CH_STEER]);
+		report_csv_num(b, p->travel);
+		report_csv_num(b, p->rack);
+		report_csv_num(b, L[CH_STEER]);
+		report_csv_num(b, R[CH_STEER]);
 		sb_printf(b, "%s,", p->status == SOLVE_OK ? (p->inner == WHEEL_LEFT ? "left" : p->inner == WHEEL_RIGHT ? "right" : "none") : "");
-		csv_num(b, p->d_in);
-		csv_num(b, p->d_out);
-		csv_num(b, p->target_out);
-		csv_num(b, p->error);
-		csv_num(b, p->ack_angle);
-		csv_num(b, p->ack_cot);
-		csv_num(b, L[CH_TOE]);
-		csv_num(b, R[CH_TOE]);
-		csv_num(b, L[CH_TRACK]);
-		csv_num(b, R[CH_TRACK]);
-		csv_num(b, L[CH_CAMBER]);
-		csv_num(b, R[CH_CAMBER]);
-		csv_num(b, p->sw);
-		csv_num(b, p->ratio);
+		report_csv_num(b, p->d_in);
+		report_csv_num(b, p->d_out);
+		report_csv_num(b, p->target_out);
+		report_csv_num(b, p->error);
+		report_csv_num(b, p->ack_angle);
+		report_csv_num(b, p->ack_cot);
+		report_csv_num(b, L[CH_TOE]);
+		report_csv_num(b, R[CH_TOE]);
+		report_csv_num(b, L[CH_TRACK]);
+		report_csv_num(b, R[CH_TRACK]);
+		report_csv_num(b, L[CH_CAMBER]);
+		report_csv_num(b, R[CH_CAMBER]);
+		report_csv_num(b, p->sw);
+		report_csv_num(b, p->ratio);
 		sb_printf(b, "%s\n", solve_code(p->status));
 	}
 }

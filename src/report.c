@@ -25,6 +25,13 @@ void report_num(struct strbuf *b, double v, int width, int dec)
 		sb_printf(b, "%*.*f", width, dec, fabs(v) < 0.5 * pow(10, -dec) ? 0.0 : v);
 }
 
+void report_csv_num(struct strbuf *b, double v)
+{
+	if (!isnan(v))
+		sb_num(b, v);
+	sb_add(b, ",");
+}
+
 void report_value(struct strbuf *b, int id, double v, int width)
 {
 	report_num(b, v, width, decimals(id));

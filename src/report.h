@@ -16,6 +16,8 @@
  * decimals, or with the decimals of characteristic id. */
 void report_num(struct strbuf *b, double v, int width, int dec);
 void report_value(struct strbuf *b, int id, double v, int width);
+/* One CSV field: the number, or empty for not applicable; then a comma. */
+void report_csv_num(struct strbuf *b, double v);
 
 /* All characteristics of one pose, one per line. */
 void report_charac(struct session *s, const struct charac *c);
