@@ -304,6 +304,17 @@ static int parse_operand(struct session *s, const char *text, struct operand *o)
 	return 0;
 }
 
+/* Which operand of c this design cannot evaluate (a metric whose points
+ * it lacks), or NULL. */
+static const char *undefined_operand(const struct design *d, const struct constraint *c)
+{
+	if (isnan(operand_value(d, &c->lhs)))
+		return "the left-hand side";
+	if (isnan(operand_value(d, &c->rhs)))
+		return "the right-hand side";
+	return NULL;
+}
+
 static void list_constraints(struct session *s)
 {
 	const struct problem *p = &s->d.prob;
@@ -312,10 +323,15 @@ static void list_constraints(struct session *s)
 	for (int i = 0; i < p->ncons; i++) {
 		struct strbuf b;
 		double v = constraint_violation(&s->d, &p->cons[i]);
+		const char *undef = undefined_operand(&s->d, &p->cons[i]);
 		sb_init(&b);
 		design_write_constraint(&p->cons[i], &b);
-		session_out(s, "  %2d  %-28s %s (%+.4g)\n", i + 1, sb_str(&b) + strlen("constrain "),
-		            v <= 0 ? "holds" : "VIOLATED", -v);
+		if (undef)
+			session_out(s, "  %2d  %-28s NOT DEFINED: %s cannot be evaluated on this design\n",
+			            i + 1, sb_str(&b) + strlen("constrain "), undef);
+		else
+			session_out(s, "  %2d  %-28s %s (%+.4g)\n", i + 1, sb_str(&b) + strlen("constrain "),
+			            v <= 0 ? "holds" : "VIOLATED", -v);
 		sb_free(&b);
 	}
 }
@@ -342,6 +358,10 @@ int cmd_constrain(struct session *s, int argc, char **argv)
 	if (p->ncons == CONSTRAINT_MAX)
 		return session_err(s, "at most %d constraints", CONSTRAINT_MAX);
 	p->cons[p->ncons++] = c;
+	if (undefined_operand(&s->d, &c))
+		session_warn(s, "%s is not defined on this design (its points are missing: help metrics); "
+		             "until it is, the constraint counts as violated",
+		             isnan(operand_value(&s->d, &c.lhs)) ? argv[1] : argv[3]);
 	return 0;
 }
 

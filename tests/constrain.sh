@@ -1,0 +1,38 @@
+#!/bin/sh
+# constrain.sh - a constraint on a metric the design cannot evaluate yet.
+#
+# A metric of the anti-roll bar needs the points L, L0 and K.  Constraining
+# it on a design without them is accepted with one warning, and the list
+# says NOT DEFINED instead of a sentinel number; once the points exist the
+# list's margin is the metric (as `metrics` prints it) minus the bound.
+#
+# Environment (Makefile.am): HARDPOINT, srcdir.
+
+: "${HARDPOINT:?HARDPOINT must name the program}" "${srcdir:?srcdir must name the source tree}"
+. "${srcdir:-.}/tests/tap.sh"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/constrain.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT HUP INT TERM
+cd "$tmp" || exit 1
+bar='point L 503 610 205; point L0 503 600 325; point K 283 560 325'
+
+"$HARDPOINT" -c 'preset peugeot405; constrain arb-ratio > 3; constrain' >out 2>err
+ok $? "constraining an undefined metric is accepted"
+[ "$(wc -l < err)" -eq 1 ] && grep -q "^-c:1: warning: arb-ratio is not defined on this design" err
+ok $? "one warning line names the metric and where"
+grep -q "arb-ratio > 3 *NOT DEFINED: the left-hand side" out && ! grep -q "e+06" out
+ok $? "the list says NOT DEFINED, not a sentinel number"
+
+"$HARDPOINT" -c "preset peugeot405; $bar; constrain arb-ratio > 3; constrain; metrics arb-ratio" >out 2>err
+ok $? "with the bar's points the constraint is accepted"
+[ ! -s err ]
+ok $? "no warning once the metric is defined"
+m=$(awk '$1 == "arb-ratio" && NF > 2 && $2 != ">" { print $2 }' out)
+margin=$(sed -n 's/.*holds (+\([0-9.]*\)).*/\1/p' out)
+awk -v m="$m" -v g="$margin" 'BEGIN { exit !(m != "" && g != "" && (m - 3 - g) ^ 2 < 1e-6) }'
+ok $? "the margin is the metric minus the bound ($m - 3 = $margin)"
+
+"$HARDPOINT" -c "preset peugeot405; constrain arb-ratio > 3; $bar; constrain" >out 2>/dev/null
+grep -q "arb-ratio > 3 *holds" out
+ok $? "adding the points later makes the constraint hold"
+echo "1..$n"
+[ "$failed" -eq 0 ]
