@@ -70,19 +70,43 @@ static int set_grid(struct session *s, int k, char **argv)
 	return 0;
 }
 
+/* A cost characteristic by exact name or unique prefix (the cost's list,
+ * cost_char_name); with extra, also "steer" (CC_COUNT) and "all"
+ * (CC_COUNT + 1).  -2 after reporting. */
+static int cost_word(struct session *s, const char *what, const char *word, int extra)
+{
+	char expected[160] = "";
+	struct lookup l;
+	int rc;
+
+	lookup_init(&l, word);
+	for (int i = 0; i < CC_COUNT; i++) {
+		lookup_name(&l, cost_char_name(i), i);
+		snprintf(expected + strlen(expected), sizeof expected - strlen(expected), "%s%s",
+		         i ? ", " : "", cost_char_name(i));
+	}
+	if (extra) {
+		lookup_name(&l, "steer", CC_COUNT);
+		lookup_name(&l, "all", CC_COUNT + 1);
+		snprintf(expected + strlen(expected), sizeof expected - strlen(expected), ", steer or all");
+	}
+	rc = lookup_result(&l);
+	if (rc == LOOKUP_NONE || rc == LOOKUP_AMBIGUOUS) {
+		lookup_error(s, what, rc, &l, word, expected);
+		return -2;
+	}
+	return rc == CC_COUNT + 1 ? -1 : rc;
+}
+
 int cmd_weight(struct session *s, int argc, char **argv)
 {
-	int k = -2;
+	int k;
 	double v;
 
 	if (argc == 1)
 		return cmd_weight_list(s);
-	if (strcasecmp(argv[1], "steer") == 0)
-		k = CC_COUNT;
-	else if (strcasecmp(argv[1], "all") == 0)
-		k = -1;
-	else if ((k = cost_char_find(argv[1])) < 0)
-		return session_err(s, "unknown characteristic '%.40s'; expected toe, camber, track, caster, kpi, steer or all", argv[1]);
+	if ((k = cost_word(s, "characteristic", argv[1], 1)) == -2)
+		return -1;
 	if (argc == 12 && strcasecmp(argv[2], "grid") == 0 && k != CC_COUNT)
 		return set_grid(s, k, argv + 3);
 	if (argc != 3 || k == -1)
@@ -116,11 +140,11 @@ static int desired_table(struct session *s, struct desired *w, int argc, char **
 
 int cmd_desired(struct session *s, int argc, char **argv)
 {
-	int k = cost_char_find(argv[1]);
+	int k = cost_word(s, "characteristic", argv[1], 0);
 	struct desired w = { 0 };
 
 	if (k < 0)
-		return session_err(s, "unknown characteristic '%.40s'; expected toe, camber, track, caster or kpi", argv[1]);
+		return -1;
 	if (argc == 2) {
 		struct strbuf b;
 		sb_init(&b);
