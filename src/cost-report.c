@@ -49,11 +49,15 @@ void metrics_print_change(struct session *s, const struct design *before, const 
 {
 	double a[MT_COUNT], b[MT_COUNT];
 
-	metric_eval(before, METRIC_ALL, a, NULL);
-	metric_eval(after, METRIC_ALL, b, NULL);
+	for (int i = 0; i < MT_COUNT; i++)
+		a[i] = b[i] = NAN;
+	metric_eval(before, METRIC_ALL | METRIC_ACCESSORY, a, NULL);
+	metric_eval(after, METRIC_ALL | METRIC_ACCESSORY, b, NULL);
 	session_out(s, "%-15s %-6s %12s %12s %12s\n", "metric", "unit", "before", "after", "change");
 	for (int i = 0; i < MT_COUNT; i++) {
 		const struct metric_info *m = metric_info(i);
+		if ((METRIC_BIT(i) & METRIC_ACCESSORY) && isnan(a[i]) && isnan(b[i]))
+			continue; /* the design has no such accessory */
 		session_out(s, "%-15s %-6s %12.6g %12.6g %+12.6g%s\n", m->name, m->unit, a[i], b[i], b[i] - a[i],
 		            i == mark ? "  (the objective)" : "");
 	}

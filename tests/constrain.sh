@@ -5,6 +5,7 @@
 # it on a design without them is accepted with one warning, and the list
 # says NOT DEFINED instead of a sentinel number; once the points exist the
 # list's margin is the metric (as `metrics` prints it) minus the bound.
+# optimize's before/after table lists the metrics the design defines.
 #
 # Environment (Makefile.am): HARDPOINT, srcdir.
 
@@ -34,5 +35,13 @@ ok $? "the margin is the metric minus the bound ($m - 3 = $margin)"
 "$HARDPOINT" -c "preset peugeot405; constrain arb-ratio > 3; $bar; constrain" >out 2>/dev/null
 grep -q "arb-ratio > 3 *holds" out
 ok $? "adding the points later makes the constraint hold"
+# optimize's before/after table: only the metrics the design defines, each a number
+"$HARDPOINT" -q -c 'preset peugeot405; free B.x 5; optimize maxeval 40' >out 2>err
+ok $? "optimize runs"
+! grep -q '^arb-' out && ! grep -Eq 'e-3[0-9][0-9]|nan' out && grep -q '^steer-error ' out
+ok $? "without the bar's points its metrics are not in optimize's table, and no row is garbage"
+"$HARDPOINT" -q -c "preset peugeot405; $bar; free B.x 5; optimize maxeval 40" >out 2>err
+grep -Eq '^arb-ratio +[0-9.]+ +[0-9.]+ ' out
+ok $? "with them, arb-ratio is in the table before and after"
 echo "1..$n"
 [ "$failed" -eq 0 ]
