@@ -40,6 +40,11 @@ enum {
 	CF_PLOT = 1 << 2,      /* plot Y [vs X] takes it (and completes it) */
 	CF_COST = 1 << 3,      /* can carry a weight in the cost (weight, desired) */
 	CF_CONSTRAIN = 1 << 4, /* its value at design is a constraint operand (a metric) */
+	/* rows of `compare` (compare.c): */
+	CF_CMP_DESIGN = 1 << 5, /* its value at design */
+	CF_CMP_TRAVEL = 1 << 6, /* its min and max over wheel travel at rack 0 */
+	CF_CMP_RACK = 1 << 7,   /* its min and max over rack travel at travel 0 */
+	CF_CMP_ALL = CF_CMP_DESIGN | CF_CMP_TRAVEL | CF_CMP_RACK,
 };
 
 struct charac_info {

@@ -2,6 +2,7 @@
 #include "compare.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "evaluate.h"
@@ -11,31 +12,28 @@
 #include "sweep.h"
 
 
-/* What is compared: statics at design, then min and max over each sweep. */
-static const int statics_ids[] = {
-	CH_CAMBER, CH_TOE, CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL, CH_STRUT, CH_STRUT_RATIO,
+/* What is compared: the characteristics with CF_CMP_DESIGN at design,
+ * the min and max of those with CF_CMP_TRAVEL / CF_CMP_RACK over each
+ * sweep (the table's flags, charac.h), and the left-lock turn. */
+static const struct {
+	const char *label, *unit;
+	int dec;
+	size_t off; /* of the value in struct steer_pose */
+} lock_rows[] = {
+	{ "rack", "mm", 3, offsetof(struct steer_pose, rack) },
+	{ "inner", "deg", 4, offsetof(struct steer_pose, d_in) },
+	{ "outer", "deg", 4, offsetof(struct steer_pose, d_out) },
+	{ "error", "deg", 4, offsetof(struct steer_pose, error) },
+	{ "ackermann", "%", 2, offsetof(struct steer_pose, ack_angle) },
 };
-static const int travel_ids[] = {
-	CH_CAMBER, CH_TOE, CH_TRACK, CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL, CH_WHEELBASE,
-	CH_STRUT_RATIO,
-};
-static const int rack_ids[] = {
-	CH_STEER, CH_CAMBER, CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL,
-};
-#define N(a) (sizeof a / sizeof a[0])
+#define LOCK_N (sizeof lock_rows / sizeof lock_rows[0])
 
-enum { LOCK_RACK, LOCK_INNER, LOCK_OUTER, LOCK_ERROR, LOCK_ACK, LOCK_N };
-static const struct { const char *label, *unit; int dec; } lock_rows[LOCK_N] = {
-	[LOCK_RACK] = { "rack", "mm", 3 }, [LOCK_INNER] = { "inner", "deg", 4 },
-	[LOCK_OUTER] = { "outer", "deg", 4 }, [LOCK_ERROR] = { "error", "deg", 4 },
-	[LOCK_ACK] = { "ackermann", "%", 2 },
-};
-
-/* The numbers of one design, NaN where not defined or not solved. */
+/* The numbers of one design, by characteristic id, NaN where not
+ * defined, not solved or not compared. */
 struct side {
-	double statics[N(statics_ids)];
-	double tmin[N(travel_ids)], tmax[N(travel_ids)];
-	double rmin[N(rack_ids)], rmax[N(rack_ids)];
+	double statics[CH_COUNT];
+	double tmin[CH_COUNT], tmax[CH_COUNT];
+	double rmin[CH_COUNT], rmax[CH_COUNT];
 	size_t tfail, rfail;
 	double tie_rod;
 	double lock[LOCK_N];
@@ -43,19 +41,23 @@ struct side {
 	size_t cost_failed; /* grid poses the cost could not solve */
 };
 
-static void minmax(const struct table *t, const int *ids, size_t n, double *lo, double *hi,
-                   size_t *fail)
+/* Min and max over table t of the characteristics with flag. */
+static void minmax(const struct table *t, unsigned flag, double *lo, double *hi, size_t *fail)
 {
-	for (size_t j = 0; j < n; j++)
+	int ids[CH_COUNT];
+	int n = charac_list(flag, ids);
+
+	for (int j = 0; j < CH_COUNT; j++)
 		lo[j] = hi[j] = NAN;
 	*fail = table_failures(t);
 	for (size_t i = 0; i < t->n; i++)
-		for (size_t j = 0; j < n; j++) {
-			double v = t->row[i].v[ids[j]];
+		for (int j = 0; j < n; j++) {
+			int id = ids[j];
+			double v = t->row[i].v[id];
 			if (t->row[i].status != SOLVE_OK || isnan(v))
 				continue;
-			if (isnan(lo[j]) || v < lo[j]) lo[j] = v;
-			if (isnan(hi[j]) || v > hi[j]) hi[j] = v;
+			if (isnan(lo[id]) || v < lo[id]) lo[id] = v;
+			if (isnan(hi[id]) || v > hi[id]) hi[id] = v;
 		}
 }
 
@@ -65,17 +67,14 @@ static void left_lock(const struct design *d, double *v)
 	struct steer_pose p;
 	double rack;
 
-	for (int i = 0; i < LOCK_N; i++)
+	for (size_t i = 0; i < LOCK_N; i++)
 		v[i] = NAN;
 	if (steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL) != SOLVE_OK ||
 	    steer_full_lock(&sr, 1, &rack) != NULL ||
 	    steer_solve(&sr, 0, rack, NULL, &p) != SOLVE_OK)
 		return;
-	v[LOCK_RACK] = rack;
-	v[LOCK_INNER] = p.d_in;
-	v[LOCK_OUTER] = p.d_out;
-	v[LOCK_ERROR] = p.error;
-	v[LOCK_ACK] = p.ack_angle;
+	for (size_t i = 0; i < LOCK_N; i++)
+		memcpy(&v[i], (const char *)&p + lock_rows[i].off, sizeof v[i]);
 }
 
 /* The cost of d under ref's weights and grid. */
@@ -108,14 +107,14 @@ static int measure(const struct design *d, const struct design *ref, struct side
 		return -1;
 	solve_pose(&r, 0, 0, NULL, &p);
 	charac_compute(&r, &p, &c);
-	for (size_t j = 0; j < N(statics_ids); j++)
-		out->statics[j] = c.v[statics_ids[j]];
+	for (int j = 0; j < CH_COUNT; j++)
+		out->statics[j] = charac_info(j)->flags & CF_CMP_DESIGN ? c.v[j] : NAN;
 	out->tie_rod = sqrt(r.l_tie2);
 	table_init(&t);
 	if (sweep_run(&r, &tr, &t, why) == 0) {
-		minmax(&t, travel_ids, N(travel_ids), out->tmin, out->tmax, &out->tfail);
+		minmax(&t, CF_CMP_TRAVEL, out->tmin, out->tmax, &out->tfail);
 		if (sweep_run(&r, &rk, &t, why) == 0) {
-			minmax(&t, rack_ids, N(rack_ids), out->rmin, out->rmax, &out->rfail);
+			minmax(&t, CF_CMP_RACK, out->rmin, out->rmax, &out->rfail);
 			rc = 0;
 		}
 	}
@@ -142,41 +141,50 @@ static int dec_of(int id)
 	return strcmp(u, "deg") == 0 || !*u ? 4 : 3;
 }
 
-static void ranges(struct strbuf *b, const int *ids, size_t n, const double *amin,
-                   const double *amax, const double *bmin, const double *bmax)
+/* The min and max rows of the characteristics with flag. */
+static void ranges(struct strbuf *b, unsigned flag, const double *amin, const double *amax,
+                   const double *bmin, const double *bmax)
 {
 	char label[40];
-	for (size_t j = 0; j < n; j++) {
+	int ids[CH_COUNT];
+	int n = charac_list(flag, ids);
+
+	for (int j = 0; j < n; j++) {
 		const struct charac_info *in = charac_info(ids[j]);
-		if (isnan(amin[j]) && isnan(bmin[j]))
+		int id = ids[j];
+		if (isnan(amin[id]) && isnan(bmin[id]))
 			continue;
 		snprintf(label, sizeof label, "%s min", in->name);
-		row(b, label, in->unit, amin[j], bmin[j], dec_of(ids[j]));
+		row(b, label, in->unit, amin[id], bmin[id], dec_of(id));
 		snprintf(label, sizeof label, "%s max", in->name);
-		row(b, label, in->unit, amax[j], bmax[j], dec_of(ids[j]));
+		row(b, label, in->unit, amax[id], bmax[id], dec_of(id));
 	}
 }
 
 static void print_sides(struct strbuf *b, const struct design *a, const struct side *x,
                         const struct side *y)
 {
+	int ids[CH_COUNT];
+	int n = charac_list(CF_CMP_DESIGN, ids);
+
 	sb_add(b, "statics at design\n");
-	for (size_t j = 0; j < N(statics_ids); j++) {
-		const struct charac_info *in = charac_info(statics_ids[j]);
-		if (!isnan(x->statics[j]) || !isnan(y->statics[j]))
-			row(b, in->name, in->unit, x->statics[j], y->statics[j], dec_of(statics_ids[j]));
+	for (int j = 0; j < n; j++) {
+		const struct charac_info *in = charac_info(ids[j]);
+		int id = ids[j];
+		if (!isnan(x->statics[id]) || !isnan(y->statics[id]))
+			row(b, in->name, in->unit, x->statics[id], y->statics[id], dec_of(id));
 	}
 	row(b, "tie-rod", "mm", x->tie_rod, y->tie_rod, 3);
 	sb_printf(b, "over wheel travel %g to %g step %g mm, rack 0\n", a->travel.from,
 	          a->travel.to, a->travel.step);
-	ranges(b, travel_ids, N(travel_ids), x->tmin, x->tmax, y->tmin, y->tmax);
+	ranges(b, CF_CMP_TRAVEL, x->tmin, x->tmax, y->tmin, y->tmax);
 	row(b, "unsolved poses", "", (double)x->tfail, (double)y->tfail, 0);
 	sb_printf(b, "over rack travel %g to %g step %g mm, travel 0\n", a->rack.from,
 	          a->rack.to, a->rack.step);
-	ranges(b, rack_ids, N(rack_ids), x->rmin, x->rmax, y->rmin, y->rmax);
+	ranges(b, CF_CMP_RACK, x->rmin, x->rmax, y->rmin, y->rmax);
 	row(b, "unsolved poses", "", (double)x->rfail, (double)y->rfail, 0);
 	sb_add(b, "at full left lock (each design's own turn-radius; Ackermann % by angle)\n");
-	for (int i = 0; i < LOCK_N; i++)
+	for (size_t i = 0; i < LOCK_N; i++)
 		row(b, lock_rows[i].label, lock_rows[i].unit, x->lock[i], y->lock[i], lock_rows[i].dec);
 	sb_add(b, "cost, both under the first design's weights (help cost)\n");
 	row(b, "cost", "", x->cost[0], y->cost[0], 6);

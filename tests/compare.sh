@@ -24,7 +24,7 @@ hp() { "$HARDPOINT" "$@"; }
 # joined by _, units dropped).
 rows() {
 	awk '/^statics/ { s = "statics" } /^over wheel/ { s = "travel" } /^over rack/ { s = "rack" }
-		/^at full/ { s = "lock" }
+		/^at full/ { s = "lock" } /^cost,/ { s = "cost" }
 		/^  / { n = NF; lab = $1; for (i = 2; i <= n - 3; i++) if ($i !~ /^(deg|mm|%)$/) lab = lab "_" $i
 			print s ":" lab, $(n - 2), $(n - 1), $n }' "$1"
 }
@@ -57,7 +57,8 @@ expected() {
 agree() {
 	awk -v col="$2" 'function tol(v,  f) { split(v, f, "."); return 0.51 * 10 ^ -length(f[2]) }
 		FILENAME == ARGV[1] { want[$1] = $2; next }
-		$col == "-" || !($1 in want) { next }
+		$col == "-" { next }
+		!($1 in want) { if ($1 !~ /^cost:/) { bad = 1; print "# " $1 ": no independent value" }; next }
 		{ k++; d = $col - want[$1]; if (d < 0) d = -d
 		  if (d > tol($col) + tol(want[$1])) { bad = 1; print "# " $1 ": printed " $col ", expected " want[$1] } }
 		END { print "# " k " rows checked"; exit bad || k < 25 }' "$3" "$1"
@@ -85,6 +86,15 @@ for pair in "preset peugeot405:sports" "preset suv:suv-optimized"; do
 	ok $? "$setup: statics, ranges and lock agree with show statics, the sweeps and steer lock"
 	agree rows 3 want.b
 	ok $? "$other: statics, ranges and lock agree with show statics, the sweeps and steer lock"
+	for sec in travel rack; do
+		f=$([ $sec = travel ] && echo tr || echo rk)
+		hp --csv -c "$setup; sweep $sec $([ $sec = travel ] && echo "$tr" || echo "$rk"); export csv -" 2>/dev/null |
+			head -1 | tr , '\n' | sed 's/_\(mm\|deg\)$//' >cols
+		awk -v sec=$sec -F'[: ]' '$1 == sec && $2 ~ /_min$/ { sub(/_min$/, "", $2); print $2 }' rows >order
+		awk 'FILENAME == ARGV[1] { at[$1] = NR; next } { if (!($1 in at) || at[$1] <= last) bad = 1; last = at[$1] }
+			END { exit bad || FNR < 5 }' cols order
+		ok $? "$setup: the $sec ranges come in the sweep CSV's column order (the table's)"
+	done
 done
 
 hp -c 'preset sports; save sports.hp' && hp -c 'compare sports.hp' >file && hp -c 'compare preset sports' >pre

@@ -441,6 +441,31 @@ static void check_concepts(const char *man_presets)
 	free(mt);
 }
 
+/* help/compare.txt lists the characteristics of each part of `compare`,
+ * as the table's CF_CMP_* flags make it (compare.c): one line each, the
+ * names in table order. */
+static void check_compare_rows(void)
+{
+	static const struct { unsigned flag; const char *part; } parts[] = {
+		{ CF_CMP_DESIGN, "at design" },
+		{ CF_CMP_TRAVEL, "over wheel travel" },
+		{ CF_CMP_RACK, "over rack travel" },
+	};
+	char *text = read_src("help", "compare", ".txt");
+
+	for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++) {
+		int ids[CH_COUNT], n = charac_list(parts[i].flag, ids);
+		char names[400] = "", want[512];
+		for (int j = 0; j < n; j++)
+			snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s",
+			         j ? " " : "", charac_info(ids[j])->name);
+		snprintf(want, sizeof want, "\n        %s\n", names);
+		tap_ok(n > 0 && text && strstr(text, want), "help/compare.txt lists compare's rows %s: %s",
+		       parts[i].part, names);
+	}
+	free(text);
+}
+
 /* The limits of the command language, as cmd.h and script.h set them, are
  * the ones help/files.txt and hardpoint(5) state. */
 static void check_limits(const char *man5)
@@ -630,6 +655,7 @@ int main(void)
 	check_topic_files();
 	check_manual();
 	check_kinds();
+	check_compare_rows();
 	check_examples();
 	return tap_done();
 }
