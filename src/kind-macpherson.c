@@ -121,6 +121,7 @@ static const char *const mac_aliases[] = { "strut", NULL };
 const struct kind kind_macpherson = {
 	.name = "macpherson",
 	.aliases = mac_aliases,
+	.title = "MacPherson strut",
 	.summary = "MacPherson strut: lower arm D-E-A, strut C-C0, tie rod B-B0",
 	.used = MAC_POINTS | KIND_ACCESSORY_POINTS,
 	.required = MAC_POINTS,

@@ -167,6 +167,7 @@ static const char *const dw_aliases[] = { "double-wishbone", "dw", NULL };
 const struct kind kind_wishbone = {
 	.name = "wishbone",
 	.aliases = dw_aliases,
+	.title = "double wishbone",
 	.summary = "double wishbone: lower arm D-E-A, upper arm (F-G or C0) to C, tie rod B-B0",
 	.used = DW_REQUIRED | BIT(PT_F) | BIT(PT_G) | KIND_ACCESSORY_POINTS,
 	.required = DW_REQUIRED,

@@ -16,6 +16,7 @@ struct equiv_ctx;
 struct kind {
 	const char *name;              /* "macpherson": type, save files, help topic */
 	const char *const *aliases;    /* other accepted names, NULL-terminated */
+	const char *title;             /* "MacPherson strut": its name in prose (--help) */
 	const char *summary;           /* one line for statics */
 	int bodies, revolute, prismatic, universal, spherical; /* eq. 3-2 */
 	unsigned used, required;       /* bit masks over enum geom_pt */

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "cmd.h"
+#include "kind.h"
 #include "config.h"
 #include "preset.h"
 #include "repl.h"
@@ -93,9 +94,12 @@ static int finish_stdout(int rc)
 
 static void usage(FILE *f)
 {
-	fprintf(f,
-	        "Usage: hardpoint [OPTION]... [FILE]...\n"
-	        "Kinematics of MacPherson and double-wishbone front suspensions and their steering.\n"
+	fprintf(f, "Usage: hardpoint [OPTION]... [FILE]...\n"
+	           "Kinematics of automotive front suspensions (");
+	for (int k = 0; k < GEOM_NKINDS; k++)
+		fprintf(f, "%s%s", k ? k + 1 < GEOM_NKINDS ? ", " : " or " : "",
+		        kind_get((enum geom_kind)k)->title);
+	fprintf(f, ")\nand their rack-and-pinion steering.\n"
 	        "\n"
 	        "With no FILE, -f or -c: an interactive session if standard input is a terminal,\n"
 	        "else the commands on standard input.  Starts on the Peugeot 405 preset.\n"

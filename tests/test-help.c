@@ -144,6 +144,30 @@ static char *man_section(const char *man, const char *name)
 	return s;
 }
 
+/* The text of text from the end of mark up to the first stop after it,
+ * with every run of white space made one space, as a new string; NULL if
+ * mark is not there. */
+static char *prose(const char *text, const char *mark, const char *stop)
+{
+	const char *p = text ? strstr(text, mark) : NULL, *end;
+	char *s, *w;
+
+	if (!p)
+		return NULL;
+	p += strlen(mark);
+	end = strstr(p, stop);
+	if (!end)
+		end = p + strlen(p);
+	s = w = malloc((size_t)(end - p) + 1);
+	for (; p < end; p++)
+		if (!strchr(" \t\n", *p))
+			*w++ = *p;
+		else if (w > s && w[-1] != ' ')
+			*w++ = ' ';
+	*w = '\0';
+	return s;
+}
+
 /* ---- the command layer, with a sink that keeps what it is told ---- */
 
 struct capture { struct strbuf out, err; int nerr; };
@@ -221,25 +245,42 @@ static int is_concept(const char *name)
 
 /* Where prose names the topologies, it names the registry's: a help topic
  * per kind, its name in the usage of `type` (in registry order) and in
- * the man page.  (The TUI's t key cycles the registry and names none.) */
+ * the man page, and its title in the README's "What it is", the man
+ * page's NAME line and the first paragraph of its DESCRIPTION.  (The
+ * TUI's t key cycles the registry and names none; --help prints the
+ * titles from the registry.) */
 static void check_kinds(void)
 {
 	int amb;
 	const struct cmd *c = cmd_find("type", &amb);
 	char want[256] = "type [";
 	char *man = read_src("man", "hardpoint", ".1");
+	char *readme = read_src(".", "README", ".md");
+	char *what = prose(readme, "\n## What it is\n\n", "\n\n");
+	char *mname = prose(man, "\n.SH NAME\n", "\n.SH");
+	char *mdesc = prose(man, "\n.SH DESCRIPTION\n", "\n.PP");
 
 	for (int k = 0; k < GEOM_NKINDS; k++) {
 		const char *name = kind_name((enum geom_kind)k);
+		const char *title = kind_get((enum geom_kind)k)->title;
 		char *text = read_src("help", name, ".txt");
 		tap_ok(text != NULL, "topology %s has its help topic help/%s.txt", name, name);
 		tap_ok(man && strstr(man, name), "the man page names topology %s", name);
+		tap_ok(title && what && strstr(what, title),
+		       "README.md's 'What it is' names topology %s as '%s'", name, title);
+		tap_ok(title && mname && strstr(mname, title), "the man page's NAME names '%s'", title);
+		tap_ok(title && mdesc && strstr(mdesc, title),
+		       "the man page's DESCRIPTION names '%s' in its first paragraph", title);
 		free(text);
 		snprintf(want + strlen(want), sizeof want - strlen(want), "%s%s", k ? "|" : "", name);
 	}
 	tap_ok(c && strncmp(c->usage, want, strlen(want)) == 0 && c->usage[strlen(want)] == ' ',
 	       "type's usage lists the registry's topologies: %s", c ? c->usage : "no type command");
 	free(man);
+	free(readme);
+	free(what);
+	free(mname);
+	free(mdesc);
 }
 
 /* help NAME through the command layer prints the topic, usage first. */
