@@ -1,7 +1,8 @@
 /* test-equiv.c - the other topology built as an equivalent design.
  *
- * On every preset, both ways (the preset's own kind to the other, and the
- * built design back again): the built upper link satisfies its velocity
+ * On every preset, to every other kind whose registry entry can build
+ * its equivalent (.equiv), and back again when the preset's kind can be
+ * built too: the built upper link satisfies its velocity
  * constraints under the source's motion (checked here by hand from the
  * constraint definitions), the two mechanisms' solved velocity states
  * agree to 1e-9, central differences of both solved mechanisms agree,
@@ -29,8 +30,6 @@ static int load_geom(const char *name, struct geom *g)
 	return rc;
 }
 
-static const char *other(enum geom_kind k) { return kind_name(k == GEOM_MACPHERSON ? GEOM_WISHBONE : GEOM_MACPHERSON); }
-
 static int design_state(const struct geom *g, struct rig *r, struct pose *p, struct vstate *s)
 {
 	return solve_setup(r, g, &veh, NULL) == SOLVE_OK && solve_pose(r, 0, 0, NULL, p) == SOLVE_OK &&
@@ -43,21 +42,70 @@ static double line_dist(vec3 x, vec3 q, vec3 k)
 	return v3_norm(v3_sub(d, v3_scale(k, v3_dot(d, k))));
 }
 
-/* The built upper link under the source's velocity state s: for a
- * wishbone, C's velocity is normal to the pivot axis and to the arm; for
- * a strut, the upright point at C0 moves along the strut axis C-C0. */
-static double link_violation(const struct geom *b, const struct vstate *s)
+/* Each kind's own link, checked here independently of the solver and of
+ * the construction: the built link under the source's velocity state s
+ * (relative: 0 when it moves with the source's upright), and its joint
+ * at a solved pose c of the built design b (mm). */
+struct equiv_test {
+	double (*moves)(const struct geom *b, const struct vstate *s);
+	double (*joint)(const struct geom *b, const struct chain *c);
+};
+
+/* A wishbone: C's velocity is normal to the pivot axis and to the arm. */
+static double dw_moves(const struct geom *b, const struct vstate *s)
 {
 	const vec3 *p = b->pt;
-	if (b->kind == GEOM_WISHBONE) {
-		vec3 v = vel_point(s, p[PT_C]), e = v3_unit(v3_sub(p[PT_G], p[PT_F]));
-		vec3 foot = v3_axpy(p[PT_F], v3_dot(v3_sub(p[PT_C], p[PT_F]), e), e);
-		return fmax(fabs(v3_dot(v, e)), fabs(v3_dot(v, v3_unit(v3_sub(p[PT_C], foot))))) /
-		       v3_norm(v);
-	} else {
-		vec3 v = vel_point(s, p[PT_C0]), u = v3_unit(v3_sub(p[PT_C0], p[PT_C]));
-		return v3_norm(v3_cross(v, u)) / v3_norm(v);
-	}
+	vec3 v = vel_point(s, p[PT_C]), e = v3_unit(v3_sub(p[PT_G], p[PT_F]));
+	vec3 foot = v3_axpy(p[PT_F], v3_dot(v3_sub(p[PT_C], p[PT_F]), e), e);
+	return fmax(fabs(v3_dot(v, e)), fabs(v3_dot(v, v3_unit(v3_sub(p[PT_C], foot))))) / v3_norm(v);
+}
+
+/* A wishbone: C stays on its circle about F-G. */
+static double dw_joint(const struct geom *b, const struct chain *c)
+{
+	const vec3 *p = b->pt;
+	vec3 f = p[PT_F], u = v3_unit(v3_sub(p[PT_G], f));
+	return fmax(fabs(line_dist(c->C, f, u) - line_dist(p[PT_C], f, u)),
+	            fabs(v3_dot(v3_sub(c->C, p[PT_C]), u)));
+}
+
+/* A strut: the upright point at C0 moves along the strut axis C-C0. */
+static double mac_moves(const struct geom *b, const struct vstate *s)
+{
+	const vec3 *p = b->pt;
+	vec3 v = vel_point(s, p[PT_C0]), u = v3_unit(v3_sub(p[PT_C0], p[PT_C]));
+	return v3_norm(v3_cross(v, u)) / v3_norm(v);
+}
+
+/* A strut: C0 stays on the strut axis through C, turned with the upright. */
+static double mac_joint(const struct geom *b, const struct chain *c)
+{
+	const vec3 *p = b->pt;
+	vec3 u = m3_apply(c->M, v3_unit(v3_sub(p[PT_C0], p[PT_C])));
+	return line_dist(p[PT_C0], c->C, u);
+}
+
+/* A kind that can be built (.equiv) needs its check here; test_equiv_tests
+ * says so. */
+static const struct equiv_test equiv_tests[GEOM_NKINDS] = {
+	[GEOM_MACPHERSON] = { mac_moves, mac_joint },
+	[GEOM_WISHBONE] = { dw_moves, dw_joint },
+};
+
+static int buildable(int k) { return kind_get((enum geom_kind)k)->equiv != NULL; }
+
+static void test_equiv_tests(void)
+{
+	for (int k = 0; k < GEOM_NKINDS; k++)
+		if (buildable(k))
+			tap_ok(equiv_tests[k].moves && equiv_tests[k].joint,
+			       "%s: the test has an independent check of its built link",
+			       kind_name((enum geom_kind)k));
+}
+
+static double link_violation(const struct geom *b, const struct vstate *s)
+{
+	return equiv_tests[b->kind].moves ? equiv_tests[b->kind].moves(b, s) : INFINITY;
 }
 
 /* d P / d travel by central differences of solved poses (h = 0.01 mm). */
@@ -157,14 +205,8 @@ static void check_grid(const char *label, const struct geom *b)
 			e = fmax(e, fabs(v3_dist(c->A, p[PT_E]) - lae));
 			e = fmax(e, fabs(v3_dist(c->B, b0) - ltie));
 			e = fmax(e, fabs(v3_dist(c->A, c->C) - v3_dist(p[PT_A], p[PT_C])));
-			if (b->kind == GEOM_WISHBONE) {
-				vec3 f = p[PT_F], u = v3_unit(v3_sub(p[PT_G], f));
-				e = fmax(e, fabs(line_dist(c->C, f, u) - line_dist(p[PT_C], f, u)));
-				e = fmax(e, fabs(v3_dot(v3_sub(c->C, p[PT_C]), u)));
-			} else {
-				vec3 u = m3_apply(c->M, v3_unit(v3_sub(p[PT_C0], p[PT_C])));
-				e = fmax(e, line_dist(p[PT_C0], c->C, u));
-			}
+			e = fmax(e, equiv_tests[b->kind].joint ? equiv_tests[b->kind].joint(b, c)
+			                                         : INFINITY);
 		}
 	tap_ok(ok > 0 && failed < 1000 && e <= 1e-9,
 	       "%s: %d poses hold their joints (%.1e mm), %d carry a status", label, ok, e, failed);
@@ -188,10 +230,14 @@ static int one_way(const char *label, const struct geom *a, enum geom_kind to, s
 	return 1;
 }
 
+/* Every preset to every other kind that can be built, and back to the
+ * preset's own kind when it can be built too; every buildable kind is
+ * built from some preset. */
 static void test_presets(void)
 {
 	size_t n;
 	const struct preset *t = preset_table(&n);
+	int built[GEOM_NKINDS] = { 0 };
 
 	for (size_t i = 0; i < n; i++) {
 		struct geom a, b, c;
@@ -200,12 +246,25 @@ static void test_presets(void)
 			tap_ok(0, "%s loads", t[i].name);
 			continue;
 		}
-		snprintf(label, sizeof label, "%s -> %s", t[i].name, other(a.kind));
-		if (!one_way(label, &a, (enum geom_kind)kind_find(other(a.kind)), &b))
-			continue;
-		snprintf(label, sizeof label, "%s -> %s -> back", t[i].name, other(a.kind));
-		one_way(label, &b, a.kind, &c);
+		for (int to = 0; to < GEOM_NKINDS; to++) {
+			const char *name = kind_name((enum geom_kind)to);
+			if (to == (int)a.kind || !buildable(to))
+				continue;
+			snprintf(label, sizeof label, "%s -> %s", t[i].name, name);
+			if (!one_way(label, &a, (enum geom_kind)to, &b))
+				continue;
+			built[to]++;
+			if (!buildable(a.kind))
+				continue;
+			snprintf(label, sizeof label, "%s -> %s -> back", t[i].name, name);
+			if (one_way(label, &b, a.kind, &c))
+				built[a.kind]++;
+		}
 	}
+	for (int k = 0; k < GEOM_NKINDS; k++)
+		if (buildable(k))
+			tap_ok(built[k] > 0, "%s: built from the presets %d times", kind_name((enum geom_kind)k),
+			       built[k]);
 }
 
 /* The free choices move the built points and keep the velocity state. */
@@ -249,6 +308,7 @@ static void test_free_choices(void)
 int main(void)
 {
 	vehicle_init(&veh);
+	test_equiv_tests();
 	test_presets();
 	test_free_choices();
 	return tap_done();
