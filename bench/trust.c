@@ -11,7 +11,7 @@
  * (xtol 1e-2 mm, ftol 1e-9); "before" is slsqp,noelim,nopolish,noexplore,loose,
  * the default before issue 15.  Bounds-only
  * methods skip constrained tasks.  The best cost is the lowest of every run and of a
- * global run of GLOBAL_EVALS (20000) evaluations from the preset.  A run
+ * global run of GLOBAL_EVALS (200000) cost evaluations from the preset.  A run
  * succeeds within 1 % of the best.  Times are wall clock, each run alone;
  * the machine is shared, so compare columns of one run only.  Figures
  * only; nothing here passes or fails. */
@@ -146,7 +146,7 @@ int main(int argc, char **argv)
 {
 	static struct method m[METHODS_MAX] = { { "default", NULL, { 0 }, { 0 }, 0 } };
 	int nm = 1, n = 20;
-	long gevals = 20000;
+	long gevals = 200000;
 	const char *only = NULL;
 
 	for (int i = 1; i + 1 < argc; i += 2) {

@@ -121,11 +121,14 @@ static void print_optimality(struct session *s, const struct optim_result *r)
 		session_out(s, "optimality: not measured (stopped)\n");
 		return;
 	}
+	if (r->exhausted)
+		session_out(s, "optimality: NOT converged: the evaluation budget (maxeval) is used up; "
+		            "run optimize again or raise maxeval\n");
 	if (!isnan(r->pgrad))
 		session_out(s, "optimality: projected gradient %.3g per mm (%s)\n", r->pgrad,
 		            r->pgrad <= GAIN_SMALL * fmax(fabs(r->cost), 1e-12) ? "small"
 		                                                                 : "NOT small: not a local optimum");
-	if (isnan(r->optimality))
+	if (isnan(r->optimality) || r->exhausted)
 		return;
 	if (r->optimality <= GAIN_SMALL)
 		session_out(s, "optimality: a restart from the result gains %.2g of it (small: a local optimum)\n",

@@ -41,6 +41,15 @@ int optim_collect(struct ctx *c, const struct design *d)
 	return c->n;
 }
 
+/* A range metric's sweep values at d, as changes from the first (-1: cannot). */
+static int range_values(const struct design *d, const struct steer_rig *sr, int metric, double *y)
+{
+	int n = metric_range_values(d, sr, metric, y, EPI_MAX);
+	for (int i = n - 1; i >= 0; i--)
+		y[i] -= y[0];
+	return n;
+}
+
 int optim_epi_values(const struct ctx *c, const struct design *d, const struct steer_rig *sr, double *y)
 {
 	const struct objective *ob = &c->o->obj;
@@ -52,34 +61,61 @@ int optim_epi_values(const struct ctx *c, const struct design *d, const struct s
 			y[n + i] = -y[i];
 		return n < 0 ? -1 : 2 * n;
 	}
-	n = metric_range_values(d, sr, ob->metric, y, EPI_MAX);
-	for (int i = n - 1; i >= 0; i--) /* the range of the changes from the first */
-		y[i] -= y[0];
-	return n;
+	return range_values(d, sr, ob->metric, y); /* the range of the changes from the first */
+}
+
+/* Add two variables over [-span, span], span from values y of d. */
+static int add_pair(struct ctx *c, const double *y, int n)
+{
+	double big = 0;
+	for (int i = 0; i < n; i++)
+		big = fmax(big, fabs(y[i]));
+	for (int k = 0; k < 2; k++) {
+		c->lo[c->n] = -(5 * big + 1);
+		c->hi[c->n] = 5 * big + 1;
+		c->n++;
+	}
+	return c->n - 2;
+}
+
+/* The range metric a constraint bounds from above, or -1. */
+static int range_bounded(const struct constraint *k)
+{
+	const struct operand *o = k->less ? &k->lhs : &k->rhs;
+	return o->kind == OPD_METRIC && metric_is_range(o->metric) ? o->metric : -1;
+}
+
+void optim_range_setup(struct ctx *c, const struct design *d, const struct steer_rig *sr)
+{
+	for (int i = 0; i < d->prob.ncons && c->nrc < RANGE_CONS_MAX; i++) {
+		struct range_con *rc = &c->rc[c->nrc];
+		double y[EPI_MAX];
+		if ((rc->metric = range_bounded(&d->prob.cons[i])) < 0 ||
+		    (rc->n = range_values(d, sr, rc->metric, y)) <= 0)
+			continue;
+		rc->con = i;
+		rc->var = add_pair(c, y, rc->n);
+		rc->base = c->ncons;
+		c->ncons += 2 * rc->n;
+		c->nrc++;
+	}
 }
 
 int optim_epi_setup(struct ctx *c, const struct design *d, const struct steer_rig *sr)
 {
 	const struct objective *ob = &c->o->obj;
-	double y[2 * EPI_MAX], big = 0;
+	double y[2 * EPI_MAX];
 	int n;
 
 	if (!(ob->kind == OBJ_MINIMAX || (ob->kind == OBJ_METRIC && metric_is_range(ob->metric))))
 		return 0;
 	if ((n = optim_epi_values(c, d, sr, y)) < 0)
 		return -1;
-	for (int i = 0; i < n; i++)
-		big = fmax(big, fabs(y[i]));
 	c->epi = n;
 	c->epi_k = ob->kind == OBJ_MINIMAX ? 0.5 : 1;
-	c->epi_span = 5 * big + 1;
 	c->epi_base = c->ncons;
 	c->ncons += 2 * n;
-	for (int k = 0; k < 2; k++) {
-		c->lo[c->n] = -c->epi_span;
-		c->hi[c->n] = c->epi_span;
-		c->n++;
-	}
+	add_pair(c, y, n);
 	return 0;
 }
 
@@ -97,24 +133,33 @@ static double scaled(const struct ctx *c, int i, double v)
 	return (v - c->lo[i]) / (c->hi[i] - c->lo[i]);
 }
 
+/* An epigraph's lo and hi (variables v, v + 1): the values' own extremes. */
+static void pair_of(const struct ctx *c, int v, const double *y, int n, double *x)
+{
+	double lo = 0, hi = 0;
+	for (int i = 0; i < n; i++) {
+		lo = fmin(lo, y[i]);
+		hi = fmax(hi, y[i]);
+	}
+	x[v] = fmax(0, scaled(c, v, lo));
+	x[v + 1] = fmin(1, scaled(c, v + 1, hi));
+}
+
 void optim_scaled_of(const struct ctx *c, const struct design *d, double *x)
 {
 	struct steer_rig sr;
-	double y[2 * EPI_MAX], lo = 0, hi = 0;
-	int n;
+	double y[2 * EPI_MAX];
+	int ok, n;
 
 	for (int i = 0; i < c->nx; i++)
 		x[i] = scaled(c, i, v3_get(d->g.pt[c->pt[i]], c->axis[i]));
-	if (!c->epi)
+	if (!c->epi && !c->nrc)
 		return;
-	/* the epigraph's lo and hi: the values' own extremes at d */
-	if (steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL) == SOLVE_OK && (n = optim_epi_values(c, d, &sr, y)) > 0)
-		for (int i = 0; i < n; i++) {
-			lo = fmin(lo, y[i]);
-			hi = fmax(hi, y[i]);
-		}
-	x[c->nx] = fmax(0, scaled(c, c->nx, lo));
-	x[c->nx + 1] = fmin(1, scaled(c, c->nx + 1, hi));
+	ok = steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL) == SOLVE_OK;
+	if (c->epi)
+		pair_of(c, c->nx, y, ok && (n = optim_epi_values(c, d, &sr, y)) > 0 ? n : 0, x);
+	for (int k = 0; k < c->nrc; k++)
+		pair_of(c, c->rc[k].var, y, ok && (n = range_values(d, &sr, c->rc[k].metric, y)) > 0 ? n : 0, x);
 }
 
 /* The epigraph's objective and constraints at x. */
@@ -181,6 +226,40 @@ static void dep_cons(struct ctx *c, double *out)
 	out[2] = v - c->dep_hi;
 }
 
+/* A variable's value. */
+static double unscaled(const struct ctx *c, const double *x, int i)
+{
+	return c->lo[i] + x[i] * (c->hi[i] - c->lo[i]);
+}
+
+/* The range constraints at x, in epigraph form: for "range < B", the
+ * declared constraint's slot holds hi - lo - B (the range replaced by the
+ * epigraph's bound on it), and lo <= y_i <= hi follow; the true
+ * violation, of the range itself, goes to q->range_viol. */
+static void range_cons(struct ctx *c, const struct steer_rig *sr, const double *statics, struct point *q)
+{
+	q->range_viol = -INFINITY;
+	for (int k = 0; k < c->nrc; k++) {
+		const struct range_con *rc = &c->rc[k];
+		struct constraint e = c->d.prob.cons[rc->con];
+		struct operand *o = e.less ? &e.lhs : &e.rhs;
+		double y[EPI_MAX], lo = unscaled(c, q->x, rc->var), hi = unscaled(c, q->x, rc->var + 1);
+
+		q->range_viol = fmax(q->range_viol, q->cons[rc->con]);
+		if (range_values(&c->d, sr, rc->metric, y) != rc->n) {
+			for (int i = 0; i < 2 * rc->n; i++)
+				q->cons[rc->base + i] = 1e6;
+			continue;
+		}
+		for (int i = 0; i < rc->n; i++) {
+			q->cons[rc->base + 2 * i] = y[i] - hi;
+			q->cons[rc->base + 2 * i + 1] = lo - y[i];
+		}
+		*o = (struct operand){ .kind = OPD_NUMBER, .value = hi - lo };
+		q->cons[rc->con] = constraint_violation_rig(&c->d, sr, &e, statics);
+	}
+}
+
 static void evaluate(struct ctx *c, struct point *q)
 {
 	struct steer_rig sr;
@@ -190,6 +269,7 @@ static void evaluate(struct ctx *c, struct point *q)
 	optim_apply(c, q->x);
 	q->ok = 0;
 	q->f = NAN;
+	q->range_viol = c->nrc ? 1e6 : -INFINITY;
 	for (int i = 0; i < c->ncons; i++)
 		q->cons[i] = 1e6;
 	if (steer_setup(&sr, &c->d.g, &c->d.veh, &c->d.steer, NULL) != SOLVE_OK)
@@ -207,6 +287,8 @@ static void evaluate(struct ctx *c, struct point *q)
 		q->cons[i] = constraint_violation_rig(&c->d, &sr, &c->d.prob.cons[i], r.statics);
 	if (c->have_dep)
 		dep_cons(c, &q->cons[nc]);
+	if (c->nrc)
+		range_cons(c, &sr, r.statics, q);
 }
 
 static void note_best(struct ctx *c, const struct point *q)
@@ -231,6 +313,17 @@ const struct point *optim_point(struct ctx *c, const double *x)
 	for (int i = 0; i < c->ncache; i++)
 		if (memcmp(x, c->cache[i].x, (size_t)c->n * sizeof *x) == 0)
 			return &c->cache[i];
+	if (c->evals >= c->limit) {
+		q = &c->refused;
+		memcpy(q->x, x, (size_t)c->n * sizeof *x);
+		q->ok = 0;
+		q->f = NAN;
+		q->range_viol = 1e6;
+		for (int i = 0; i < c->ncons; i++)
+			q->cons[i] = 1e6;
+		c->spent = 1;
+		return q;
+	}
 	q = &c->cache[c->next];
 	c->next = (c->next + 1) % CACHE;
 	if (c->ncache < CACHE)
@@ -254,6 +347,7 @@ double optim_violation(struct ctx *c, const double *x)
 
 	for (int i = 0; i < c->ncons; i++)
 		v = fmax(v, q->cons[i]);
+	v = fmax(v, q->range_viol);
 	if (c->equality)
 		v = fmax(v, fabs(optim_tie_error(c, x)));
 	return v;

@@ -8,18 +8,21 @@
 #include "optim-opts.h"
 
 #define EPI_MAX 64      /* sweep values of a range or min-max objective */
-#define VAR_MAX (PT_COUNT * 3 + 2)
+#define RANGE_CONS_MAX 4 /* range constraints in epigraph form; more stay as written */
+#define VAR_MAX (PT_COUNT * 3 + 2 + 2 * RANGE_CONS_MAX)
 #define FEAS_TOL 1e-6
 #define CACHE 64
 /* constraints of a point: the declared ones; with the tie rod eliminated
  * its length shortfall and the dependent coordinate's bounds; with an
- * epigraph objective, lo <= y_i <= hi for each sweep value */
-#define CONS_MAX (CONSTRAINT_MAX + 3 + 4 * EPI_MAX)
+ * epigraph objective, lo <= y_i <= hi for each sweep value; the same for
+ * each range constraint */
+#define CONS_MAX (CONSTRAINT_MAX + 3 + 4 * EPI_MAX + 2 * EPI_MAX * RANGE_CONS_MAX)
 
 struct point {
 	double x[VAR_MAX];
 	double f;                /* the objective (penalties included) */
 	double cons[CONS_MAX];   /* each constraint's violation, <= 0 holds */
+	double range_viol;       /* the range constraints' own largest violation */
 	int ok;                  /* the cost grid could be evaluated */
 };
 
@@ -32,10 +35,19 @@ struct ctx {
 	double lo[VAR_MAX], hi[VAR_MAX];
 	/* Epigraph: a range or min-max objective over sweep values y (non-smooth)
 	 * is minimised as epi_k (hi - lo) under lo <= y_i <= hi, with lo and hi
-	 * two more variables, scaled over [-epi_span, epi_span]. */
+	 * two more variables, scaled over +-(5 max |y| + 1) at the start. */
 	int epi;
-	double epi_k, epi_span;
+	double epi_k;
 	int epi_base;                /* the first epigraph constraint */
+	/* A declared constraint "range < B" (a range metric on the smaller
+	 * side: max - min over the travel sweep, not smooth) is held in the
+	 * same form: hi - lo < B, lo <= y_i <= hi, lo and hi two more
+	 * variables.  Its own value still decides feasibility. */
+	int nrc;
+	struct range_con {
+		int con, metric, n;      /* the declared constraint, its metric, its sweep values */
+		int var, base;           /* its lo variable (hi is next), its first y constraint */
+	} rc[RANGE_CONS_MAX];
 	double tie0;                 /* tie-rod length at the start */
 	int have_dep;                /* keep-tie-rod by elimination (problem.h) */
 	struct tie_dep dep;
@@ -43,10 +55,17 @@ struct ctx {
 	int ncons;                   /* entries of point.cons in use */
 	int equality;                /* keep-tie-rod as an NLopt equality */
 	long evals;
+	long limit;                  /* evaluations the current run may reach */
+	int spent;                   /* a point was refused: the limit is reached */
+	struct point refused;        /* what optim_point gives then */
 	double best, last_report;
 	int have_best, start, stopped, best_start, nstarts;
 	struct design best_d;
 	void *nl;                    /* the running NLopt problem (optim.c's) */
+	int watch;                   /* a bound-flip restart's coordinate, or -1 */
+	double watch_from;           /* its scaled value before the flip */
+	int watch_iters;             /* iterations in a row it has been back there */
+	int retreats;                /* bound-flip restarts ended heading back */
 	struct point cache[CACHE];   /* recent points */
 	int ncache, next;
 };
@@ -57,7 +76,9 @@ int optim_collect(struct ctx *c, const struct design *start);
 void optim_apply(struct ctx *c, const double *x);
 void optim_scaled_of(const struct ctx *c, const struct design *d, double *x);
 /* Everything at x, cached; a new point counts one evaluation, keeps the
- * best feasible design and asks the stop callback. */
+ * best feasible design and asks the stop callback.  Once c->limit
+ * evaluations are made a new point is not evaluated: it is refused (not
+ * ok, objective NaN, every constraint broken) and c->spent set. */
 const struct point *optim_point(struct ctx *c, const double *x);
 /* Largest violation at x, the tie-rod equality included. */
 double optim_violation(struct ctx *c, const double *x);
@@ -67,6 +88,10 @@ void optim_report(struct ctx *c, double f, double viol, int force);
  * others): two more variables and their constraints.  -1 if the sweep
  * values cannot be computed at d. */
 int optim_epi_setup(struct ctx *c, const struct design *d, const struct steer_rig *sr);
+/* Set up the range constraints' epigraphs (after optim_epi_setup): two
+ * variables and 2 n constraints each.  One whose sweep cannot be solved
+ * at d stays as written. */
+void optim_range_setup(struct ctx *c, const struct design *d, const struct steer_rig *sr);
 /* The epigraph's sweep values at design d (n or -1). */
 int optim_epi_values(const struct ctx *c, const struct design *d, const struct steer_rig *sr, double *y);
 /* The objective's value for design d, and its cost evaluation. */

@@ -15,7 +15,7 @@ struct objective { enum objective_kind kind; int metric; int charac; };
 struct optim_opts {
 	int global;        /* multi-start */
 	int starts;        /* global: number of local runs */
-	long maxeval;      /* total evaluation budget */
+	long maxeval;      /* cost evaluations, over every start and restart */
 	double xtol;       /* mm: stop when every coordinate moves less */
 	double ftol;       /* relative cost change to stop at */
 	const char *algo;  /* "slsqp", "cobyla", "bobyqa", "sbplx" */

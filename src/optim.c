@@ -3,6 +3,7 @@
 #include "optim.h"
 #include "optim-eval.h"
 
+#include <limits.h>
 #include <nlopt.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,7 +21,7 @@ void optim_opts_init(struct optim_opts *o)
 {
 	memset(o, 0, sizeof *o);
 	o->starts = 8;
-	o->maxeval = 3000;
+	o->maxeval = 100000;
 	o->xtol = 1e-4;
 	o->ftol = 1e-14;
 	o->algo = "slsqp";
@@ -28,6 +29,26 @@ void optim_opts_init(struct optim_opts *o)
 	o->polish = 1;
 	o->explore = 1;
 	o->obj.kind = OBJ_COST;
+}
+
+/* A bound-flip restart (explore) gone back: its coordinate has been
+ * within RETREAT of its range from the bound it was flipped from at
+ * RETREAT_ITERS iterations (gradient points) in a row.  (A first step
+ * may overshoot back and then go on into the other basin.) */
+#define RETREAT 0.02
+#define RETREAT_ITERS 3
+static int retreating(struct ctx *c, const double *x, int iteration)
+{
+	if (c->watch < 0 || !iteration)
+		return 0;
+	if (fabs(x[c->watch] - c->watch_from) >= RETREAT) {
+		c->watch_iters = 0;
+		return 0;
+	}
+	if (++c->watch_iters < RETREAT_ITERS)
+		return 0;
+	c->retreats++;
+	return 1;
 }
 
 /* NLopt's view: forward differences of the objective, n + 1 points per
@@ -40,7 +61,7 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
 
 	if (isnan(f0))
 		f0 = 1e12;
-	if (c->stopped) {
+	if (c->stopped || c->spent || retreating(c, x, grad != NULL)) {
 		nlopt_force_stop(c->nl);
 		return f0;
 	}
@@ -48,7 +69,7 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
 		memcpy(xs, x, n * sizeof *x);
 		for (unsigned i = 0; i < n; i++) {
 			double h = x[i] + FD_STEP <= 1 ? FD_STEP : -FD_STEP, f;
-			if (c->stopped) {
+			if (c->stopped || c->spent) {
 				grad[i] = 0;
 				continue;
 			}
@@ -72,7 +93,7 @@ static void cons_all(unsigned m, double *result, unsigned n, const double *x, do
 	if (grad) {
 		memcpy(xs, x, n * sizeof *x);
 		memset(grad, 0, (size_t)m * n * sizeof *grad);
-		for (unsigned i = 0; i < n && !c->stopped; i++) {
+		for (unsigned i = 0; i < n && !c->stopped && !c->spent; i++) {
 			double h = x[i] + FD_STEP <= 1 ? FD_STEP : -FD_STEP;
 			const struct point *q;
 			xs[i] = x[i] + h;
@@ -134,7 +155,7 @@ static const char *reason_of(nlopt_result r, int stopped)
 	}
 }
 
-static nlopt_opt make_opt(struct ctx *c, nlopt_algorithm alg, long budget)
+static nlopt_opt make_opt(struct ctx *c, nlopt_algorithm alg)
 {
 	nlopt_opt opt = nlopt_create(alg, (unsigned)c->n);
 	double lb[VAR_MAX], ub[VAR_MAX], xt[VAR_MAX], step[VAR_MAX];
@@ -149,7 +170,9 @@ static nlopt_opt make_opt(struct ctx *c, nlopt_algorithm alg, long budget)
 	nlopt_set_upper_bounds(opt, ub);
 	nlopt_set_xtol_abs(opt, xt);
 	nlopt_set_ftol_rel(opt, c->o->ftol);
-	nlopt_set_maxeval(opt, (int)(budget < 1 ? 1 : budget));
+	/* the budget is optim_point's; NLopt's own count (of calls, cached
+	 * points too) is only a guard against a method that stops moving */
+	nlopt_set_maxeval(opt, (int)fmin(1e9, 10.0 * (double)(c->limit - c->evals) + 100));
 	nlopt_set_initial_step(opt, step);
 	nlopt_set_min_objective(opt, objective, c);
 	if (c->ncons > 0) {
@@ -163,19 +186,25 @@ static nlopt_opt make_opt(struct ctx *c, nlopt_algorithm alg, long budget)
 	return opt;
 }
 
-/* One local run from x (overwritten with its end point); the stop
- * callback is polled at every point. */
-static nlopt_result local_run(struct ctx *c, nlopt_algorithm alg, double *x, long budget)
+/* One local run from x (overwritten with its end point) of at most
+ * limit evaluations in all (c->evals counts them); the stop callback is
+ * polled at every point. */
+static nlopt_result local_run(struct ctx *c, nlopt_algorithm alg, double *x, long limit)
 {
-	nlopt_opt opt = make_opt(c, alg, budget);
+	nlopt_opt opt;
 	nlopt_result r;
 	double f;
 
+	c->limit = limit;
+	c->spent = 0;
+	if (c->evals >= limit)
+		return NLOPT_MAXEVAL_REACHED;
+	opt = make_opt(c, alg);
 	c->nl = opt;
 	r = nlopt_optimize(opt, x, &f);
 	c->nl = NULL;
 	nlopt_destroy(opt);
-	return r;
+	return c->spent ? NLOPT_MAXEVAL_REACHED : r;
 }
 
 /* A deterministic pseudo-random start around x0: start k moves each
@@ -192,6 +221,8 @@ static void random_start(double *x, const double *x0, int n, int k, unsigned *se
 	}
 }
 
+/* The starts share the budget: each may use its part of what the ones
+ * before it left. */
 static nlopt_result run_starts(struct ctx *c, nlopt_algorithm alg, const double *x0, long budget)
 {
 	const struct optim_opts *o = c->o;
@@ -206,7 +237,7 @@ static nlopt_result run_starts(struct ctx *c, nlopt_algorithm alg, const double 
 			memcpy(x, x0, (size_t)c->n * sizeof *x);
 		else
 			random_start(x, x0, c->n, c->start, &seed);
-		r = local_run(c, alg, x, budget);
+		r = local_run(c, alg, x, c->evals + (budget - c->evals) / (starts - c->start));
 		if (c->start == 0 || c->best_start == c->start)
 			best_r = r; /* the reason of the run that found the best */
 	}
@@ -221,22 +252,32 @@ static double polish(struct ctx *c, nlopt_algorithm alg, long budget, int *runs)
 {
 	double gain = NAN;
 
-	for (*runs = 0; *runs < POLISH_MAX && c->have_best && !c->stopped; (*runs)++) {
+	for (*runs = 0; *runs < POLISH_MAX && c->have_best && !c->stopped && c->evals < budget; (*runs)++) {
 		double x[VAR_MAX], before = c->best;
 		optim_scaled_of(c, &c->best_d, x);
 		local_run(c, alg, x, budget);
 		gain = (before - c->best) / fmax(fabs(before), 1e-300);
-		if (gain < POLISH_GAIN)
+		if (gain < POLISH_GAIN) {
+			(*runs)++;
 			return gain;
+		}
 	}
 	return gain;
 }
 
-/* From the best design, each free coordinate that ended on a bound is
- * moved to its other bound and the local method run again: a tie rod
- * swung forward and one swung back are two basins no local method
- * crosses.  At most EXPLORE_MAX runs; the best result is kept. */
-#define EXPLORE_MAX 4
+/* From the best design, each fore-aft (x) coordinate of a tie-rod end
+ * (B, B0) that ended on a bound is moved to its other bound and the local
+ * method run again: a tie rod swung forward and one swung back are two
+ * basins no local method crosses.  A restart whose coordinate stays back
+ * within RETREAT of the bound it left is heading for the basin it came
+ * from, and is ended there (the points it evaluated still count).  Both
+ * rules are measured on the trust benchmark (help optimize): every
+ * restart that gained was one of B0.x, and it stayed at least 0.06 of its
+ * range away from the bound it left but for a first step; restarts of
+ * other coordinates (the SUV's B.z, B0.z, C0, D, the sports car's C)
+ * never gained, and each cost a whole local run.  At most EXPLORE_MAX
+ * restarts; the best result is kept. */
+#define EXPLORE_MAX 8
 static int explore(struct ctx *c, nlopt_algorithm alg, long budget)
 {
 	double xb[VAR_MAX];
@@ -245,13 +286,18 @@ static int explore(struct ctx *c, nlopt_algorithm alg, long budget)
 	if (!c->have_best)
 		return 0;
 	optim_scaled_of(c, &c->best_d, xb);
-	for (int i = 0; i < c->n && runs < EXPLORE_MAX && !c->stopped; i++) {
+	for (int i = 0; i < c->nx && runs < EXPLORE_MAX && !c->stopped && c->evals < budget; i++) {
 		double x[VAR_MAX];
-		if (xb[i] > 1e-6 && xb[i] < 1 - 1e-6)
+		if ((c->pt[i] != PT_B && c->pt[i] != PT_B0) || c->axis[i] != 0 || (xb[i] > 1e-6 && xb[i] < 1 - 1e-6))
 			continue;
 		memcpy(x, xb, (size_t)c->n * sizeof *x);
 		x[i] = xb[i] <= 1e-6 ? 1 : 0;
+		c->watch = i;
+		c->watch_from = xb[i];
+		c->watch_iters = 0;
 		local_run(c, alg, x, budget);
+		c->watch = -1;
+	c->limit = LONG_MAX;
 		runs++;
 	}
 	return runs;
@@ -302,9 +348,11 @@ static void finish(struct ctx *c, const struct design *start, double f0, struct 
 			out->cost = optim_objective(c, &c->best_d, &sr, &r);
 	}
 	out->pgrad = NAN;
+	out->exhausted = c->evals >= c->o->maxeval;
+	c->limit = LONG_MAX; /* the checks below are not the method's */
 	c->d = out->best;
 	optim_scaled_of(c, &out->best, x);
-	c->ncache = 0;
+	c->ncache = c->next = 0; /* (a cleared cache fills from its first entry) */
 	out->viol = optim_violation(c, x);
 	if (c->ncons == 0 && !c->equality && c->have_best && !c->stopped)
 		out->pgrad = optim_pgrad(c, x);
@@ -337,9 +385,9 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 		*why = "the objective's travel sweep cannot be solved at the start (or has over 64 poses)";
 		return -1;
 	}
+	optim_range_setup(c, start, &sr);
 	optim_scaled_of(c, start, x0);
-	budget = o->maxeval / (o->global && o->starts > 0 ? o->starts : 1);
-	budget = budget > 1 ? budget : 1;
+	budget = o->maxeval;
 	res = run_starts(c, alg, x0, budget);
 	memset(out, 0, sizeof *out);
 	out->reason = reason_of(res, c->stopped);
@@ -349,6 +397,8 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 	if (o->polish)
 		out->optimality = polish(c, alg, budget, &out->polishes);
 	out->reason = reason_of(res, c->stopped);
+	if (res != NLOPT_MAXEVAL_REACHED && !c->stopped && c->evals >= o->maxeval)
+		out->reason = "the evaluation budget is used up in the restarts";
 	finish(c, start, f0, out);
 	out->seconds = optim_now() - t0;
 	optim_report(c, out->cost, out->viol, 1);
@@ -365,6 +415,7 @@ int optim_run(const struct design *start, const struct optim_opts *o,
 
 	c->cb = cb;
 	c->o = o;
+	c->watch = -1;
 	*why = NULL;
 	rc = run(c, start, out, why);
 	free(c);

@@ -19,7 +19,8 @@ struct optim_result {
 	int nvar;
 	double cost0, cost;     /* the objective at the start, and of the result */
 	double viol;            /* largest constraint violation of the result */
-	long evals;
+	long evals;             /* cost evaluations: the method's, then the final checks' */
+	int exhausted;          /* the method used up maxeval */
 	double seconds;
 	int feasible;           /* the result holds every constraint */
 	int interrupted;

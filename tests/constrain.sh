@@ -5,7 +5,8 @@
 # it on a design without them is accepted with one warning, and the list
 # says NOT DEFINED instead of a sentinel number; once the points exist the
 # list's margin is the metric (as `metrics` prints it) minus the bound.
-# optimize's before/after table lists the metrics the design defines.
+# optimize's before/after table lists the metrics the design defines; a
+# range constraint is reached from a start that breaks it.
 #
 # Environment (Makefile.am): HARDPOINT, srcdir.
 
@@ -43,5 +44,13 @@ ok $? "without the bar's points its metrics are not in optimize's table, and no 
 "$HARDPOINT" -q -c "preset peugeot405; $bar; free B.x 5; optimize maxeval 40" >out 2>err
 grep -Eq '^arb-ratio +[0-9.]+ +[0-9.]+ ' out
 ok $? "with them, arb-ratio is in the table before and after"
+# a range constraint from a start far outside it (toe range 0.8 deg)
+"$HARDPOINT" -q -c 'preset peugeot405; free B 20; free B0 20; constrain toe-range < 0.05; optimize; metrics toe-range' >out 2>err
+ok $? "optimize under constrain toe-range < 0.05 runs"
+grep -q '(feasible)' out && ! grep -q 'NO feasible' out
+ok $? "from a start that breaks it, the result is feasible and says so"
+r=$(awk '$1 == "toe-range" && NF > 3 && $3 == "deg" { v = $2 } END { print v }' out)
+awk -v r="$r" 'BEGIN { exit !(r != "" && r <= 0.050001) }'
+ok $? "and its toe range ($r, as metrics prints it) holds the bound"
 echo "1..$n"
 [ "$failed" -eq 0 ]

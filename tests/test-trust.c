@@ -5,7 +5,8 @@
  * global run made here and of the run itself, never a typed number.  The
  * optimality measure is small at an optimum and large at a run stopped
  * by its budget.  A named-metric objective, a min-max and a metric
- * constraint do what they say, checked against sweeps solved here. */
+ * constraint do what they say, checked against sweeps solved here;
+ * maxeval bounds the evaluations of a whole run. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,7 +20,7 @@
 #include "xalloc.h"
 
 #define SEED 15
-#define GLOBAL_EVALS 8000
+#define GLOBAL_EVALS 80000 /* cost evaluations over its 8 starts */
 
 static struct optim_result *run(const struct design *d, const struct optim_opts *o)
 {
@@ -109,7 +110,13 @@ static void test_optimality(void)
 	free(r);
 	o.polish = 1;
 	r = run(d, &o);
-	tap_ok(r->optimality > 1e-3, "stopped by its budget: a restart from it still gains %.2g", r->optimality);
+	*d = r->best;
+	tap_ok(r->exhausted && isnan(r->optimality), "stopped by its budget: it says so, and claims no optimality");
+	free(r);
+	optim_opts_init(&o);
+	r = run(d, &o);
+	tap_ok(r->cost < (1 - 1e-3) * r->cost0, "and a run from its result still gains %.2g of it",
+	       1 - r->cost / r->cost0);
 	free(r);
 	free(d);
 }
@@ -166,32 +173,74 @@ static void test_named(void)
 	free(d);
 }
 
-/* constrain toe-range < 0.05 on the weighted cost, from a start where it
- * holds (optimize minimize toe-range first: a range constraint is not
- * smooth, and SLSQP does not reach it from far outside). */
-static void test_metric_constraint(void)
+/* constrain toe-range < 0.05 on the weighted cost, from the preset,
+ * where the range is 0.8: the range constraint is held in epigraph form,
+ * so SLSQP reaches it from far outside; the result holds it, by a sweep
+ * solved here.  On the peugeot's case study too (21 constraints more,
+ * keep-tie-rod), and with the range on the right: 0.05 > toe-range. */
+static void metric_constraint_on(const char *name, int right)
 {
 	struct design *d = xmalloc(sizeof *d);
 	struct optim_opts o;
 	struct optim_result *r;
 	struct constraint c = { { OPD_METRIC, 0, 0, 0, 0, 0 }, { OPD_NUMBER, 0, 0, 0.05, 0, 0 }, 1 };
-	double range, dev, cost0;
+	double range0, range, dev;
+
+	c.lhs.metric = metric_find("toe-range");
+	if (right) {
+		struct operand t = c.lhs;
+		c.lhs = c.rhs;
+		c.rhs = t;
+		c.less = 0;
+	}
+	trust_load(task(name), d);
+	d->prob.cons[d->prob.ncons++] = c;
+	toe_sweep(d, &range0, &dev);
+	optim_opts_init(&o);
+	r = run(d, &o);
+	toe_sweep(&r->best, &range, &dev);
+	tap_ok(range0 > 0.5 && r->feasible && range < 0.05 + 1e-6 && r->cost < 0.5 * r->cost0,
+	       "%s, constrain %s: from toe range %.3g, cost %.4g -> %.4g, the result's toe range %.7g (solved here)",
+	       name, right ? "0.05 > toe-range" : "toe-range < 0.05", range0, r->cost0, r->cost, range);
+	tap_ok(problem_violation(&r->best) <= 1e-6, "%s: and every constraint holds (%.1e)", name,
+	       problem_violation(&r->best));
+	free(r);
+	free(d);
+}
+
+static void test_metric_constraint(void)
+{
+	metric_constraint_on("bump-peugeot", 0);
+	metric_constraint_on("bump-peugeot", 1);
+	metric_constraint_on("family-step1", 0);
+}
+
+/* maxeval counts cost evaluations over every start and restart: a run
+ * that needs more stops at the budget, plus at most 1 + 2 n for the final
+ * checks (the violation, the projected gradient), and says so. */
+static void test_budget(void)
+{
+	struct design *d = xmalloc(sizeof *d);
+	struct optim_opts o;
+	struct optim_result *r;
+	static const long budgets[] = { 10, 50, 150 }; /* a local run takes some 240 */
 
 	trust_load(task("bump-peugeot"), d);
+	for (int k = 0; k < 3; k++)
+		for (int global = 0; global < 2; global++) {
+			optim_opts_init(&o);
+			o.maxeval = budgets[k];
+			o.global = global;
+			r = run(d, &o);
+			tap_ok(r->exhausted && r->evals >= budgets[k] && r->evals <= budgets[k] + 1 + 2 * r->nvar,
+			       "%s, maxeval %ld: %ld evaluations in all, budget used up (%s)", global ? "global" : "local",
+			       budgets[k], r->evals, r->reason);
+			free(r);
+		}
 	optim_opts_init(&o);
-	o.obj.kind = OBJ_METRIC;
-	o.obj.metric = c.lhs.metric = metric_find("toe-range");
 	r = run(d, &o);
-	*d = r->best;
-	free(r);
-	d->prob.cons[d->prob.ncons++] = c;
-	o.obj.kind = OBJ_COST;
-	r = run(d, &o);
-	cost0 = r->cost0;
-	toe_sweep(&r->best, &range, &dev);
-	tap_ok(r->feasible && range < 0.05 + 1e-6 && r->cost < 0.5 * cost0,
-	       "constrain toe-range < 0.05: cost %.4g -> %.4g, the result's toe range %.5g (solved here)", cost0, r->cost,
-	       range);
+	tap_ok(!r->exhausted && r->evals < o.maxeval, "the default budget is not what stops a local run (%ld evaluations)",
+	       r->evals);
 	free(r);
 	free(d);
 }
@@ -203,5 +252,6 @@ int main(void)
 	test_optimality();
 	test_named();
 	test_metric_constraint();
+	test_budget();
 	return tap_done();
 }
