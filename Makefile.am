@@ -18,8 +18,11 @@ src/libcmd_a-help.$(OBJEXT): src/paths.h
 
 # The engine: plain C over plain structs, no readline/curses/NLopt/gnuplot.
 noinst_LIBRARIES = libengine.a
-# The engine never reads errno from libm, so sqrt and friends may inline.
-libengine_a_CFLAGS = $(AM_CFLAGS) -fno-math-errno
+# The engine never reads errno from libm, so sqrt and friends may inline;
+# nor does it trap on floating-point exceptions, so comparisons and
+# selects may be branch-free.  Neither changes a result (no -ffast-math:
+# the order and rounding of every operation stay as written).
+libengine_a_CFLAGS = $(AM_CFLAGS) -fno-math-errno -fno-trapping-math
 libengine_a_SOURCES = \
 	src/vec3.h src/xalloc.h src/xalloc.c src/geom.h src/geom.c \
 	src/rig.h src/solve.h src/solve.c src/kind-list.h src/kind.h src/kind.c src/arm.h src/arm.c \
