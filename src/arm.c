@@ -231,6 +231,7 @@ static enum solve_status setup_arm(struct rig *r, const char **why)
 	r->bC = v3_sub(p[PT_C], p[PT_A]);
 	r->bP = v3_sub(p[PT_P], p[PT_A]);
 	r->l_tie2 = v3_norm2(v3_sub(p[PT_B], p[PT_B0]));
+	r->l_tie = sqrt(r->l_tie2);
 	r->dAD = v3_dist(p[PT_A], p[PT_D]);
 	r->dAE = v3_dist(p[PT_A], p[PT_E]);
 	return SOLVE_OK;
@@ -306,7 +307,7 @@ static enum solve_status self_check(const struct rig *r, const struct chain *c, 
 {
 	double e = link_err(c->A, r->g.pt[PT_D], r->dAD);
 	e = dmax(e, link_err(c->A, r->g.pt[PT_E], r->dAE));
-	e = dmax(e, link_err(c->B, c->B0, sqrt(r->l_tie2)));
+	e = dmax(e, link_err(c->B, c->B0, r->l_tie));
 	e = dmax(e, r->kind->residual(r, c));
 	e = dmax(e, fabs(c->T.z - r->T0.z - travel));
 	return e <= TOL_CHECK ? SOLVE_OK : SOLVE_CHECK;

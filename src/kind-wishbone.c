@@ -16,7 +16,7 @@ static void dw_coeffs(const struct rig *r, vec3 A, double abc[3])
 	vec3 q = v3_sub(w->Cc, A);
 	abc[0] = 2 * v3_dot(q, w->r1);
 	abc[1] = 2 * v3_dot(q, w->r2);
-	abc[2] = w->lac2 - v3_norm2(q) - v3_norm2(w->r1);
+	abc[2] = w->lac2 - v3_norm2(q) - w->r1sq;
 }
 
 static enum solve_status dw_closure(const struct rig *r, vec3 A, int sig,
@@ -45,7 +45,11 @@ static enum solve_status dw_setup(struct rig *r, const char **why)
 	if (v3_norm(w->r1) < 1e-6)
 		return SOLVE_BAD_GEOM;
 	w->r2 = v3_cross(w->n, w->r1);
+	w->r1sq = v3_norm2(w->r1);
+	w->r1len = v3_norm(w->r1);
 	w->lac2 = v3_norm2(v3_sub(p[PT_C], p[PT_A]));
+	w->lac = sqrt(w->lac2);
+	w->ubC = v3_unit(r->bC);
 	dw_coeffs(r, p[PT_A], abc);
 	if (solve_branch(abc[0], abc[1], abc[2], &w->sig) < -1)
 		return SOLVE_UPPER_ARM;
@@ -57,17 +61,16 @@ static enum solve_status dw_upright(const struct rig *r, struct chain *c)
 {
 	const struct rig_dw *w = &r->u.dw;
 	double co, si;
-	vec3 ac, b;
+	vec3 ac;
 
 	if (dw_closure(r, c->A, w->sig, &co, &si) != SOLVE_OK)
 		return SOLVE_UPPER_ARM;
 	c->C = v3_add(w->Cc, v3_add(v3_scale(w->r1, co), v3_scale(w->r2, si)));
 	ac = v3_sub(c->C, c->A);
 	c->k = v3_unit(ac);
-	b = v3_unit(r->bC);
-	if (v3_dot(b, c->k) < -0.999999)
+	if (v3_dot(w->ubC, c->k) < -0.999999)
 		return SOLVE_UPPER_ARM;
-	c->Mc = m3_rot_between(b, c->k);
+	c->Mc = m3_rot_between(w->ubC, c->k);
 	c->Q = c->C;
 	c->strut = c->dstrut = NAN; /* no strut */
 	return SOLVE_OK;
@@ -88,8 +91,8 @@ static double dw_residual(const struct rig *r, const struct chain *c)
 {
 	const struct rig_dw *w = &r->u.dw;
 	vec3 rad = v3_sub(c->C, w->Cc);
-	double e1 = fabs(v3_dist(c->C, c->A) - sqrt(w->lac2));
-	double e2 = fabs(v3_norm(rad) - v3_norm(w->r1));
+	double e1 = fabs(v3_dist(c->C, c->A) - w->lac);
+	double e2 = fabs(v3_norm(rad) - w->r1len);
 	double e3 = fabs(v3_dot(rad, w->n));
 	return dmax(e1, dmax(e2, e3));
 }

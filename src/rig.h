@@ -45,7 +45,15 @@ struct chain {
 };
 
 struct rig_mac { vec3 u, e1; double d, sig_s, sig_c; };
-struct rig_dw { vec3 n, Cc, r1, r2; double lac2; int sig; };
+/* Per kind; the lengths and unit vectors that every pose needs are kept
+ * here, computed once, not per pose. */
+struct rig_dw {
+	vec3 n, Cc, r1, r2;
+	vec3 ubC;                 /* unit A->C at design */
+	double lac2, lac;         /* |A C| squared, and itself */
+	double r1sq, r1len;       /* |r1| squared, and itself */
+	int sig;
+};
 
 struct rig {
 	struct geom g;
@@ -54,7 +62,7 @@ struct rig {
 	vec3 uDE, A0, rA1, rA2;     /* A(theta) = A0 + cos rA1 + sin rA2 */
 	vec3 bB, bC, bP, spin0;     /* body vectors from A at design; spin axis */
 	vec3 T0;                    /* design contact patch */
-	double l_tie2;
+	double l_tie2, l_tie;       /* tie-rod length squared, and itself */
 	int sig_tie;
 	double k0;                  /* dTz/dtheta at design */
 	double dAD, dAE;            /* lower-arm link lengths */
