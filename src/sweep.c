@@ -83,28 +83,64 @@ static long opposite_block(const struct sweep_spec *s, size_t nr, double q)
 	return fabs(sweep_at(&s->rack, (size_t)k) + q) <= 1e-9 * (1 + fabs(q)) ? (long)k : -1;
 }
 
-/* Roll centres of the rows at rack not 0 (charac_compute did rack 0):
- * from the row at the opposite rack when the sweep has it, else from a
- * pose solved there. */
-static void pair_rows(const struct rig *r, const struct sweep_spec *s, struct table *t)
+/* Roll centres of block j of t (rack q, not 0) from block o at rack -q. */
+static void pair_block(const struct rig *r, struct table *t, size_t j, size_t o)
+{
+	size_t nt = t->ntravel;
+
+	for (size_t i = 0; i < nt; i++) {
+		struct charac *c = &t->row[j * nt + i];
+		if (c->status == SOLVE_OK)
+			charac_pair(r, c, NULL, &t->row[o * nt + i]);
+	}
+}
+
+/* The opposite block of block j, or -1 (also for rack 0, which
+ * charac_compute pairs itself). */
+static long block_opposite(const struct sweep_spec *s, const struct table *t, size_t j)
+{
+	double q = t->row[j * t->ntravel].v[CH_RACK];
+	return q == 0 ? -1 : opposite_block(s, t->nrack, q);
+}
+
+/* Block j is solved: pair it with its opposite block if that is solved,
+ * and that block with it if j is its opposite, while both are still in
+ * the cache (a grid's table is larger).  Every block is paired once, with
+ * its own opposite block, in pair_solved or pair_rest. */
+static void pair_solved(const struct rig *r, const struct sweep_spec *s, struct table *t,
+                        size_t j)
+{
+	long o = block_opposite(s, t, j);
+
+	if (o < 0 || (size_t)o > j)
+		return;
+	pair_block(r, t, j, (size_t)o);
+	if ((size_t)o < j && block_opposite(s, t, (size_t)o) == (long)j)
+		pair_block(r, t, (size_t)o, j);
+}
+
+/* The rows at rack not 0 that pair_solved did not pair: with their
+ * opposite block solved later that was not paired back, or without one
+ * in the sweep, from a pose solved at the opposite rack. */
+static void pair_rest(const struct rig *r, const struct sweep_spec *s, struct table *t)
 {
 	size_t nt = t->ntravel;
 
 	for (size_t j = 0; j < t->nrack; j++) {
 		double q = t->row[j * nt].v[CH_RACK];
-		long o = opposite_block(s, t->nrack, q);
+		long o = block_opposite(s, t, j);
 		struct solve_warm w = { 0 };
-		if (q == 0)
+		if (q == 0 || (o >= 0 && ((size_t)o <= j || block_opposite(s, t, (size_t)o) == (long)j)))
 			continue;
+		if (o >= 0) {
+			pair_block(r, t, j, (size_t)o);
+			continue;
+		}
 		for (size_t i = 0; i < nt; i++) {
 			struct charac *c = &t->row[j * nt + i], extra;
 			struct pose p;
 			if (c->status != SOLVE_OK)
 				continue;
-			if (o >= 0) {
-				charac_pair(r, c, NULL, &t->row[(size_t)o * nt + i]);
-				continue;
-			}
 			solve_pose(r, c->v[CH_TRAVEL], -q, &w, &p);
 			charac_compute(r, &p, &extra);
 			charac_pair(r, c, NULL, &extra);
@@ -129,8 +165,10 @@ int sweep_run(const struct rig *r, const struct sweep_spec *s, struct table *t,
 	if (s->kind == SWEEP_TRAVEL) {
 		run_travel(r, &s->travel, s->rack.from, &w, t);
 	} else if (s->kind == SWEEP_RACK) {
-		for (size_t j = 0; j < nr; j++)
+		for (size_t j = 0; j < nr; j++) {
 			add_pose(r, s->travel.from, sweep_at(&s->rack, j), &w, t);
+			pair_solved(r, s, t, j);
+		}
 	} else {
 		for (size_t j = 0; j < nr; j++) {
 			double rack = sweep_at(&s->rack, j);
@@ -139,8 +177,9 @@ int sweep_run(const struct rig *r, const struct sweep_spec *s, struct table *t,
 			w = row;
 			for (size_t i = 1; i < nt; i++)
 				add_pose(r, sweep_at(&s->travel, i), rack, &row, t);
+			pair_solved(r, s, t, j);
 		}
 	}
-	pair_rows(r, s, t);
+	pair_rest(r, s, t);
 	return 0;
 }
