@@ -19,10 +19,17 @@ void prog_init(struct prog *p)
 	memset(p, 0, sizeof *p);
 }
 
-void prog_free(struct prog *p)
+void prog_clear(struct prog *p)
 {
 	for (size_t i = 0; i < p->n; i++)
 		free(p->it[i].argv);
+	p->n = 0;
+	p->depth = 0;
+}
+
+void prog_free(struct prog *p)
+{
+	prog_clear(p);
 	free(p->it);
 	prog_init(p);
 }
@@ -222,23 +229,34 @@ static int run_cmd(struct session *s, const struct item *it)
 {
 	struct strbuf b[CMD_MAX_ARGS];
 	char *argv[CMD_MAX_ARGS + 1];
-	int rc = 0, n = 0;
+	char plain[CMD_MAX_LINE + 2]; /* the words without '$': a command may change its words */
+	size_t used = 0;
+	int rc = 0, n = 0, nb = 0;
 
 	if (s->interrupted)
 		return session_err(s, "interrupted");
 	for (; n < it->argc && rc == 0; n++) {
-		sb_init(&b[n]);
-		if (strchr(it->argv[n], '$'))
-			rc = expand_word(s, it->argv[n], &b[n]);
+		const char *w = it->argv[n];
+		size_t len = strlen(w) + 1;
+		int dollar = strchr(w, '$') != NULL;
+		if (!dollar && used + len <= sizeof plain) { /* no allocation for the usual word */
+			argv[n] = memcpy(plain + used, w, len);
+			used += len;
+			continue;
+		}
+		sb_init(&b[nb]);
+		if (dollar)
+			rc = expand_word(s, w, &b[nb]);
 		else
-			sb_add(&b[n], it->argv[n]);
-		argv[n] = b[n].p ? b[n].p : (char *)"";
+			sb_add(&b[nb], w);
+		argv[n] = b[nb].p ? b[nb].p : (char *)"";
+		nb++;
 	}
 	argv[n] = NULL;
 	if (rc == 0)
 		rc = cmd_run_argv(s, n, argv);
-	while (n > 0)
-		sb_free(&b[--n]);
+	while (nb > 0)
+		sb_free(&b[--nb]);
 	return rc;
 }
 

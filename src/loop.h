@@ -43,6 +43,7 @@ struct prog {
 
 void prog_init(struct prog *p);
 void prog_free(struct prog *p);    /* also empties it for reuse */
+void prog_clear(struct prog *p);   /* empties it, keeping its room */
 
 /* Add the commands of one line, read at line number lineno.  Returns 0, or
  * -1 with a static reason in *why (the program is then emptied). */

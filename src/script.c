@@ -37,7 +37,7 @@ static int run_one(struct session *s, struct prog *p, struct script_loc *loc, co
 	if (p->depth > 0)
 		return 0; /* inside a loop: read on to its '}' */
 	rc = prog_run(s, p);
-	prog_free(p);
+	prog_clear(p); /* the next line reuses its room */
 	loc->line = at;
 	return rc;
 }

@@ -63,6 +63,7 @@ void session_free(struct session *s)
 	dyn_state_free(s->dyn);
 	s->dyn = NULL;
 	s->hist = s->hist_block = NULL;
+	s->hist_cap = 0;
 	s->file = NULL;
 	s->plot = NULL;
 	s->study = NULL;
@@ -199,22 +200,30 @@ int design_equal(const struct design *a, const struct design *b)
 	return eq;
 }
 
-/* hist points into a block of twice SESSION_HISTORY states: dropping the
+/* hist points into a block of hist_cap states, which grows by doubling up
+ * to twice SESSION_HISTORY: a session with a few changes (a fuzzing input,
+ * a short command file) allocates a few states, not 4 MB.  Dropping the
  * oldest moves the pointer, and the states move back to the block's start
  * once every SESSION_HISTORY pushes, not at every push (a long command file
  * pushes at every command). */
 static void push_undo(struct session *s, const struct design *d)
 {
-	if (!s->hist_block)
-		s->hist = s->hist_block = xmalloc(2 * SESSION_HISTORY * sizeof *s->hist);
+	size_t off = s->hist_block ? (size_t)(s->hist - s->hist_block) : 0;
+
 	if (s->nundo == SESSION_HISTORY) {
-		s->hist++;
+		off++;
 		s->nundo--;
 	}
-	if (s->hist + s->nundo + 1 > s->hist_block + 2 * SESSION_HISTORY) {
-		memmove(s->hist_block, s->hist, s->nundo * sizeof *s->hist);
-		s->hist = s->hist_block;
+	if (off + s->nundo + 1 > s->hist_cap) {
+		if (s->hist_cap < 2 * SESSION_HISTORY) {
+			s->hist_cap = s->hist_cap ? 2 * s->hist_cap : 4;
+			s->hist_block = xrealloc(s->hist_block, s->hist_cap * sizeof *s->hist);
+		} else {
+			memmove(s->hist_block, s->hist_block + off, s->nundo * sizeof *s->hist);
+			off = 0;
+		}
 	}
+	s->hist = s->hist_block + off;
 	s->hist[s->nundo++] = *d;
 }
 

@@ -75,6 +75,7 @@ struct session {
 	struct design base;       /* as last loaded or saved: diff, dirty */
 	struct design *hist;      /* undo states hist[0..nundo), then redo */
 	struct design *hist_block; /* what hist points into (session.c) */
+	size_t hist_cap;          /* states hist_block holds */
 	size_t nundo, nredo;
 
 	struct rig rig;           /* d.g prepared; valid while rig_gen == gen */

@@ -73,6 +73,14 @@ hp -c 'for p in A C { move $p 0 0 1 }; save loop.hp' &&
 ok $? "the design after a loop is the design after its commands unrolled"
 same "$(hp -c 'for z in 1 2 3 { move A 0 0 $z }; undo; undo; point A' | awk '{ print $4 }')" "192.500"
 ok $? "each command in a loop is its own undo step"
+# The undo history keeps the last 256 changes (SESSION_HISTORY), across its
+# growth from a few states: A.z starts at 191.5 and each move adds 1.
+same "$(hp -c 'for i = 1 300 1 { move A 0 0 1 }; for i = 1 256 1 { undo }; point A' | awk '{ print $4 }')" "235.500" &&
+	! hp -c 'for i = 1 300 1 { move A 0 0 1 }; for i = 1 256 1 { undo }; undo' >/dev/null 2>&1
+ok $? "300 changes: 256 of them undo, back to A.z = 191.5 + 44, and no 257th"
+same "$(hp -c 'for i = 1 300 1 { move A 0 0 1 }; for i = 1 256 1 { undo }; for i = 1 256 1 { redo }; point A' | awk '{ print $4 }')" "491.500" &&
+	same "$(hp -c 'for i = 1 5 1 { move A 0 0 1 }; undo; undo; undo; redo; redo; point A; undo; point A' | awk '{ print $4 }' | tr '\n' ' ')" "195.500 194.500 "
+ok $? "and redo brings them back, in order"
 
 # Errors: where, which iteration, and the run stops.
 printf 'echo start\nfor r in 300 x 320 {\n  echo r=$r\n  set radius $r\n}\necho end\n' >err.hp

@@ -37,8 +37,23 @@
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+const char *__asan_default_options(void);
+
+/* ASan's defaults, made for whole programs, cost a third of an input here:
+ * a 256 MB quarantine of freed blocks (each allocation then touches fresh
+ * pages) and 30-frame stacks recorded at every malloc and free.  A 16 MB
+ * quarantine still holds the blocks freed during many inputs (an input
+ * frees well under 1 MB), and 10 frames still name the caller; detection is
+ * the same.  ASAN_OPTIONS overrides these. */
+const char *__asan_default_options(void)
+{
+	return "quarantine_size_mb=16:malloc_context_size=10";
+}
 
 static struct design start;   /* the default design, built once */
+static struct design verified; /* the last design whose round trip passed */
+static int have_verified;
+static DIR *scratch_dir;      /* the scratch directory, open for emptying */
 static char scratch[4096];
 static int home = -1;         /* the directory to return to after an input */
 static size_t out_bytes;      /* output is counted, not printed */
@@ -61,17 +76,18 @@ static void fresh(struct session *s)
 }
 
 /* Remove what the input saved or exported (only plain names are allowed). */
+/* The directory stays open: rewinding it costs two system calls, opening
+ * and closing it five. */
 static void empty_scratch(void)
 {
-	DIR *d = opendir(".");
 	struct dirent *e;
 
-	if (!d)
+	if (!scratch_dir)
 		return;
-	while ((e = readdir(d)) != NULL)
+	rewinddir(scratch_dir);
+	while ((e = readdir(scratch_dir)) != NULL)
 		if (strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
 			unlink(e->d_name);
-	closedir(d);
 }
 
 static void remove_scratch(void)
@@ -110,6 +126,10 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 		exit(1);
 	}
 	atexit(remove_scratch);
+	if (!(scratch_dir = opendir(scratch))) {
+		perror("hardpoint fuzz: scratch directory");
+		exit(1);
+	}
 	fresh(&s);
 	s.depth++;
 	if (script_run_text(&s, preset_find(PRESET_DEFAULT)->text, "preset") != 0)
@@ -125,12 +145,18 @@ static void saved_form(const struct design *d, struct strbuf *b)
 	design_write(d, b);
 }
 
-/* save -> load -> save must give the same text, and the load must work. */
+/* save -> load -> save must give the same text, and the load must work.
+ * The check is a function of the design's bytes alone (design_write reads
+ * only the design, and the load starts from design_init), so a design
+ * byte-identical to the last one that passed passes again: many inputs end
+ * on the default design, or on the one the input before ended on. */
 static void check_round_trip(const struct design *d)
 {
 	struct session t;
 	struct strbuf a, b;
 
+	if (have_verified && memcmp(d, &verified, sizeof *d) == 0)
+		return;
 	saved_form(d, &a);
 	fresh(&t);
 	design_init(&t.d);
@@ -148,6 +174,8 @@ static void check_round_trip(const struct design *d)
 	sb_free(&a);
 	sb_free(&b);
 	session_free(&t);
+	verified = *d;
+	have_verified = 1;
 }
 
 /* The input as a CSV hard-point file, imported as `import points` does. */
