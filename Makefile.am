@@ -244,7 +244,7 @@ EXTRA_DIST += tests/reliability.sh tests/fuzz.sh tests/fuzz docs/fuzzing.md test
 FUZZ_TIME = 600
 FUZZ_JOBS = 1
 .PHONY: fuzz
-fuzz: $(BUILT_SOURCES)
+fuzz: $(BUILT_SOURCES) hardpoint$(EXEEXT)
 	srcdir=$(abs_top_srcdir) build=$(abs_top_builddir) sh $(srcdir)/tests/fuzz/campaign.sh $(FUZZ_TIME) $(FUZZ_JOBS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
