@@ -153,9 +153,9 @@ EXTRA_DIST += tests/man.sh tests/tap.sh
 TESTS += tests/cycles.sh
 EXTRA_DIST += tests/cycles.sh
 # --- golden and bad-input tests ---
-TESTS += tests/check-golden.sh tests/verify.sh tests/check-bad.sh tests/files.sh tests/csv.sh tests/compare.sh tests/loop.sh tests/install.sh
+TESTS += tests/check-golden.sh tests/verify.sh tests/check-bad.sh tests/files.sh tests/csv.sh tests/compare.sh tests/listing.sh tests/loop.sh tests/install.sh
 EXTRA_DIST += tests/golden tests/bad tests/numdiff.awk tests/check-golden.sh tests/verify.sh \
-	tests/check-bad.sh tests/files.sh tests/csv.sh tests/compare.sh tests/loop.sh tests/install.sh
+	tests/check-bad.sh tests/files.sh tests/csv.sh tests/compare.sh tests/listing.sh tests/loop.sh tests/install.sh
 # --- README commands (the lines CI runs) ---
 TESTS += tests/readme.sh
 EXTRA_DIST += tests/readme.sh .ci/readme-command

@@ -42,13 +42,17 @@ int coord_parse(struct session *s, const char *text, int *pt, int *axis)
 int cmd_weight_list(struct session *s)
 {
 	const struct cost_spec *c = &s->d.cost;
+	int w = (int)strlen("char"); /* the name column: the longest of the cost's names */
+	for (int k = 0; k < CC_COUNT; k++)
+		if ((int)strlen(cost_char_name(k)) > w)
+			w = (int)strlen(cost_char_name(k));
 	session_out(s, "cost form: %s; steering-target weight %g\n",
 	            c->form == FORM_LITERAL ? "literal (eq. 5-2, errors summed before squaring)"
 	                                    : "squares (each characteristic squared on its own)", c->w_steer);
-	session_out(s, "%-7s %8s   grid: travel %g..%g | %g..%g | %g..%g mm (rows) x steer inner | middle | outer\n",
-	            "char", "weight", c->bounds[2], c->bounds[3], c->bounds[1], c->bounds[2], c->bounds[0], c->bounds[1]);
+	session_out(s, "%-*s %8s   grid: travel %g..%g | %g..%g | %g..%g mm (rows) x steer inner | middle | outer\n",
+	            w, "char", "weight", c->bounds[2], c->bounds[3], c->bounds[1], c->bounds[2], c->bounds[0], c->bounds[1]);
 	for (int k = 0; k < CC_COUNT; k++) {
-		session_out(s, "%-7s %8g  ", cost_char_name(k), c->w[k]);
+		session_out(s, "%-*s %8g  ", w, cost_char_name(k), c->w[k]);
 		for (int i = 0; i < 3; i++)
 			session_out(s, " %s%g %g %g", i ? "| " : "", c->grid[k][i][0], c->grid[k][i][1], c->grid[k][i][2]);
 		session_out(s, "\n");
