@@ -369,6 +369,7 @@ int cmd_constrain(struct session *s, int argc, char **argv)
 	struct constraint c;
 	struct problem *p = &s->d.prob;
 
+	memset(&c, 0, sizeof c); /* its padding too: designs are compared bytewise */
 	if (argc == 1) {
 		list_constraints(s);
 		return 0;
