@@ -88,13 +88,14 @@ static void lever_terms(const struct lever *lv, vec3 L, vec3 dL, struct arb_whee
 void arb_wheel(const struct rig *r, const struct chain *c, struct arb_wheel *w)
 {
 	const struct geom *g = &r->g;
-	double l = arb_lever_length(g), x;
+	double l, x;
 	struct lever lv;
 	vec3 L, dL;
 
 	w->dz = w->dz_ratio = w->twist_eq = w->twist = w->dtwist = w->link = NAN;
 	if (!geom_has(g, PT_L) || !mount_point(r, c, g->arb_carrier, g->pt[PT_L], &L, &dL))
 		return;
+	l = arb_lever_length(g);
 	w->dz = L.z - g->pt[PT_L].z;
 	w->dz_ratio = dL.z;
 	x = w->dz / l; /* NaN without l_effective */

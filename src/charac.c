@@ -257,12 +257,22 @@ void charac_arb(const struct charac *c, struct arb_wheel *w)
 	w->link = c->v[CH_ARB_LINK];
 }
 
+/* Every value NaN: four at a time, which the compiler stores two by two
+ * (one at a time, the loop was a tenth of charac_compute). */
+static void charac_blank(double *v)
+{
+	int i = 0;
+	for (; i + 4 <= CH_COUNT; i += 4)
+		v[i] = v[i + 1] = v[i + 2] = v[i + 3] = NAN;
+	for (; i < CH_COUNT; i++)
+		v[i] = NAN;
+}
+
 void charac_compute(const struct rig *r, const struct pose *p, struct charac *out)
 {
 	double *v = out->v;
 
-	for (int i = 0; i < CH_COUNT; i++)
-		v[i] = NAN;
+	charac_blank(v);
 	memset(&out->rc, 0, sizeof out->rc);
 	memset(&out->rc_arm, 0, sizeof out->rc_arm);
 	v[CH_TRAVEL] = p->travel;

@@ -49,11 +49,6 @@ void geom_init(struct geom *g)
 	g->frame.side = SIDE_RIGHT;
 }
 
-int geom_has(const struct geom *g, int pt)
-{
-	return (g->has & BIT(pt)) != 0;
-}
-
 void geom_set_point(struct geom *g, int pt, vec3 p)
 {
 	g->pt[pt] = p;

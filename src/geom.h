@@ -64,7 +64,10 @@ const char *geom_point_name(int pt);
 const char *geom_point_list(void);
 
 void geom_init(struct geom *g);      /* empty design with defaults */
-int geom_has(const struct geom *g, int pt);
+static inline int geom_has(const struct geom *g, int pt) /* every pose asks */
+{
+	return (g->has & (1u << pt)) != 0;
+}
 void geom_set_point(struct geom *g, int pt, vec3 p);
 void geom_clear_point(struct geom *g, int pt);
 
