@@ -28,11 +28,11 @@ PKG_CHECK_MODULES([GSL], [gsl], [],
 AC_SEARCH_LIBS([cos], [m])
 
 AC_ARG_ENABLE([debug],
-  [AS_HELP_STRING([--enable-debug], [strict warnings as errors (-Wshadow -Wmissing-prototypes -Werror ...)])],
+  [AS_HELP_STRING([--enable-debug], [strict warnings as errors (-Wshadow -Wconversion -Wmissing-prototypes -Werror ...)])],
   [], [enable_debug=no])
 WARN_CFLAGS="-Wall -Wextra"
 AS_IF([test "x$enable_debug" = xyes],
-  [WARN_CFLAGS="$WARN_CFLAGS -Wshadow -Wmissing-prototypes -Wstrict-prototypes -Wpointer-arith -Werror"])
+  [WARN_CFLAGS="$WARN_CFLAGS -Wshadow -Wconversion -Wmissing-prototypes -Wstrict-prototypes -Wpointer-arith -Werror"])
 AC_SUBST([WARN_CFLAGS])
 
 AC_ARG_ENABLE([sanitizers],

@@ -86,7 +86,7 @@ static void bench_study(const char *name)
 		printf("%-14s optimize failed: %s\n", name, why);
 	} else {
 		printf("%-14s optimize: %5.2f s, %5ld evaluations, %6.0f evaluations/s, cost %.4g -> %.4g (%s)\n",
-		       name, r.seconds, r.evals, r.evals / r.seconds, r.cost0, r.cost, r.reason);
+		       name, r.seconds, r.evals, (double)r.evals / r.seconds, r.cost0, r.cost, r.reason);
 	}
 	session_free(&s);
 }

@@ -194,7 +194,7 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 	session_out(s, "%s %.6g -> %.6g (%s); %ld evaluations in %.2f s (%.0f /s), %d free coordinates, ",
 	            objective_name(&o.obj, name, sizeof name), r.cost0, r.cost,
 	            r.feasible ? "feasible" : "NO feasible design found, kept the start",
-	            r.evals, r.seconds, r.evals / (r.seconds > 0 ? r.seconds : 1), r.nvar);
+	            r.evals, r.seconds, (double)r.evals / (r.seconds > 0 ? r.seconds : 1), r.nvar);
 	if (o.global)
 		session_out(s, "global: best of %d starts from start %d, %s\n", r.starts, r.best_start, r.reason);
 	else
@@ -202,7 +202,7 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 	if (r.viol > 1e-6)
 		session_out(s, "largest constraint violation %.4g\n", r.viol);
 	print_optimality(s, &r);
-	print_makeup(s, &r.best, o.obj.kind);
+	print_makeup(s, &r.best, (int)o.obj.kind);
 	if (r.feasible)
 		s->d = r.best;
 	return 0;

@@ -146,7 +146,7 @@ static void statics_links(struct session *s, const struct rig *r, const struct p
 	session_out(s, "  lower arm A-D, A-E      %.3f, %.3f mm\n", r->dAD, r->dAE);
 	session_out(s, "  steering axis           A (%.3f %.3f %.3f) to %s (%.3f %.3f %.3f)\n",
 	            g->pt[PT_A].x, g->pt[PT_A].y, g->pt[PT_A].z,
-	            geom_point_name(k->axis_top), p->c.Q.x, p->c.Q.y, p->c.Q.z);
+	            geom_point_name((int)k->axis_top), p->c.Q.x, p->c.Q.y, p->c.Q.z);
 	session_out(s, "  contact patch           (%.3f %.3f %.3f)\n", r->T0.x, r->T0.y, r->T0.z);
 	session_out(s, "  patch rise per arm turn %.3f mm/rad\n", r->k0);
 	session_out(s, "vehicle: track %.1f mm, wheelbase %.1f mm, turning radius %.1f mm, rear axle to CG %.1f mm\n",

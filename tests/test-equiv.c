@@ -254,7 +254,7 @@ static void test_presets(void)
 			if (!one_way(label, &a, (enum geom_kind)to, &b))
 				continue;
 			built[to]++;
-			if (!buildable(a.kind))
+			if (!buildable((int)a.kind))
 				continue;
 			snprintf(label, sizeof label, "%s -> %s -> back", t[i].name, name);
 			if (one_way(label, &b, a.kind, &c))
