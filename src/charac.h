@@ -45,6 +45,9 @@ enum {
 	CF_CMP_TRAVEL = 1 << 6, /* its min and max over wheel travel at rack 0 */
 	CF_CMP_RACK = 1 << 7,   /* its min and max over rack travel at travel 0 */
 	CF_CMP_ALL = CF_CMP_DESIGN | CF_CMP_TRAVEL | CF_CMP_RACK,
+	/* the equivalent topology (equiv.h) has the same value at design:
+	 * a row of `compare topology`, checked by tests/test-equiv */
+	CF_EQUIV = 1 << 8,
 };
 
 struct charac_info {

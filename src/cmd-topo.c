@@ -25,9 +25,9 @@ struct figures {
 	int ok;
 };
 
-static const int design_ids[] = { CH_KPI, CH_CASTER, CH_SCRUB, CH_TRAIL, CH_CAMBER, CH_TOE,
-	CH_FVIC_Y, CH_FVIC_Z, CH_SVIC_X, CH_SVIC_Z, CH_RC_HEIGHT, CH_ANTI_DIVE };
-#define NDESIGN (sizeof design_ids / sizeof design_ids[0])
+/* Matched at design: the characteristics with CF_EQUIV (charac.h).  Not
+ * matched: these two at +-FAR_TRAVEL. */
+static const int far_ids[2] = { CH_CAMBER, CH_RC_HEIGHT };
 #define FAR_TRAVEL 80.0
 
 static void at_travel(const struct rig *r, double t, double out[2])
@@ -36,10 +36,9 @@ static void at_travel(const struct rig *r, double t, double out[2])
 	struct charac c;
 
 	out[0] = out[1] = NAN;
-	if (charac_solve(r, t, 0, NULL, &p, &c) == SOLVE_OK) {
-		out[0] = c.v[CH_CAMBER];
-		out[1] = c.v[CH_RC_HEIGHT];
-	}
+	if (charac_solve(r, t, 0, NULL, &p, &c) == SOLVE_OK)
+		for (int k = 0; k < 2; k++)
+			out[k] = c.v[far_ids[k]];
 }
 
 static void measure(const struct geom *g, const struct vehicle *v, struct figures *f)
@@ -73,6 +72,7 @@ void topo_table(struct strbuf *b, const struct geom *a, const struct geom *g,
 {
 	struct figures x, y;
 	char label[40];
+	int ids[CH_COUNT], nids = charac_list(CF_EQUIV, ids);
 
 	measure(a, v, &x);
 	measure(g, v, &y);
@@ -82,15 +82,15 @@ void topo_table(struct strbuf *b, const struct geom *a, const struct geom *g,
 	}
 	sb_printf(b, "  %-23s %12s %12s %12s\n", "at design", kind_name(a->kind), kind_name(g->kind),
 	          "difference");
-	for (size_t i = 0; i < NDESIGN; i++) {
-		const struct charac_info *in = charac_info(design_ids[i]);
-		row(b, in->name, in->unit, x.v[design_ids[i]], y.v[design_ids[i]], 4);
+	for (int i = 0; i < nids; i++) {
+		const struct charac_info *in = charac_info(ids[i]);
+		row(b, in->name, in->unit, x.v[ids[i]], y.v[ids[i]], 4);
 	}
 	row(b, "camber-gain", "deg/mm", x.gain, y.gain, 6);
 	row(b, "bump-steer", "deg/mm", x.rate, y.rate, 6);
 	sb_printf(b, "  second order (not matched) at %g and +%g mm\n", -FAR_TRAVEL, FAR_TRAVEL);
 	for (int k = 0; k < 2; k++) {
-		const char *name = k ? "rc_height" : "camber", *unit = k ? "mm" : "deg";
+		const char *name = charac_info(far_ids[k])->name, *unit = charac_info(far_ids[k])->unit;
 		snprintf(label, sizeof label, "%s %g", name, -FAR_TRAVEL);
 		row(b, label, unit, x.lo[k], y.lo[k], k ? 2 : 4);
 		snprintf(label, sizeof label, "%s +%g", name, FAR_TRAVEL);

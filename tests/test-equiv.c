@@ -124,7 +124,7 @@ static void check_pair(const char *label, const struct geom *a, const struct geo
 	struct pose pa, pb;
 	struct vstate sa, sb;
 	struct charac ca, cb;
-	static const int axis_ids[] = { CH_KPI, CH_CASTER, CH_SCRUB, CH_TRAIL, CH_CAMBER, CH_TOE };
+	int ids[CH_COUNT], n = charac_list(CF_EQUIV, ids), worst = -1;
 	double e = 0, top;
 
 	if (!design_state(a, &ra, &pa, &sa) || !design_state(b, &rb, &pb, &sb)) {
@@ -152,10 +152,19 @@ static void check_pair(const char *label, const struct geom *a, const struct geo
 	tap_ok(e <= 1e-9, "%s: the steering axis is the same line (%.1e mm)", label, e);
 	charac_compute(&ra, &pa, &ca);
 	charac_compute(&rb, &pb, &cb);
+	/* what the table says the construction matches (CF_EQUIV, the rows of
+	 * compare topology): to 1e-9, relative beyond 1 (mm, deg, %) */
 	e = 0;
-	for (size_t i = 0; i < sizeof axis_ids / sizeof axis_ids[0]; i++)
-		e = fmax(e, fabs(ca.v[axis_ids[i]] - cb.v[axis_ids[i]]));
-	tap_ok(e <= 1e-9, "%s: KPI, caster, scrub, trail, camber, toe agree (%.1e)", label, e);
+	for (int i = 0; i < n; i++) {
+		double u = ca.v[ids[i]], w = cb.v[ids[i]];
+		double d = u == w ? 0 : fabs(u - w) / fmax(1, fabs(u));
+		if (!(d <= e)) {
+			e = d;
+			worst = ids[i];
+		}
+	}
+	tap_ok(n >= 12 && e <= 1e-9, "%s: the %d characteristics matched at design agree (%.1e%s%s)",
+	       label, n, e, worst >= 0 ? ", worst " : "", worst >= 0 ? charac_info(worst)->name : "");
 }
 
 /* Camber at +-80 mm: second order, so the construction is no copy. */
