@@ -179,7 +179,7 @@ static void bench_dynamics(const char *model)
 
 int main(void)
 {
-	printf("hardpoint benchmark: one core, poses with all characteristics, best of 5 rounds (target >= 2 M/s)\n");
+	printf("hardpoint benchmark: one core, poses with all characteristics, best of 5 rounds (target >= 3.1 M/s, issue 10)\n");
 	bench_preset("peugeot405");
 	bench_preset("sports");
 	bench_preset("suv");
