@@ -25,6 +25,11 @@ set -e
 secs=${1:-600} workers=${2:-1}
 here=$(cd "$(dirname "$0")/../.." && pwd)
 : "${srcdir:=$here}" "${build:=$(pwd)}" "${FUZZ_DIR:=$(pwd)/fuzz-out}"
+# FUZZ_ENGINE=afl: AFL++ persistent mode instead (campaign-afl.sh).
+if [ "${FUZZ_ENGINE:-libfuzzer}" = afl ]; then
+	export srcdir build FUZZ_DIR
+	exec sh "$srcdir/tests/fuzz/campaign-afl.sh" "$secs" "$workers"
+fi
 : "${FUZZ_SANITIZE:=address,undefined}" "${FUZZ_CC:=clang}" "${FUZZ_OPT:=-O1}" "${FUZZ_MAX_LEN:=256}"
 mkdir -p "$FUZZ_DIR/corpus" "$FUZZ_DIR/crashes"
 FUZZ_DIR=$(cd "$FUZZ_DIR" && pwd)
