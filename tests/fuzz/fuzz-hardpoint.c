@@ -17,7 +17,8 @@
  *
  * Every input starts from a fresh session.  Its limits (session.h) keep
  * one input to microseconds: small sweeps and plots, a few optimizer
- * evaluations, no gnuplot, and files only by plain name in a scratch
+ * evaluations, a coarse cost grid in the designs it starts from (5 travel
+ * steps by 3 rack nodes), no gnuplot, and files only by plain name in a scratch
  * directory, the working directory during an input and emptied after it.  Nothing touches the terminal: the
  * session is not interactive and its output goes nowhere. */
 #include <dirent.h>
@@ -51,6 +52,7 @@ const char *__asan_default_options(void)
 }
 
 static struct design start;   /* the default design, built once */
+static struct design blank;   /* the built-in defaults, for design files */
 static struct design verified; /* the last design whose round trip passed */
 static int have_verified;
 static DIR *scratch_dir;      /* the scratch directory, open for emptying */
@@ -114,10 +116,26 @@ static const char *scratch_parent(void)
 	return dir && *dir ? dir : "/tmp";
 }
 
-int LLVMFuzzerInitialize(int *argc, char ***argv)
+/* A design to start inputs from: the built-in defaults, then text (a
+ * preset), then a coarse cost grid.  The defaults' grid, 17 travel steps by
+ * 13 rack nodes, made the cost, metrics, sensitivity and optimize of every
+ * input evaluate 221 poses per cost: most of a campaign's time.  5 by 3
+ * runs the same code; an input may still set a finer grid. */
+static void start_design(struct design *d, const char *text)
 {
 	struct session s;
 
+	fresh(&s);
+	s.depth++;
+	if ((text && script_run_text(&s, text, "preset") != 0) ||
+	    script_run_text(&s, "set cost-step 40\nset cost-nodes 3\n", "harness") != 0)
+		abort();
+	*d = s.d;
+	session_free(&s);
+}
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
 	(void)argc;
 	(void)argv;
 	snprintf(scratch, sizeof scratch, "%s/hp-fuzz.XXXXXX", scratch_parent());
@@ -130,12 +148,8 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 		perror("hardpoint fuzz: scratch directory");
 		exit(1);
 	}
-	fresh(&s);
-	s.depth++;
-	if (script_run_text(&s, preset_find(PRESET_DEFAULT)->text, "preset") != 0)
-		abort();
-	start = s.d;
-	session_free(&s);
+	start_design(&start, preset_find(PRESET_DEFAULT)->text);
+	start_design(&blank, NULL);
 	return 0;
 }
 
@@ -199,7 +213,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		return 0;
 	fresh(&s);
 	if (data[0] & 1) {
-		design_init(&s.d);
+		s.d = s.base = blank;
 		s.depth++;  /* as load runs a design file */
 	} else {
 		s.d = s.base = start;
