@@ -116,4 +116,24 @@ done
 [ -z "$bad" ]
 ok $? "the engine's sources include only engine headers${bad:+ (not:$bad)}"
 
+# docs/DESIGN.md's architecture diagram names every source file of the
+# engine in its engine rows and every other in the rows above: by name,
+# or by its family ("cmd-*.c", "report*.c").
+sed -n '/^## 1\. Architecture/,/^The cost is split/p' "$srcdir/docs/DESIGN.md" >"$tmp/diagram"
+named() { # file, rows
+	fam=${1%%-*}
+	grep -qw -- "$1" "$2" || grep -qF -- "$fam-*.c" "$2" || grep -qF -- "${1%%[-.]*}*.c" "$2"
+}
+sed -n '/^engine/,$p' "$tmp/diagram" >"$tmp/engine-rows"
+sed -n '1,/^engine/p' "$tmp/diagram" | sed '$d' >"$tmp/upper-rows"
+all=$(sed -e ':a' -e '/\\$/N; s/\\\n//; ta' "$srcdir/Makefile.am" | grep -E '^(nodist_)?(libengine_a|libcmd_a|hardpoint|TUI)_SOURCES' |
+	grep -o 'src/[a-z0-9_-]*\.c' | sed 's|src/||' | sort -u)
+bad=""
+for f in $all; do
+	if echo "$engine" | grep -qx "$f"; then named "$f" "$tmp/engine-rows" || bad="$bad $f"
+	else named "$f" "$tmp/upper-rows" || bad="$bad $f"; fi
+done
+[ -n "$all" ] && [ -z "$bad" ]
+ok $? "docs/DESIGN.md's diagram names every source file in its layer${bad:+ (not:$bad)}"
+
 echo "1..$n"
