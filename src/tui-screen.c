@@ -357,12 +357,13 @@ static void value_line(struct lines *l, const char *name, double v, const char *
 	line(l, A_NORMAL, "  %-7s%8s %s", name, b, unit);
 }
 
-static void range_line(struct lines *l, const struct tui_model *m, const char *name, int id)
+/* The sweep's range of characteristic id, named and unit from the table. */
+static void range_line(struct lines *l, const struct tui_model *m, int id)
 {
 	char lo[32], hi[32];
 	num(lo, sizeof lo, m->lo[id], 3);
 	num(hi, sizeof hi, m->hi[id], 3);
-	line(l, A_NORMAL, "  %-7s%8s .. %s %s", name, lo, hi, charac_info(id)->unit);
+	line(l, A_NORMAL, "  %-7s%8s .. %s %s", charac_info(id)->name, lo, hi, charac_info(id)->unit);
 }
 
 static void statics(struct lines *l, const struct tui *t)
@@ -403,9 +404,9 @@ static void sweep_ranges(struct lines *l, const struct tui *t)
 	const struct range *tr = &t->s->d.travel;
 
 	line(l, at.head, "Over travel %g..%g mm, %zu poses", tr->from, tr->to, m->sweep.n);
-	range_line(l, m, "camber", CH_CAMBER);
-	range_line(l, m, "toe", CH_TOE);
-	range_line(l, m, "track", CH_TRACK);
+	range_line(l, m, CH_CAMBER);
+	range_line(l, m, CH_TOE);
+	range_line(l, m, CH_TRACK);
 	if (m->nfail) {
 		char why[200];
 		snprintf(why, sizeof why, "%zu not solved, first at %g mm: %s", m->nfail, m->fail_travel,
