@@ -109,7 +109,7 @@ static int measure(const struct design *d, const struct design *ref, struct side
 	charac_compute(&r, &p, &c);
 	for (int j = 0; j < CH_COUNT; j++)
 		out->statics[j] = charac_info(j)->flags & CF_CMP_DESIGN ? c.v[j] : NAN;
-	out->tie_rod = sqrt(r.l_tie2);
+	out->tie_rod = r.l_tie;
 	table_init(&t);
 	if (sweep_run(&r, &tr, &t, why) == 0) {
 		minmax(&t, CF_CMP_TRAVEL, out->tmin, out->tmax, &out->tfail);

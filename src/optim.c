@@ -297,7 +297,6 @@ static int explore(struct ctx *c, nlopt_algorithm alg, long budget)
 		c->watch_iters = 0;
 		local_run(c, alg, x, budget);
 		c->watch = -1;
-	c->limit = LONG_MAX;
 		runs++;
 	}
 	return runs;

@@ -142,7 +142,7 @@ static void statics_links(struct session *s, const struct rig *r, const struct p
 	session_out(s, "mechanism: %s\n", k->summary);
 	session_out(s, "  DOF (Grubler, eq. 3-2)  %d = 6*%d - (5*%d + 4*%d + 3*%d)\n",
 	            kind_dof(k), k->bodies, k->revolute + k->prismatic, k->universal, k->spherical);
-	session_out(s, "  tie-rod length          %.3f mm\n", sqrt(r->l_tie2));
+	session_out(s, "  tie-rod length          %.3f mm\n", r->l_tie);
 	session_out(s, "  lower arm A-D, A-E      %.3f, %.3f mm\n", r->dAD, r->dAE);
 	session_out(s, "  steering axis           A (%.3f %.3f %.3f) to %s (%.3f %.3f %.3f)\n",
 	            g->pt[PT_A].x, g->pt[PT_A].y, g->pt[PT_A].z,
