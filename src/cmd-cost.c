@@ -300,8 +300,19 @@ int cmd_fix(struct session *s, int argc, char **argv)
 	return 0;
 }
 
+/* The statics' names, joined by sep (from the statics' own table). */
+static const char *static_list(char *buf, size_t size, const char *sep)
+{
+	size_t n = 0;
+	buf[0] = '\0';
+	for (int i = 0; i < ST_COUNT && n < size; i++)
+		n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? sep : "", static_name((enum static_id)i));
+	return buf;
+}
+
 static int parse_operand(struct session *s, const char *text, struct operand *o)
 {
+	char names[128];
 	char *end;
 	int id;
 
@@ -324,7 +335,7 @@ static int parse_operand(struct session *s, const char *text, struct operand *o)
 	o->kind = OPD_COORD;
 	if (!strchr(text, '.') && geom_point_find(text) < 0)
 		return session_err(s, "unknown operand '%.40s': expected POINT.x|y|z, a number, a static "
-		                   "(caster kpi scrub trail tie-rod lock-rack) or a metric (help metrics)", text);
+		                   "(%s) or a metric (help metrics)", text, static_list(names, sizeof names, " "));
 	if (coord_parse(s, text, &o->pt, &o->axis) < 0)
 		return -1;
 	if (o->axis < 0)
@@ -368,6 +379,7 @@ int cmd_constrain(struct session *s, int argc, char **argv)
 {
 	struct constraint c;
 	struct problem *p = &s->d.prob;
+	char names[128];
 
 	memset(&c, 0, sizeof c); /* its padding too: designs are compared bytewise */
 	if (argc == 1) {
@@ -375,7 +387,8 @@ int cmd_constrain(struct session *s, int argc, char **argv)
 		return 0;
 	}
 	if (argc != 4)
-		return session_err(s, "usage: constrain LHS < RHS | LHS > RHS (a coordinate A.y, a number, a static caster|kpi|scrub|trail|tie-rod|lock-rack, or a metric: help metrics)");
+		return session_err(s, "usage: constrain LHS < RHS | LHS > RHS (a coordinate A.y, a number, a static %s, "
+		                   "or a metric: help metrics)", static_list(names, sizeof names, "|"));
 	if (!strcmp(argv[2], "<") || !strcmp(argv[2], "<="))
 		c.less = 1;
 	else if (!strcmp(argv[2], ">") || !strcmp(argv[2], ">="))

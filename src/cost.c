@@ -40,10 +40,24 @@ static const struct { int charac; double si; } cc[CC_COUNT] = {
 	[CC_KPI] = { CH_KPI, RAD_PER_DEG },
 	[CC_RC] = { CH_RC_HEIGHT, 1e-3 },
 };
-static const char *const st_names[ST_COUNT] = { "caster", "kpi", "scrub", "trail", "tie-rod", "lock-rack" };
+/* The statics: the design pose's characteristics (named by the
+ * characteristic table), then the two that are not characteristics. */
+#define ST_CHARACS 4
+static const int st_charac[ST_CHARACS] = {
+	[ST_CASTER] = CH_CASTER, [ST_KPI] = CH_KPI, [ST_SCRUB] = CH_SCRUB, [ST_TRAIL] = CH_TRAIL,
+};
+static const char *const st_own[ST_COUNT - ST_CHARACS] = {
+	[ST_TIE_ROD - ST_CHARACS] = "tie-rod", [ST_LOCK_RACK - ST_CHARACS] = "lock-rack",
+};
 
 const char *cost_char_name(int c) { return c >= 0 && c < CC_COUNT ? charac_info(cc[c].charac)->name : "?"; }
-const char *static_name(enum static_id id) { return id < ST_COUNT ? st_names[id] : "?"; }
+
+const char *static_name(enum static_id id)
+{
+	if (id < ST_CHARACS)
+		return charac_info(st_charac[id])->name;
+	return id < ST_COUNT ? st_own[id - ST_CHARACS] : "?";
+}
 
 int cost_char_find(const char *name)
 {
@@ -56,7 +70,7 @@ int cost_char_find(const char *name)
 int static_find(const char *name)
 {
 	for (int i = 0; i < ST_COUNT; i++)
-		if (strcasecmp(name, st_names[i]) == 0)
+		if (strcasecmp(name, static_name((enum static_id)i)) == 0)
 			return i;
 	return -1;
 }
@@ -164,10 +178,8 @@ static void zero_travel(const struct steer_rig *sr, int mod, struct grid *g, str
 		for (int k = 0; k < CC_COUNT; k++)
 			rf->v[j][k] = p.wheel[mod].v[cc[k].charac];
 		if (g->r[j] == 0) { /* the design pose */
-			out->statics[ST_CASTER] = p.wheel[mod].v[CH_CASTER];
-			out->statics[ST_KPI] = p.wheel[mod].v[CH_KPI];
-			out->statics[ST_SCRUB] = p.wheel[mod].v[CH_SCRUB];
-			out->statics[ST_TRAIL] = p.wheel[mod].v[CH_TRAIL];
+			for (int i = 0; i < ST_CHARACS; i++)
+				out->statics[i] = p.wheel[mod].v[st_charac[i]];
 			out->have_statics = 1;
 		}
 		rf->err[j] = p.inner < 0 ? 0 : p.error;
@@ -321,14 +333,13 @@ void cost_statics_rig(const struct steer_rig *sr, double out[ST_COUNT])
 	struct pose p;
 	struct charac c;
 	double q;
-	static const int ch[] = { CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL };
 
-	for (int i = 0; i < 4; i++)
+	for (int i = 0; i < ST_CHARACS; i++)
 		out[i] = NAN;
 	if (solve_pose(r, 0, 0, NULL, &p) == SOLVE_OK) {
 		charac_compute(r, &p, &c);
-		for (int i = 0; i < 4; i++)
-			out[i] = c.v[ch[i]];
+		for (int i = 0; i < ST_CHARACS; i++)
+			out[i] = c.v[st_charac[i]];
 	}
 	out[ST_TIE_ROD] = v3_dist(r->g.pt[PT_B], r->g.pt[PT_B0]);
 	out[ST_LOCK_RACK] = steer_full_lock(sr, 1, &q) == NULL ? fabs(q) : NAN;

@@ -45,7 +45,8 @@ struct cost_spec {
 };
 
 /* The design statics: the cost evaluation gives them alongside, and
- * constraints compare them (problem.h). */
+ * constraints compare them (problem.h).  The first four are the design
+ * pose's characteristics, named by the characteristic table. */
 enum static_id { ST_CASTER, ST_KPI, ST_SCRUB, ST_TRAIL, ST_TIE_ROD, ST_LOCK_RACK, ST_COUNT };
 
 struct cost_result {

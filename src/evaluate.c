@@ -63,9 +63,7 @@ double constraint_violation_rig(const struct design *d, const struct steer_rig *
                                 const struct constraint *c, const double statics[ST_COUNT])
 {
 	double a = value_at(d, sr, &c->lhs, statics), b = value_at(d, sr, &c->rhs, statics);
-	if (isnan(a) || isnan(b))
-		return 1e6;
-	return c->less ? a - b : b - a;
+	return c->less ? a - b : b - a; /* NaN if either is */
 }
 
 double operand_value(const struct design *d, const struct operand *o)
@@ -97,7 +95,11 @@ double problem_violation(const struct design *d)
 		cost_statics_rig(&sr, st);
 	else
 		cost_statics(d, st);
-	for (int i = 0; i < d->prob.ncons; i++)
-		v = fmax(v, constraint_violation_rig(d, have ? &sr : NULL, &d->prob.cons[i], st));
+	for (int i = 0; i < d->prob.ncons; i++) {
+		double c = constraint_violation_rig(d, have ? &sr : NULL, &d->prob.cons[i], st);
+		if (isnan(c))
+			return INFINITY; /* undefined: broken */
+		v = fmax(v, c);
+	}
 	return v;
 }

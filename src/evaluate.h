@@ -23,16 +23,18 @@ void cost_statics(const struct design *d, double out[ST_COUNT]);
 /* Value of an operand for design d; the statics are evaluated at design
  * (NaN if the design cannot be solved). */
 double operand_value(const struct design *d, const struct operand *o);
-/* Violation of a constraint, <= 0 when it holds; 1e6 when an operand
- * cannot be computed. */
+/* Violation of a constraint, <= 0 when it holds.  NaN when an operand
+ * cannot be computed (a metric of points the design lacks, a sweep that
+ * cannot be solved): the constraint is undefined, and counts as broken. */
 double constraint_violation(const struct design *d, const struct constraint *c);
 
 /* The largest violation of the design's own constraints (d->prob), over
- * one rig; <= 0 when all hold (or there are none). */
+ * one rig; <= 0 when all hold (or there are none); INFINITY when one is
+ * undefined. */
 double problem_violation(const struct design *d);
 
 /* The same over the rig sr prepared from d, with its statics already
- * computed (cost_statics_rig, or a cost_result's). */
+ * computed (cost_statics_rig, or a cost_result's); NaN when undefined. */
 double constraint_violation_rig(const struct design *d, const struct steer_rig *sr,
                                 const struct constraint *c, const double statics[ST_COUNT]);
 

@@ -232,6 +232,12 @@ static double unscaled(const struct ctx *c, const double *x, int i)
 	return c->lo[i] + x[i] * (c->hi[i] - c->lo[i]);
 }
 
+/* A constraint's violation for NLopt: an undefined one is broken. */
+static double defined(double v)
+{
+	return isnan(v) ? CONS_UNDEFINED : v;
+}
+
 /* The range constraints at x, in epigraph form: for "range < B", the
  * declared constraint's slot holds hi - lo - B (the range replaced by the
  * epigraph's bound on it), and lo <= y_i <= hi follow; the true
@@ -248,7 +254,7 @@ static void range_cons(struct ctx *c, const struct steer_rig *sr, const double *
 		q->range_viol = fmax(q->range_viol, q->cons[rc->con]);
 		if (range_values(&c->d, sr, rc->metric, y) != rc->n) {
 			for (int i = 0; i < 2 * rc->n; i++)
-				q->cons[rc->base + i] = 1e6;
+				q->cons[rc->base + i] = CONS_UNDEFINED;
 			continue;
 		}
 		for (int i = 0; i < rc->n; i++) {
@@ -256,7 +262,7 @@ static void range_cons(struct ctx *c, const struct steer_rig *sr, const double *
 			q->cons[rc->base + 2 * i + 1] = lo - y[i];
 		}
 		*o = (struct operand){ .kind = OPD_NUMBER, .value = hi - lo };
-		q->cons[rc->con] = constraint_violation_rig(&c->d, sr, &e, statics);
+		q->cons[rc->con] = defined(constraint_violation_rig(&c->d, sr, &e, statics));
 	}
 }
 
@@ -269,9 +275,9 @@ static void evaluate(struct ctx *c, struct point *q)
 	optim_apply(c, q->x);
 	q->ok = 0;
 	q->f = NAN;
-	q->range_viol = c->nrc ? 1e6 : -INFINITY;
+	q->range_viol = c->nrc ? CONS_UNDEFINED : -INFINITY;
 	for (int i = 0; i < c->ncons; i++)
-		q->cons[i] = 1e6;
+		q->cons[i] = CONS_UNDEFINED;
 	if (steer_setup(&sr, &c->d.g, &c->d.veh, &c->d.steer, NULL) != SOLVE_OK)
 		return;
 	q->f = optim_objective(c, &c->d, &sr, &r);
@@ -284,7 +290,7 @@ static void evaluate(struct ctx *c, struct point *q)
 	if (!r.have_statics)
 		cost_statics_rig(&sr, r.statics);
 	for (int i = 0; i < nc; i++)
-		q->cons[i] = constraint_violation_rig(&c->d, &sr, &c->d.prob.cons[i], r.statics);
+		q->cons[i] = defined(constraint_violation_rig(&c->d, &sr, &c->d.prob.cons[i], r.statics));
 	if (c->have_dep)
 		dep_cons(c, &q->cons[nc]);
 	if (c->nrc)
@@ -318,9 +324,9 @@ const struct point *optim_point(struct ctx *c, const double *x)
 		memcpy(q->x, x, (size_t)c->n * sizeof *x);
 		q->ok = 0;
 		q->f = NAN;
-		q->range_viol = 1e6;
+		q->range_viol = CONS_UNDEFINED;
 		for (int i = 0; i < c->ncons; i++)
-			q->cons[i] = 1e6;
+			q->cons[i] = CONS_UNDEFINED;
 		c->spent = 1;
 		return q;
 	}

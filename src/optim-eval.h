@@ -11,6 +11,10 @@
 #define RANGE_CONS_MAX 4 /* range constraints in epigraph form; more stay as written */
 #define VAR_MAX (PT_COUNT * 3 + 2 + 2 * RANGE_CONS_MAX)
 #define FEAS_TOL 1e-6
+/* A constraint that cannot be evaluated at a point (undefined: a sweep
+ * that fails there) is broken by this much there: NLopt needs a finite
+ * value.  One undefined at the start is an error (optim_run). */
+#define CONS_UNDEFINED 1e6
 #define CACHE 64
 /* constraints of a point: the declared ones; with the tie rod eliminated
  * its length shortfall and the dependent coordinate's bounds; with an

@@ -358,6 +358,17 @@ static void finish(struct ctx *c, const struct design *start, double f0, struct 
 	out->evals = c->evals;
 }
 
+/* Whether a declared constraint is undefined at the start. */
+static int undefined_constraint(const struct design *d, const struct steer_rig *sr, struct cost_result *r)
+{
+	if (!r->have_statics)
+		cost_statics_rig(sr, r->statics);
+	for (int i = 0; i < d->prob.ncons; i++)
+		if (isnan(constraint_violation_rig(d, sr, &d->prob.cons[i], r->statics)))
+			return 1;
+	return 0;
+}
+
 static int run(struct ctx *c, const struct design *start, struct optim_result *out, const char **why)
 {
 	double x0[VAR_MAX], t0 = optim_now(), f0;
@@ -380,6 +391,10 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 		*why = r0.why ? r0.why : "the start design cannot be evaluated";
 		return -1;
 	}
+	if (undefined_constraint(start, &sr, &r0)) {
+		*why = "a constraint cannot be evaluated on the start design ('constrain' lists it as undefined)";
+		return -1;
+	}
 	if (optim_epi_setup(c, start, &sr) < 0) {
 		*why = "the objective's travel sweep cannot be solved at the start (or has over 64 poses)";
 		return -1;
@@ -391,6 +406,9 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 	memset(out, 0, sizeof *out);
 	out->reason = reason_of(res, c->stopped);
 	out->optimality = NAN;
+	/* the restarts go on from the best start's result: they are its, not
+	 * starts of their own */
+	c->start = c->best_start;
 	if (o->explore)
 		out->explored = explore(c, alg, budget);
 	if (o->polish)

@@ -245,8 +245,55 @@ static void test_budget(void)
 	free(d);
 }
 
+/* A constraint on a metric the design cannot evaluate (the anti-roll
+ * bar's, without its points) is undefined: NaN, not a number that looks
+ * like a violation; the design breaks its constraints; and optimize
+ * refuses to start, saying why, instead of a run that cannot succeed. */
+static void test_undefined(void)
+{
+	struct design *d = xmalloc(sizeof *d);
+	struct constraint c = { { OPD_METRIC, 0, 0, 0, 0, 0 }, { OPD_NUMBER, 0, 0, 1, 0, 0 }, 1 };
+	struct optim_opts o;
+	struct optim_result *r = xcalloc(1, sizeof *r);
+	const char *why = NULL;
+	int rc;
+
+	trust_load(task("bump-peugeot"), d);
+	c.lhs.metric = metric_find("arb-ratio");
+	tap_ok(!geom_has(&d->g, PT_L) && isnan(constraint_violation(d, &c)),
+	       "a constraint on arb-ratio without the bar's points is undefined (NaN)");
+	d->prob.cons[d->prob.ncons++] = c;
+	tap_ok(problem_violation(d) == INFINITY, "and the design breaks its constraints (%g)", problem_violation(d));
+	optim_opts_init(&o);
+	rc = optim_run(d, &o, NULL, r, &why);
+	tap_ok(rc < 0 && why && strstr(why, "cannot be evaluated"), "optimize refuses to start: %s", why ? why : "(ran)");
+	free(r);
+	free(d);
+}
+
+/* A global run names which of its starts found the result: one of
+ * them, the restarts from its result being that start's. */
+static void test_best_start(void)
+{
+	struct design *d = xmalloc(sizeof *d);
+	struct optim_opts o;
+	struct optim_result *r;
+
+	trust_load(task("bump-peugeot"), d);
+	optim_opts_init(&o);
+	o.global = 1;
+	o.starts = 3;
+	r = run(d, &o);
+	tap_ok(r->starts == 3 && r->best_start >= 1 && r->best_start <= 3 && r->polishes + r->explored > 0,
+	       "global, 3 starts and %d restarts: the result is start %d's", r->polishes + r->explored, r->best_start);
+	free(r);
+	free(d);
+}
+
 int main(void)
 {
+	test_best_start();
+	test_undefined();
 	for (int i = 0; i < trust_ntasks; i++)
 		test_task(&trust_tasks[i]);
 	test_optimality();
