@@ -78,7 +78,7 @@ static void lever_terms(const struct lever *lv, vec3 L, vec3 dL, struct arb_whee
 	n = v3_add(v3_add(v3_add(lv->K, lv->par), v3_scale(lv->perp, co)), v3_scale(lv->b, si));
 	dn = v3_sub(v3_scale(lv->b, co), v3_scale(lv->perp, si)); /* dN/dx */
 	link = v3_sub(L, n);
-	w->twist = atan2(si, co) * DEG;
+	w->twist = geom_atan2(si, co) * DEG;
 	w->link = acos(fmin(1.0, fabs(link.z) / v3_norm(link))) * DEG;
 	den = v3_dot(link, dn);
 	if (fabs(den) > 1e-9 * v3_norm(link) * v3_norm(dn)) /* else the link is dead on the lever */

@@ -154,8 +154,8 @@ static void axis_terms(const struct rig *r, const struct chain *c, double *v)
 	vec3 k = c->k, hraw = v3_cross(c->spin, v3(0, 0, 1)), h, l, g, d;
 	double t;
 
-	v[CH_CASTER] = atan2(-v3_dot(k, r->fwd), k.z) * DEG;
-	v[CH_KPI] = atan2(-v3_dot(k, r->out), k.z) * DEG;
+	v[CH_CASTER] = geom_atan2(-v3_dot(k, r->fwd), k.z) * DEG;
+	v[CH_KPI] = geom_atan2(-v3_dot(k, r->out), k.z) * DEG;
 	h = v3_unit(hraw);
 	if (v3_dot(h, r->fwd) < 0)
 		h = v3_scale(h, -1);

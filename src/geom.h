@@ -75,16 +75,24 @@ void geom_clear_point(struct geom *g, int pt);
 vec3 geom_fwd(const struct geom *g);
 vec3 geom_out(const struct geom *g);
 
+/* atan2(y, x): for x > 0 (every pose's camber, toe, caster and kingpin
+ * angle) as atan(y / x), the same angle to within an ulp of its own (the
+ * quotient's rounding) at under half libm's cost of atan2. */
+static inline double geom_atan2(double y, double x)
+{
+	return x > 0 ? atan(y / x) : atan2(y, x);
+}
+
 /* Camber and toe angles (deg) of a wheel's spin axis s, with fwd and out
  * those of geom_fwd and geom_out: the solver keeps those of the design's
  * own axis (struct rig), and every pose reports its change from them. */
 static inline double geom_camber_of(vec3 s)
 {
-	return atan2(-s.z, sqrt(s.x * s.x + s.y * s.y)) * (180.0 / M_PI);
+	return geom_atan2(-s.z, sqrt(s.x * s.x + s.y * s.y)) * (180.0 / M_PI);
 }
 static inline double geom_toe_of(vec3 fwd, vec3 out, vec3 s)
 {
-	return atan2(v3_dot(s, fwd), v3_dot(s, out)) * (180.0 / M_PI);
+	return geom_atan2(v3_dot(s, fwd), v3_dot(s, out)) * (180.0 / M_PI);
 }
 
 /* The same design with every point mirrored in the plane y = centre_y
