@@ -51,12 +51,13 @@ libcmd_a_SOURCES += src/cmd-check.h src/cmd-check.c
 # --- reliability sources (libcmd): the number grammar ---
 libcmd_a_SOURCES += src/number.h src/number.c src/statefile.h src/statefile.c
 # --- plot sources (libcmd) ---
-libcmd_a_SOURCES += src/plot.h src/plot.c src/plot-figure.h src/plot-figure.c src/cmd-plot.c
+libcmd_a_SOURCES += src/plot.h src/plot.c src/plot-figure.h src/plot-figure.c src/cmd-plot.c \
+	src/cmd-plot-req.h src/cmd-plot-req.c src/plot-send.h src/plot-send.c
 # --- cost and optimizer sources (libcmd) ---
 libengine_a_SOURCES += src/cost.h src/cost.c src/problem.h src/problem.c src/evaluate.h src/evaluate.c
 # --- study sources (engine: metrics, studies) ---
 libengine_a_SOURCES += src/metric.h src/metric.c src/rng.h src/rng.c src/study.h src/study.c
-libcmd_a_SOURCES += src/cmd-study.h src/cmd-metric.c src/cmd-study.c src/cmd-plot.h src/study-plot.c
+libcmd_a_SOURCES += src/cmd-study.h src/cmd-metric.c src/cmd-study.c src/study-plot.h src/study-plot.c
 libcmd_a_SOURCES += src/cost-cmd.h src/cmd-cost.c src/cost-report.c src/optim.h src/optim-opts.h src/optim-eval.h src/optim.c src/optim-eval.c src/cmd-optim.c
 nodist_libcmd_a_SOURCES = src/presets-data.c src/paths.h
 # --- steering-column dynamics (engine: the model; libcmd: GSL in column-gsl.c alone) ---

@@ -14,10 +14,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 #include "cmd.h"
-#include "cmd-plot.h"
+#include "plot-send.h"
+#include "study-plot.h"
+#include "cmd-plot-req.h"
 #include "cmd-topo.h"
 #include "design-name.h"
 #include "handlers.h"
@@ -29,48 +30,7 @@
 #include "strbuf.h"
 #include "xalloc.h"
 
-#define MAX_AT 16       /* fixed values per plot (at rack ...) */
-#define MAX_WITH (CMD_MAX_ARGS / 2) /* designs overlaid: as many as a line holds */
-#define MAX_Y 2         /* quantities per plot: the left and the right y axis */
-#define MAX_POINTS 100000   /* per curve */
-#define MAX_TOTAL 200000    /* per figure: what gnuplot draws in well under its timeout */
-#define DEFAULT_INTERVALS 80 /* a default range is drawn with 81 points or more */
 #define REF_POINTS 101
-
-/* ---- the request ---- */
-
-enum { Y_STEERING = CH_COUNT, Y_ERROR, Y_STUDY /* + study_plot_name's index */ };
-enum xaxis { X_TRAVEL, X_RACK, X_STEER, X_INNER };
-enum with_kind { WITH_LOADED, WITH_PRESET, WITH_FILE, WITH_TOPOLOGY };
-enum keyword { K_VS, K_AT, K_WITH, K_TITLE, K_POINTS, K_RELATIVE };
-
-struct with { enum with_kind kind; const char *arg; };
-
-struct request {
-	int y;                    /* a charac id, Y_STEERING or Y_ERROR */
-	int y2;                   /* a second charac id on the right axis, or -1 */
-	enum xaxis x;
-	struct range range;
-	int have_range;
-	int at_travel;            /* the fixed values are wheel travel (else rack) */
-	double at[MAX_AT];
-	int nat;
-	struct with with[MAX_WITH];
-	int nwith;
-	const char *title;        /* NULL: made from the request */
-	int points;
-	int relative;             /* each curve less its value at x = 0 */
-};
-
-static const struct choice x_words[] = {
-	{ "travel", X_TRAVEL }, { "rack", X_RACK }, { "steer", X_STEER }, { "inner", X_INNER },
-	{ NULL, 0 },
-};
-static const struct choice keywords[] = {
-	{ "vs", K_VS }, { "at", K_AT }, { "with", K_WITH }, { "title", K_TITLE },
-	{ "points", K_POINTS }, { "relative", K_RELATIVE }, { NULL, 0 },
-};
-static const struct choice at_words[] = { { "rack", 0 }, { "travel", 1 }, { NULL, 0 } };
 
 /* The x axes: the characteristic read for x, label, unit and sign. */
 static const struct { int id; const char *label; } x_axes[] = {
@@ -79,241 +39,6 @@ static const struct { int id; const char *label; } x_axes[] = {
 	[X_STEER] = { CH_STEER, "steer angle [deg], + turning left" },
 	[X_INNER] = { -1, "inner road-wheel angle [deg]" },
 };
-
-static int is_number(const char *t)
-{
-	char *end;
-	strtod(t, &end);
-	return end != t && *end == '\0';
-}
-
-static int steering_y(int y) { return y == Y_STEERING || y == Y_ERROR; }
-
-/* What a Y word of plot names: a plottable characteristic, and for the
- * first word also steering, error or a study plot (Y_STUDY + k).  One
- * lookup over all of them, so a prefix two of them share is ambiguous. */
-static int plot_word(struct session *s, const char *w, int first)
-{
-	struct lookup l;
-	char key[64];
-	int id;
-
-	lookup_init(&l, charac_key(w, key, sizeof key));
-	charac_offer(&l, CF_PLOT);
-	if (first) {
-		lookup_name(&l, "steering", Y_STEERING);
-		lookup_alias(&l, "outer", Y_STEERING);
-		lookup_name(&l, "error", Y_ERROR);
-		for (int k = 0; study_plot_name(k); k++)
-			lookup_name(&l, study_plot_name(k), Y_STUDY + k);
-	}
-	if ((id = lookup_result(&l)) == LOOKUP_AMBIGUOUS)
-		return lookup_error(s, "quantity", id, &l, w, NULL);
-	if (id < 0)
-		return session_err(s, "cannot plot '%.40s': expected a characteristic (camber, toe, "
-		                   "... 'help characteristics')%s", w, first ? ", steering or error" : "");
-	return id;
-}
-
-/* Y, or two characteristics: "Y1,Y2" or "Y1 and Y2" (the second on the
- * right-hand axis).  *i is the word after them. */
-static int parse_y(struct session *s, int argc, char **argv, int *i, struct request *q)
-{
-	char first[64], *comma;
-	const char *w = argv[(*i)++], *second = NULL;
-
-	snprintf(first, sizeof first, "%s", w);
-	if ((comma = strchr(first, ',')) != NULL) {
-		*comma = '\0';
-		second = w + (comma - first) + 1;
-	} else if (*i + 1 < argc && strcasecmp(argv[*i], "and") == 0) {
-		second = argv[*i + 1];
-		*i += 2;
-	}
-	q->y2 = -1;
-	if ((q->y = plot_word(s, first, 1)) < 0)
-		return -1;
-	if (q->y >= Y_STUDY)
-		return session_err(s, "'%s' is a plot of its own: plot %s ...", first, study_plot_name(q->y - Y_STUDY));
-	q->x = steering_y(q->y) ? X_INNER : X_TRAVEL;
-	if (!second)
-		return 0;
-	if (steering_y(q->y))
-		return session_err(s, "'%s' cannot share a figure; two quantities are two characteristics,"
-		                   " such as camber,toe", first);
-	if (strchr(second, ','))
-		return session_err(s, "at most %d quantities in one figure, got '%.60s'", MAX_Y, w);
-	if ((q->y2 = plot_word(s, second, 0)) < 0)
-		return -1;
-	return 0;
-}
-
-static int parse_range(struct session *s, int argc, char **argv, int *i, struct request *q)
-{
-	struct range *r = &q->range;
-
-	if (q->have_range)
-		return session_err(s, "only one range FROM TO STEP, got another at '%.40s'", argv[*i]);
-	if (*i + 3 > argc || !is_number(argv[*i + 1]) || !is_number(argv[*i + 2]))
-		return session_err(s, "a range is three numbers FROM TO STEP, at '%.40s'", argv[*i]);
-	if (arg_number(s, "FROM", argv[*i], &r->from) || arg_number(s, "TO", argv[*i + 1], &r->to) ||
-	    arg_number(s, "STEP", argv[*i + 2], &r->step))
-		return -1;
-	if (sweep_count(r) < 2 || sweep_count(r) > MAX_POINTS)
-		return session_err(s, "range %s %s %s: STEP must be > 0 and give 2 to %d points",
-		                   argv[*i], argv[*i + 1], argv[*i + 2], MAX_POINTS);
-	q->have_range = 1;
-	*i += 3;
-	return 0;
-}
-
-/* V,V,... after "at rack|travel": one word, or several while a word ends
- * with a comma ("-50, 0, 50"), so a range after it stays a range. */
-static int parse_at(struct session *s, int argc, char **argv, int *i, struct request *q)
-{
-	int kind, more = 1;
-
-	if (*i >= argc)
-		return session_err(s, "expected 'at rack|travel V[,V...]'");
-	if (arg_choice(s, "at", at_words, argv[(*i)++], &kind) < 0)
-		return -1;
-	q->at_travel = kind;
-	q->nat = 0;
-	while (more && *i < argc) {
-		size_t len = strlen(argv[*i]);
-		char *buf = xstrdup(argv[(*i)++]), *save = NULL;
-		int rc = 0;
-		more = len && buf[len - 1] == ',';
-		for (char *t = strtok_r(buf, ",", &save); t && rc == 0; t = strtok_r(NULL, ",", &save))
-			rc = q->nat == MAX_AT ? session_err(s, "at most %d values after 'at'", MAX_AT)
-			     : arg_number(s, kind ? "travel" : "rack", t, &q->at[q->nat++]);
-		free(buf);
-		if (rc < 0)
-			return -1;
-	}
-	if (q->nat == 0)
-		return session_err(s, "expected values after 'at %s', such as -50,0,50", argv[*i - 1]);
-	return 0;
-}
-
-/* The word after with: loaded, topology, preset, file or a file name.  As any word
- * not a keyword is a file name, the keywords are whole words only
- * (choice_exact): a file called "pre" is a file. */
-enum { WITH_FILE_WORD = WITH_TOPOLOGY + 1 };
-static const struct choice with_words[] = {
-	{ "loaded", WITH_LOADED }, { "topology", WITH_TOPOLOGY }, { "preset", WITH_PRESET },
-	{ "file", WITH_FILE_WORD }, { NULL, 0 },
-};
-
-static int parse_with(struct session *s, int argc, char **argv, int *i, struct request *q)
-{
-	struct with *w = &q->with[q->nwith];
-	const char *word = *i < argc ? argv[*i] : NULL;
-	int k;
-
-	if (!word)
-		return session_err(s, "expected 'with loaded', 'with topology', 'with preset NAME' or 'with FILE'");
-	if (q->nwith == MAX_WITH)
-		return session_err(s, "at most %d designs after 'with'", MAX_WITH);
-	(*i)++;
-	if (choice_exact(with_words, word, &k) < 0)
-		k = WITH_FILE;
-	w->kind = k == WITH_FILE_WORD ? WITH_FILE : (enum with_kind)k;
-	w->arg = word;
-	if (k == WITH_PRESET || k == WITH_FILE_WORD) {
-		if (*i >= argc)
-			return session_err(s, "expected a name after 'with %s'", word);
-		w->arg = argv[(*i)++];
-	}
-	q->nwith++;
-	return 0;
-}
-
-static int parse_keyword(struct session *s, int argc, char **argv, int *i, struct request *q)
-{
-	int k, x, rc;
-	struct lookup l;
-
-	if ((rc = choice_lookup(keywords, argv[(*i)++], &k, &l)) == LOOKUP_AMBIGUOUS)
-		return lookup_error(s, "word", rc, &l, argv[*i - 1], NULL);
-	if (rc < 0)
-		return session_err(s, "unknown word '%.40s'; expected FROM TO STEP, vs, at, with, title,"
-		                   " points or relative", argv[*i - 1]);
-	switch (k) {
-	case K_VS:
-		if (*i >= argc)
-			return session_err(s, "expected 'vs travel|rack|steer'");
-		if (arg_choice(s, "vs", x_words, argv[(*i)++], &x) < 0)
-			return -1;
-		q->x = (enum xaxis)x;
-		return 0;
-	case K_AT: return parse_at(s, argc, argv, i, q);
-	case K_WITH: return parse_with(s, argc, argv, i, q);
-	case K_TITLE:
-		if (*i >= argc)
-			return session_err(s, "expected the title after 'title'");
-		q->title = argv[(*i)++];
-		return 0;
-	case K_RELATIVE:
-		q->relative = 1;
-		return 0;
-	default:
-		q->points = 1;
-		return 0;
-	}
-}
-
-static int check_request(struct session *s, struct request *q)
-{
-	if (steering_y(q->y) != (q->x == X_INNER))
-		return session_err(s, steering_y(q->y) ? "steering and error are plotted against the inner"
-		                   " wheel angle only" : "'vs inner' is for steering and error only");
-	if (q->x == X_STEER && (q->y == CH_STEER || q->y2 == CH_STEER))
-		return session_err(s, "steer against itself is a straight line; choose another characteristic");
-	if (q->relative && steering_y(q->y))
-		return session_err(s, "'relative' is for characteristics; steering and error are angles"
-		                   " from straight ahead already");
-	if (q->y2 == q->y)
-		return session_err(s, "the two quantities are the same (%s)", charac_info(q->y)->name);
-	if (q->nat && q->at_travel != (q->x != X_TRAVEL))
-		return session_err(s, q->x == X_TRAVEL ? "a plot against wheel travel is at fixed rack values:"
-		                   " use 'at rack V,...'" : "this plot sweeps the rack: use 'at travel V,...'");
-	if (q->nat == 0) {
-		q->nat = 1;
-		q->at[0] = 0;
-		q->at_travel = q->x != X_TRAVEL;
-	}
-	return 0;
-}
-
-static int parse_request(struct session *s, int argc, char **argv, struct request *q)
-{
-	int i = 1;
-
-	memset(q, 0, sizeof *q);
-	if (parse_y(s, argc, argv, &i, q) < 0)
-		return -1;
-	while (i < argc) {
-		int rc = is_number(argv[i]) ? parse_range(s, argc, argv, &i, q)
-		                            : parse_keyword(s, argc, argv, &i, q);
-		if (rc < 0)
-			return -1;
-	}
-	return check_request(s, q);
-}
-
-/* The swept range: given, or the design's setting drawn finely. */
-static struct range sweep_range(const struct session *s, const struct request *q)
-{
-	struct range r = q->x == X_TRAVEL ? s->d.travel : s->d.rack;
-	double span = fabs(r.to - r.from);
-
-	if (q->have_range)
-		return q->range;
-	if (span > 0 && r.step > span / DEFAULT_INTERVALS)
-		r.step = span / DEFAULT_INTERVALS;
-	return r;
-}
 
 /* ---- the designs plotted ---- */
 
@@ -445,7 +170,7 @@ static int charac_curves(struct session *s, const struct request *q, const struc
                          int di, int a, struct figure *f)
 {
 	struct sweep_spec sp = { .kind = q->x == X_TRAVEL ? SWEEP_TRAVEL : SWEEP_RACK };
-	struct range r = sweep_range(s, q), fixed = { q->at[a], q->at[a], 1 };
+	struct range r = plot_sweep_range(s, q), fixed = { q->at[a], q->at[a], 1 };
 	struct table t;
 	struct rig rig;
 	struct charac ref = { .status = SOLVE_OK };
@@ -504,7 +229,7 @@ static struct range lock_range(const struct session *s, const struct request *q,
 	if (q->have_range || steer_lock_angles(sr, &din, &dout) != 0 ||
 	    steer_full_lock(sr, 1, &left) != NULL || steer_full_lock(sr, -1, &right) != NULL ||
 	    left == right)
-		return sweep_range(s, q);
+		return plot_sweep_range(s, q);
 	*lock = din;
 	r.from = fmin(left, right);
 	r.to = fmax(left, right);
@@ -665,8 +390,8 @@ static void labels(const struct request *q, const struct subject *sj, struct fig
 
 static int build_figure(struct session *s, const struct request *q, struct figure *f)
 {
-	struct range r = sweep_range(s, q);
-	size_t per = steering_y(q->y) && !q->have_range ? STEER_POINTS : sweep_count(&r);
+	struct range r = plot_sweep_range(s, q);
+	size_t per = plot_steering_y(q->y) && !q->have_range ? STEER_POINTS : sweep_count(&r);
 	size_t total = per * (size_t)q->nat * (size_t)(q->nwith + 1) * (q->y2 >= 0 ? 2u : 1u);
 	struct subject *sj;
 	int rc;
@@ -682,7 +407,7 @@ static int build_figure(struct session *s, const struct request *q, struct figur
 	f->from_zero = q->y == Y_STEERING ? 2 : q->y == Y_ERROR;
 	for (int di = 0; rc == 0 && di <= q->nwith; di++)
 		for (int a = 0; rc == 0 && a < q->nat; a++)
-			rc = steering_y(q->y) ? steer_curve(s, q, &sj[di], di, a, f)
+			rc = plot_steering_y(q->y) ? steer_curve(s, q, &sj[di], di, a, f)
 			                      : charac_curves(s, q, &sj[di], di, a, f);
 	if (rc == 0 && q->y == Y_STEERING)
 		steer_refs(&s->d, f);
@@ -693,71 +418,6 @@ static int build_figure(struct session *s, const struct request *q, struct figur
 }
 
 /* ---- the commands ---- */
-
-static struct plot_state *state(struct session *s)
-{
-	if (!s->plot)
-		s->plot = plot_state_new();
-	return s->plot;
-}
-
-/* The dumb picture without its form feed and trailing blank lines. */
-static void show_text(struct session *s, const char *text)
-{
-	size_t n;
-
-	text += strspn(text, "\f");
-	n = strlen(text);
-	while (n && strchr(" \t\r\n", text[n - 1]))
-		n--;
-	if (n)
-		session_out(s, "%.*s\n", (int)n, text);
-}
-
-int plot_send_figure(struct session *s, const struct figure *f)
-{
-	struct plot_state *ps = state(s);
-	struct strbuf script;
-	const char *bad;
-	int rc = 0;
-
-	sb_init(&script);
-	if (figure_script(f, &ps->term, &script, &bad) < 0)
-		rc = session_err(s, "'%.80s': %s", ps->term.file, bad);
-	else
-		rc = plot_send(s, sb_str(&script));
-	sb_free(&script);
-	return rc;
-}
-
-int plot_send(struct session *s, const char *script)
-{
-	struct plot_state *ps = plot_session_state(s);
-	struct strbuf out, why;
-	int rc;
-
-	sb_init(&out);
-	sb_init(&why);
-	ps->proc.stop = &s->interrupted;
-	if (s->limits.no_spawn)
-		rc = session_err(s, "plots are off in this session (no gnuplot is started)");
-	else if ((rc = plot_exec(&ps->proc, script, &out, &why)) < 0)
-		rc = rc == PLOT_EGNUPLOT && ps->term.file
-		     ? session_err(s, "%s, writing '%.200s'", sb_str(&why), ps->term.file)
-		     : session_err(s, "%s", sb_str(&why));
-	else if (rc == 0 && ps->term.kind == PLOT_DUMB)
-		show_text(s, sb_str(&out));
-	else if (rc == 0 && s->interactive)
-		session_out(s, "wrote %s\n", ps->term.file);
-	sb_free(&out);
-	sb_free(&why);
-	return rc;
-}
-
-struct plot_state *plot_session_state(struct session *s)
-{
-	return state(s);
-}
 
 /* Keep a copy of the words for replot (argv may be the old copy). */
 static void remember(struct plot_state *ps, int argc, char **argv)
@@ -779,26 +439,26 @@ int cmd_plot(struct session *s, int argc, char **argv)
 	struct figure f;
 	int rc, y = 0;
 
-	if (!strchr(argv[1], ',') && (y = plot_word(s, argv[1], 1)) < 0) /* else parse_y splits it */
+	if (!strchr(argv[1], ',') && (y = plot_quantity(s, argv[1], 1)) < 0) /* else parse_y splits it */
 		return -1;
 	if (y >= Y_STUDY) { /* sensitivity, tolerance, study */
 		rc = study_plot(s, y - Y_STUDY, argc, argv);
-		remember(state(s), argc, argv);
+		remember(plot_session_state(s), argc, argv);
 		return rc;
 	}
-	if (parse_request(s, argc, argv, &q) < 0)
+	if (plot_parse_request(s, argc, argv, &q) < 0)
 		return -1;
 	rc = build_figure(s, &q, &f);
 	if (rc == 0)
 		rc = plot_send_figure(s, &f);
 	figure_free(&f);
-	remember(state(s), argc, argv);
+	remember(plot_session_state(s), argc, argv);
 	return rc;
 }
 
 int cmd_replot(struct session *s, int argc, char **argv)
 {
-	struct plot_state *ps = state(s);
+	struct plot_state *ps = plot_session_state(s);
 	char *words[CMD_MAX_ARGS];
 
 	(void)argc;
@@ -843,7 +503,7 @@ static int term_size(struct session *s, int kind, char **wh, int *w, int *h)
 
 int cmd_term(struct session *s, int argc, char **argv)
 {
-	struct plot_term *t = &state(s)->term;
+	struct plot_term *t = &plot_session_state(s)->term;
 	int kind, w = 0, h = 0, nfile;
 	const char *why;
 

@@ -7,7 +7,7 @@
 
 #include "cmd.h"
 #include "dyn-state.h"
-#include "cmd-plot.h"
+#include "plot-send.h"
 #include "plot-figure.h"
 #include "xalloc.h"
 

@@ -15,7 +15,8 @@
 #include <string.h>
 
 #include "cmd.h"
-#include "cmd-plot.h"
+#include "plot-send.h"
+#include "study-plot.h"
 #include "cmd-study.h"
 #include "plot-figure.h"
 #include "xalloc.h"

@@ -1,8 +1,8 @@
-/* cmd-plot.h - what the plot command offers the plots of other command
- * families: sending a script or a figure to the session's gnuplot, and the study
- * plots (study-plot.c) that `plot sensitivity|tolerance|study` reach. */
-#ifndef HP_CMD_PLOT_H
-#define HP_CMD_PLOT_H
+/* plot-send.h - what every command that draws offers the others:
+ * sending a script or a figure to the session's gnuplot (plot, the study
+ * plots, dynamics plot). */
+#ifndef HP_PLOT_SEND_H
+#define HP_PLOT_SEND_H
 
 #include "plot.h"
 #include "session.h"
@@ -19,10 +19,5 @@ int plot_send(struct session *s, const char *script);
  * plot that draw figures (dynamics plot).  0 or -1 after one error line. */
 struct figure;
 int plot_send_figure(struct session *s, const struct figure *f);
-
-/* The names of the study plots ("sensitivity", "tolerance", "study"):
- * name k, NULL past the end; and study plot k of `plot NAME ...`. */
-const char *study_plot_name(int k);
-int study_plot(struct session *s, int kind, int argc, char **argv);
 
 #endif
