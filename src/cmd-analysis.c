@@ -92,10 +92,11 @@ static int parse_spec(struct session *s, int argc, char **argv, struct sweep_spe
 	return 0;
 }
 
-/* sweep roll FROM TO STEP [rack R]: both wheels, body roll by eq. 3-27. */
+/* sweep roll [FROM TO STEP] [rack R]: both wheels, body roll by eq. 3-27,
+ * over the roll setting by default. */
 static int sweep_roll(struct session *s, int argc, char **argv)
 {
-	struct range rg = { -3, 3, 1 };
+	struct range rg = s->d.roll;
 	double rack = 0;
 	struct roll_pose *rows;
 	struct steer_rig sr;
@@ -105,9 +106,7 @@ static int sweep_roll(struct session *s, int argc, char **argv)
 
 	if (parse_1d(s, argc, argv, &rg, 0, &rack) < 0)
 		return -1;
-	if (argc < 3)
-		return session_err(s, "expected roll FROM TO STEP (deg) [rack VALUE]");
-	if (!((n = sweep_count(&rg)) > 0 && n <= 10001) || fabs(rg.from) >= 45 || fabs(rg.to) >= 45)
+	if (!((n = sweep_count(&rg)) > 0 && n <= 10001) || fabs(rg.from) > 45 || fabs(rg.to) > 45)
 		return session_err(s, "the roll range must be within -45 to 45 deg, at most 10001 angles");
 	if (steer_setup(&sr, &s->d.g, &s->d.veh, &s->d.steer, &why) != SOLVE_OK)
 		return session_err(s, "the design cannot be solved: %s", why ? why : "?");

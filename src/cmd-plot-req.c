@@ -16,6 +16,7 @@
 
 static const struct choice x_words[] = {
 	{ "travel", X_TRAVEL }, { "rack", X_RACK }, { "steer", X_STEER }, { "inner", X_INNER },
+	{ "roll", X_ROLL },
 	{ NULL, 0 },
 };
 static const struct choice keywords[] = {
@@ -186,7 +187,7 @@ static int parse_keyword(struct session *s, int argc, char **argv, int *i, struc
 	switch (k) {
 	case K_VS:
 		if (*i >= argc)
-			return session_err(s, "expected 'vs travel|rack|steer'");
+			return session_err(s, "expected 'vs travel|rack|steer|roll'");
 		if (arg_choice(s, "vs", x_words, argv[(*i)++], &x) < 0)
 			return -1;
 		q->x = (enum xaxis)x;
@@ -219,16 +220,22 @@ static int check_request(struct session *s, struct request *q)
 		                   " from straight ahead already");
 	if (q->y2 == q->y)
 		return session_err(s, "the two quantities are the same (%s)", charac_info(q->y)->name);
-	if (q->nat && q->at_travel != (q->x != X_TRAVEL))
+	if (q->nat && q->at_travel != plot_at_travel(q->x))
 		return session_err(s, q->x == X_TRAVEL ? "a plot against wheel travel is at fixed rack values:"
-		                   " use 'at rack V,...'" : "this plot sweeps the rack: use 'at travel V,...'");
+		                   " use 'at rack V,...'" : q->x == X_ROLL ? "a plot against body roll is at"
+		                   " fixed rack values: use 'at rack V,...'" : "this plot sweeps the rack:"
+		                   " use 'at travel V,...'");
+	if (q->x == X_ROLL && q->have_range && (fabs(q->range.from) > 45 || fabs(q->range.to) > 45))
+		return session_err(s, "the roll range must be within -45 to 45 deg");
 	if (q->nat == 0) {
 		q->nat = 1;
 		q->at[0] = 0;
-		q->at_travel = q->x != X_TRAVEL;
+		q->at_travel = plot_at_travel(q->x);
 	}
 	return 0;
 }
+
+int plot_at_travel(enum xaxis x) { return x != X_TRAVEL && x != X_ROLL; }
 
 int plot_parse_request(struct session *s, int argc, char **argv, struct request *q)
 {
@@ -248,7 +255,7 @@ int plot_parse_request(struct session *s, int argc, char **argv, struct request 
 
 struct range plot_sweep_range(const struct session *s, const struct request *q)
 {
-	struct range r = q->x == X_TRAVEL ? s->d.travel : s->d.rack;
+	struct range r = q->x == X_TRAVEL ? s->d.travel : q->x == X_ROLL ? s->d.roll : s->d.rack;
 	double span = fabs(r.to - r.from);
 
 	if (q->have_range)

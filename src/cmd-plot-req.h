@@ -16,7 +16,7 @@
 #define DEFAULT_INTERVALS 80 /* a default range is drawn with 81 points or more */
 
 enum { Y_STEERING = CH_COUNT, Y_ERROR, Y_STUDY /* + study_plot_name's index */ };
-enum xaxis { X_TRAVEL, X_RACK, X_STEER, X_INNER };
+enum xaxis { X_TRAVEL, X_RACK, X_STEER, X_INNER, X_ROLL };
 enum with_kind { WITH_LOADED, WITH_PRESET, WITH_FILE, WITH_TOPOLOGY };
 enum keyword { K_VS, K_AT, K_WITH, K_TITLE, K_POINTS, K_RELATIVE };
 
@@ -42,6 +42,10 @@ struct request {
  * first word also Y_STEERING, Y_ERROR or a study plot (Y_STUDY + k).  -1
  * after one error line (unknown or ambiguous). */
 int plot_quantity(struct session *s, const char *w, int first);
+
+/* The fixed values of a plot against x are rack travel (travel, roll)
+ * or wheel travel (rack, steer). */
+int plot_at_travel(enum xaxis x);
 
 /* Steering and error: curves of the inner road-wheel angle. */
 int plot_steering_y(int y);

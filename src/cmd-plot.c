@@ -26,18 +26,22 @@
 #include "plot.h"
 #include "plot-figure.h"
 #include "preset.h"
+#include "roll.h"
 #include "script.h"
 #include "strbuf.h"
 #include "xalloc.h"
 
 #define REF_POINTS 101
 
-/* The x axes: the characteristic read for x, label, unit and sign. */
-static const struct { int id; const char *label; } x_axes[] = {
-	[X_TRAVEL] = { CH_TRAVEL, "wheel travel [mm], + bump" },
-	[X_RACK] = { CH_RACK, "rack travel [mm], + B0 along +y" },
-	[X_STEER] = { CH_STEER, "steer angle [deg], + turning left" },
-	[X_INNER] = { -1, "inner road-wheel angle [deg]" },
+/* The x axes: the characteristic read for x (-1: not a characteristic
+ * of one wheel), the axis label with unit and sign, the name in titles,
+ * and where 'relative' takes its zero. */
+static const struct { int id; const char *label, *name, *zero; } x_axes[] = {
+	[X_TRAVEL] = { CH_TRAVEL, "wheel travel [mm], + bump", "wheel travel", "wheel travel 0 mm" },
+	[X_RACK] = { CH_RACK, "rack travel [mm], + B0 along +y", "rack travel", "rack travel 0 mm" },
+	[X_STEER] = { CH_STEER, "steer angle [deg], + turning left", "steer angle", "rack travel 0 mm" },
+	[X_INNER] = { -1, "inner road-wheel angle [deg]", "inner wheel angle", "" },
+	[X_ROLL] = { -1, "body roll [deg], + right side down", "body roll", "roll 0 deg" },
 };
 
 /* ---- the designs plotted ---- */
@@ -206,6 +210,86 @@ static int charac_curves(struct session *s, const struct request *q, const struc
 	return rc;
 }
 
+/* ---- the body-roll curves ---- */
+
+/* Quantity y of wheel w at a rolled pose, as `sweep roll` gives it:
+ * camber to the ground, the axle's roll centre, else the wheel's own
+ * characteristic (to the body).  NaN where the pose failed. */
+static int roll_axle_quantity(int y) { return y == CH_RC_HEIGHT || y == CH_RC_LATERAL; }
+static double roll_value(const struct roll_pose *p, int y, int w)
+{
+	if (p->status != SOLVE_OK)
+		return NAN;
+	if (y == CH_CAMBER)
+		return p->camber[w];
+	if (roll_axle_quantity(y))
+		return y == CH_RC_HEIGHT ? p->rc_height : p->rc_lateral;
+	return p->wheel[w].v[y];
+}
+
+/* For 'relative': the pose at 0 deg, the sweep's own row when it has one
+ * (so the curve is exactly 0 there), else solved. */
+static enum solve_status roll_reference(const struct steer_rig *sr, const struct roll_pose *rows,
+                                        size_t n, double rack, struct roll_pose *ref)
+{
+	for (size_t i = 0; i < n; i++)
+		if (rows[i].roll == 0 && rows[i].status == SOLVE_OK) {
+			*ref = rows[i];
+			return SOLVE_OK;
+		}
+	return roll_solve(sr, 0, rack, NULL, ref);
+}
+
+/* The curves of one design at rack q->at[a]: each quantity of each wheel
+ * (one curve for the axle's roll centre) over the roll range, less its
+ * value at 0 deg when relative.  Coloured by quantity, wheel and fixed
+ * value; dashed by design. */
+static int roll_curves(struct session *s, const struct request *q, const struct subject *sj,
+                       int di, int a, struct figure *f)
+{
+	static const char *const side[] = { [WHEEL_LEFT] = "left", [WHEEL_RIGHT] = "right" };
+	const int ys[MAX_Y] = { q->y, q->y2 };
+	struct range r = plot_sweep_range(s, q);
+	size_t n = sweep_count(&r), k = 0, failed = 0;
+	struct solve_warm warm[2] = { { 0 }, { 0 } };
+	struct roll_pose *rows, ref = { .status = SOLVE_OK };
+	struct steer_rig sr;
+	const char *why = NULL;
+	int rc = 0;
+
+	if (steer_setup(&sr, &sj->d.g, &sj->d.veh, &sj->d.steer, &why) != SOLVE_OK)
+		return session_err(s, "%s cannot be solved: %s", sj->name, why ? why : "?");
+	rows = xmalloc(n * sizeof *rows);
+	for (size_t i = 0; i < n; i++)
+		failed += roll_solve(&sr, sweep_at(&r, i), q->at[a], warm, &rows[i]) != SOLVE_OK;
+	if (q->relative && roll_reference(&sr, rows, n, q->at[a], &ref) != SOLVE_OK)
+		rc = session_err(s, "'relative': %s cannot be solved at roll 0 deg, rack %g mm (%s)",
+		                 sj->name, q->at[a], solve_reason(ref.status));
+	for (int yi = 0; rc == 0 && yi < MAX_Y && ys[yi] >= 0; yi++)
+		for (int w = 0; rc == 0 && w < 2 && !(w && roll_axle_quantity(ys[yi])); w++, k++) {
+			char title[240];
+			struct figure_curve *c;
+			double off = q->relative ? roll_value(&ref, ys[yi], w) : 0;
+			curve_title(q, sj, ys[yi], a, title, sizeof title);
+			if (!roll_axle_quantity(ys[yi]))
+				cat(title, sizeof title, "%s%s wheel", *title ? ", " : "", side[w]);
+			c = figure_add_curve(f, title);
+			c->rgb = figure_colour(k * (size_t)q->nat + (size_t)a);
+			c->dash = di;
+			c->y2 = yi == 1;
+			for (size_t i = 0; i < n; i++)
+				figure_add_point(c, rows[i].roll, roll_value(&rows[i], ys[yi], w) - off);
+			if (figure_count_points(c) == 0)
+				rc = failed == n
+				     ? session_err(s, "no pose of %s could be solved over this roll range (%s)",
+				                   sj->name, solve_reason(rows[0].status))
+				     : session_err(s, "%s is not defined for %s (a %s design)",
+				                   charac_info(ys[yi])->name, sj->name, kind_name(sj->d.g.kind));
+		}
+	free(rows);
+	return rc;
+}
+
 /* ---- the steering curve ---- */
 
 static int by_inner(const void *a, const void *b)
@@ -365,8 +449,7 @@ static void labels(const struct request *q, const struct subject *sj, struct fig
 			cat(f->title, sizeof f->title, " and %s%s", charac_info(q->y2)->name,
 			    q->relative ? " change" : "");
 		}
-		cat(f->title, sizeof f->title, " vs %s",
-		    q->x == X_TRAVEL ? "wheel travel" : q->x == X_RACK ? "rack travel" : "steer angle");
+		cat(f->title, sizeof f->title, " vs %s", x_axes[q->x].name);
 	}
 	if (q->nat == 1) {
 		at_text(q, 0, at, sizeof at);
@@ -374,8 +457,11 @@ static void labels(const struct request *q, const struct subject *sj, struct fig
 	}
 	title_names(q, sj, f);
 	if (in && q->relative)
-		snprintf(f->subtitle, sizeof f->subtitle, "each curve less its value at %s 0 mm",
-		         q->x == X_TRAVEL ? "wheel travel" : "rack travel");
+		snprintf(f->subtitle, sizeof f->subtitle, "each curve less its value at %s%s",
+		         x_axes[q->x].zero, q->x == X_ROLL ? "; camber to the ground, the rest to the body" : "");
+	else if (in && q->x == X_ROLL)
+		snprintf(f->subtitle, sizeof f->subtitle, "body roll about the contact patches, both wheels"
+		         " (eq. 3-27): camber to the ground, the rest to the body");
 	else if (in && q->y2 < 0)
 		snprintf(f->subtitle, sizeof f->subtitle, "%s", in->summary);
 	else if (in)
@@ -392,7 +478,8 @@ static int build_figure(struct session *s, const struct request *q, struct figur
 {
 	struct range r = plot_sweep_range(s, q);
 	size_t per = plot_steering_y(q->y) && !q->have_range ? STEER_POINTS : sweep_count(&r);
-	size_t total = per * (size_t)q->nat * (size_t)(q->nwith + 1) * (q->y2 >= 0 ? 2u : 1u);
+	size_t total = per * (size_t)q->nat * (size_t)(q->nwith + 1) * (q->y2 >= 0 ? 2u : 1u) *
+	               (q->x == X_ROLL ? 2u : 1u);
 	struct subject *sj;
 	int rc;
 
@@ -408,6 +495,7 @@ static int build_figure(struct session *s, const struct request *q, struct figur
 	for (int di = 0; rc == 0 && di <= q->nwith; di++)
 		for (int a = 0; rc == 0 && a < q->nat; a++)
 			rc = plot_steering_y(q->y) ? steer_curve(s, q, &sj[di], di, a, f)
+			     : q->x == X_ROLL ? roll_curves(s, q, &sj[di], di, a, f)
 			                      : charac_curves(s, q, &sj[di], di, a, f);
 	if (rc == 0 && q->y == Y_STEERING)
 		steer_refs(&s->d, f);

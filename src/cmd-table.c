@@ -64,7 +64,7 @@ static const struct cmd table[] = {
 	  .min_args = 0, .max_args = 4, .summary = "steering column and rack over time and frequency, with or without hydraulic assist",
 	  .run = cmd_dynamics, .complete = CMPL_WORDS, .words = dynamics_words },
 	/* --- plot commands (plot, replot, term) --- */
-	{ .name = "plot", .usage = "plot Y[,Y2]|steering|error [vs travel|rack|steer] [FROM TO STEP] [at rack|travel V,...] [with loaded|topology|preset NAME|FILE]... [relative] [title TEXT] [points]",
+	{ .name = "plot", .usage = "plot Y[,Y2]|steering|error [vs travel|rack|steer|roll] [FROM TO STEP] [at rack|travel V,...] [with loaded|topology|preset NAME|FILE]... [relative] [title TEXT] [points]",
 	  .min_args = 1, .max_args = -1, .summary = "plot a characteristic or the steering curve through gnuplot",
 	  .run = cmd_plot, .complete = CMPL_WORDS, .words = plot_words, .charac = CF_PLOT },
 	{ .name = "replot", .usage = "replot", .min_args = 0, .max_args = 0,

@@ -20,6 +20,7 @@ struct design {
 	struct vehicle veh;     /* the car around it */
 	struct range travel;   /* default wheel-travel sweep, mm */
 	struct range rack;     /* default rack-travel sweep, mm */
+	struct range roll;     /* default body-roll sweep, deg (+ right side down) */
 	struct steer_spec steer; /* the steering target */
 	struct cost_spec cost;   /* weights, intervals, desired curves */
 	struct problem prob;     /* free coordinates, bounds, constraints */

@@ -54,6 +54,7 @@ PARAM_GROUP(vehicle_params, "vehicle", vehicle);
 static const struct param sweep[] = {
 	{ "travel", P_RANGE, "mm", -500, 500, D(travel), "default wheel-travel sweep: FROM TO STEP", NULL },
 	{ "rack", P_RANGE, "mm", -500, 500, D(rack), "default rack-travel sweep: FROM TO STEP", NULL },
+	{ "roll", P_RANGE, "deg", -45, 45, D(roll), "default body-roll sweep: FROM TO STEP, + right side down", NULL },
 };
 PARAM_GROUP(sweep_params, "sweep", sweep);
 

@@ -304,6 +304,50 @@ ok "$([ $rc -eq 0 ] && [ "$(grep -c 'camber vs wheel travel' out)" -eq 2 ] &&
 	[ "$(grep -c 'peugeot405 (modified)' out)" -ge 1 ] && [ -s re.png ]; echo $?)" \
 	"replot draws the changed design, then into the new terminal"
 
+# Body roll (plot Y vs roll): each wheel's curve is `sweep roll`'s column.
+# rollcol COLUMN ARGS: "roll value" from sweep roll ARGS' CSV.
+rollcol() {
+	"$HARDPOINT" -q --csv -c "sweep roll $2" -c 'export csv -' 2>/dev/null </dev/null |
+		awk -F, -v c="$1" '/^roll_deg,/ { for (i = 1; i <= NF; i++) if ($i == c) k = i; next }
+			k && /,/ { printf "%g %.6f\n", $1, $k }'
+}
+rec 'plot camber vs roll -2 2 1'
+datasets > ds
+ok "$([ "$(awk '{ print $1 }' ds | uniq -c | awk '{ print $1 }' | tr '\n' ' ')" = "5 5 " ]; echo $?)" \
+	"vs roll -2 2 1: two datasets (left and right wheel) of 5 points"
+for w in left right; do
+	k=$( [ $w = left ] && echo 0 || echo 1 )
+	want=$(rollcol camber_${w}_deg '-2 2 1')
+	got=$(awk -v k=$k '$1 == k { printf "%g %.6f\n", $2, $3 }' ds)
+	ok "$(t same_pairs "$want" "$got")" "vs roll: the $w curve is sweep roll's camber to the ground ($(echo $got | cut -c1-60))"
+done
+ok "$(grep -q "^set title 'camber vs body roll at rack 0 mm: peugeot405" "$tmp/script.log" &&
+	grep -q "title 'peugeot405, left wheel'" "$tmp/script.log" && grep -q "title 'peugeot405, right wheel'" "$tmp/script.log" &&
+	grep -q 'body roll \[deg\], + right side down' "$tmp/script.log"; echo $?)" "vs roll: the title, the x label and a legend per wheel"
+rec 'preset suv; plot rc_height vs roll -3 3 1.5'
+datasets > ds
+want=$("$HARDPOINT" -q --csv -c 'preset suv' -c 'sweep roll -3 3 1.5' -c 'export csv -' 2>/dev/null </dev/null |
+	awk -F, '/^roll_deg,/ { for (i = 1; i <= NF; i++) if ($i == "rc_height_mm") k = i; next } k && /,/ { printf "%g %.6f\n", $1, $k }')
+got=$(awk '{ printf "%g %.6f\n", $2, $3 }' ds)
+ok "$([ "$(awk '{ print $1 }' ds | uniq | wc -l)" -eq 1 ] && same_pairs "$want" "$got"; echo $?)" \
+	"vs roll: the roll centre is one curve, sweep roll's ($(echo $got | cut -c1-60))"
+rec 'plot toe vs roll -2 2 1 at rack 10 relative'
+datasets > ds
+want=$(rollcol toe_right_deg '-2 2 1 rack 10' | awk '{ x[NR] = $1; y[NR] = $2; if ($1 == 0) z = $2 }
+	END { for (i = 1; i <= NR; i++) printf "%g %.6f\n", x[i], y[i] - z }')
+got=$(awk '$1 == 1 { printf "%g %.6f\n", $2, $3 }' ds)
+ok "$(t same_pairs "$want" "$got")" "vs roll at rack 10 relative: the right wheel's roll steer from 0 deg ($(echo $got | cut -c1-60))"
+rec 'set roll -1 1 0.5; plot camber vs roll'
+datasets > ds
+ok "$([ "$(awk '$1 == 0' ds | wc -l)" -eq 81 ] && [ "$(awk '$1 == 0 { print $2 }' ds | head -1)" = -1 ] &&
+	[ "$(awk '$1 == 0 { print $2 }' ds | tail -1)" = 1 ]; echo $?)" "vs roll with no range: the roll setting, drawn with 81 points"
+for bad in 'plot camber vs roll at travel 10|fixed rack values' 'plot camber vs roll -50 0 1|within -45 to 45' \
+	'plot steering vs roll|inner' 'sweep roll 0 46 1|within -45 to 45' 'set roll 0 50 1|out of range'; do
+	cmd=${bad%%|*} why=${bad#*|}
+	rc=0; hp -c "$cmd" >out 2>err || rc=$?
+	ok "$([ $rc -eq 1 ] && [ "$(lines err)" -eq 1 ] && grep -q "$why" err; echo $?)" "'$cmd': one line ($(first err))"
+done
+
 # gnuplot's own error.
 rc=0; hp -c 'term png /nonexistent/dir/x.png; plot camber' >out 2>err || rc=$?
 ok "$([ $rc -eq 1 ] && [ "$(lines err)" -eq 1 ] &&
