@@ -17,6 +17,7 @@
 
 #include "cost.h"
 #include "design.h"
+#include "roll.h"
 #include "steer.h"
 #include "velocity.h"
 
@@ -44,6 +45,10 @@ static const struct metric_info info[MT_COUNT] = {
 		"largest minus smallest roll-centre height over the travel sweep (rack 0)", MN_SWEEP },
 	[MT_ANTI_DIVE] = { "anti-dive", "%", "anti_dive_pct", "anti-dive at design (help roll-centre)", MN_DESIGN },
 	[MT_ANTI_LIFT] = { "anti-lift", "%", "anti_lift_pct", "anti-lift at design, front-driven on", MN_DESIGN },
+	[MT_ROLL_CAMBER] = { "roll-camber", "deg/deg", "roll_camber_deg_per_deg",
+		"camber to the ground per deg of body roll that puts this wheel in bump, at design (exact)", MN_DESIGN },
+	[MT_ROLL_STEER] = { "roll-steer", "deg/deg", "roll_steer_deg_per_deg",
+		"toe per deg of body roll that puts this wheel in bump, at design (exact)", MN_DESIGN },
 	[MT_ACKERMANN] = { "ackermann", "%", "ackermann_pct",
 		"Ackermann % (by angle difference) at full left lock, travel 0", MN_LOCK },
 	[MT_STEER_ERROR] = { "steer-error", "deg", "steer_error_deg",
@@ -121,6 +126,20 @@ static void accessories(struct ctx *x, const struct charac *ch)
 				                             : "the design has no spring/damper (points S and S0)";
 				break;
 			}
+}
+
+/* The roll coefficients of the modelled wheel (roll.h), signed so that
+ * the roll puts this wheel in bump: a left wheel's are the negated ones
+ * of + roll. */
+static void roll_metrics(struct ctx *x)
+{
+	double camber[2], steer[2];
+	int w = x->sr->axle.mod;
+
+	if (roll_coefficients(x->sr, camber, steer) != SOLVE_OK)
+		return; /* the design pose failed: design_pose has said why */
+	x->out[MT_ROLL_CAMBER] = roll_side_sign(w) * camber[w];
+	x->out[MT_ROLL_STEER] = roll_side_sign(w) * steer[w];
 }
 
 static void design_pose(struct ctx *x, struct charac *ch)
@@ -274,6 +293,8 @@ int metric_eval_rig(const struct design *d, const struct steer_rig *sr, metric_s
 	if (needs & (MN_DESIGN | MN_SWEEP)) {
 		struct charac at0;
 		design_pose(&x, &at0);
+		if (want & (METRIC_BIT(MT_ROLL_CAMBER) | METRIC_BIT(MT_ROLL_STEER)))
+			roll_metrics(&x);
 		if ((needs & MN_SWEEP) && at0.status == SOLVE_OK)
 			travel_sweep(&x, &at0);
 	}

@@ -18,8 +18,7 @@ double roll_width(const struct steer_rig *s)
 	return s->axle.patch_w;
 }
 
-/* Roll + puts the right side down: the right wheel in bump. */
-static double side_sign(int wheel)
+double roll_side_sign(int wheel)
 {
 	return wheel == WHEEL_RIGHT ? 1.0 : -1.0;
 }
@@ -55,7 +54,7 @@ enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack
 		return out->status;
 	}
 	for (int i = 0; i < 2; i++)
-		out->camber[i] = out->wheel[i].v[CH_CAMBER] + side_sign(i) * roll;
+		out->camber[i] = out->wheel[i].v[CH_CAMBER] + roll_side_sign(i) * roll;
 	out->track = patch_width(p[0].c.T, p[1].c.T) - roll_width(s);
 	out->rc_height = out->wheel[WHEEL_LEFT].v[CH_RC_HEIGHT];
 	out->rc_lateral = out->wheel[WHEEL_LEFT].v[CH_RC_LATERAL];
@@ -76,8 +75,8 @@ enum solve_status roll_coefficients(const struct steer_rig *s, double camber[2],
 			camber[0] = camber[1] = steer[0] = steer[1] = NAN;
 			return p.status;
 		}
-		camber[i] = side_sign(i) * (half * vel_camber_rate(&p.c) + 1.0);
-		steer[i] = side_sign(i) * half * vel_toe_rate(&p.c, r->fwd, r->out);
+		camber[i] = roll_side_sign(i) * (half * vel_camber_rate(&p.c) + 1.0);
+		steer[i] = roll_side_sign(i) * half * vel_toe_rate(&p.c, r->fwd, r->out);
 	}
 	return SOLVE_OK;
 }

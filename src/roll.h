@@ -32,6 +32,10 @@ double roll_width(const struct steer_rig *s);
 enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack,
                              struct solve_warm *warm, struct roll_pose *out);
 
+/* +1 for the wheel a positive roll puts in bump (the right), -1 for the
+ * other: roll + puts the right side down. */
+double roll_side_sign(int wheel);
+
 /* Roll-camber (camber to the ground) and roll-steer (toe) coefficients of
  * each wheel at zero roll, deg/deg, exact (velocity.h).  Returns the
  * status of the design pose. */

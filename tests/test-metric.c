@@ -17,6 +17,7 @@
 #include "design.h"
 #include "metric.h"
 #include "preset-load.h"
+#include "roll.h"
 #include "steer.h"
 #include "sweep.h"
 #include "tap.h"
@@ -99,12 +100,36 @@ static void check_lock(const struct design *d, const double *m, const char *name
 	tap_near(m[MT_STEER_ERROR], dout - ack, 1e-8, what);
 }
 
+/* roll-camber and roll-steer (exact, from the velocity analysis) against
+ * central differences of camber to the ground and toe over body roll
+ * (roll_solve, eq. 3-27), taken towards the modelled wheel's bump. */
+static void check_roll(const struct design *d, const double *m, const char *name)
+{
+	struct steer_rig sr;
+	struct roll_pose p[2];
+	double h = 0.001;
+	char what[120];
+	int w;
+
+	steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL);
+	w = sr.axle.mod;
+	roll_solve(&sr, h, 0, NULL, &p[1]);
+	roll_solve(&sr, -h, 0, NULL, &p[0]);
+	snprintf(what, sizeof what, "%s (%s wheel): roll-camber vs a central difference over roll", name,
+	         w == WHEEL_LEFT ? "left" : "right");
+	tap_near(m[MT_ROLL_CAMBER], roll_side_sign(w) * (p[1].camber[w] - p[0].camber[w]) / (2 * h), 1e-8, what);
+	snprintf(what, sizeof what, "%s (%s wheel): roll-steer vs a central difference over roll", name,
+	         w == WHEEL_LEFT ? "left" : "right");
+	tap_near(m[MT_ROLL_STEER], roll_side_sign(w) * (p[1].wheel[w].v[CH_TOE] - p[0].wheel[w].v[CH_TOE]) / (2 * h),
+	         1e-8, what);
+}
+
 static void check_design(const char *name)
 {
 	struct design d;
 	struct rig r;
 	struct cost_result c;
-	double m[MT_COUNT], st[ST_COUNT], h = 0.01, fd;
+	double m[MT_COUNT], mr[MT_COUNT], st[ST_COUNT], h = 0.01, fd;
 	const char *why;
 	char what[120];
 	int bad;
@@ -121,6 +146,14 @@ static void check_design(const char *name)
 	tap_ok(m[MT_CASTER] == st[ST_CASTER] && m[MT_KPI] == st[ST_KPI] && m[MT_SCRUB] == st[ST_SCRUB] &&
 	       m[MT_TRAIL] == st[ST_TRAIL], "%s: the statics are cost_statics'", name);
 	check_lock(&d, m, name);
+	check_roll(&d, m, name);
+	d.g.frame.side = d.g.frame.side == SIDE_LEFT ? SIDE_RIGHT : SIDE_LEFT; /* set side */
+	metric_eval(&d, METRIC_BIT(MT_ROLL_CAMBER) | METRIC_BIT(MT_ROLL_STEER), mr, NULL);
+	tap_ok(fabs(mr[MT_ROLL_CAMBER] - m[MT_ROLL_CAMBER]) < 1e-12 && fabs(mr[MT_ROLL_STEER] - m[MT_ROLL_STEER]) < 1e-12,
+	       "%s: as the other side's wheel, roll-camber and roll-steer are the same (%.9g, %.9g)", name,
+	       mr[MT_ROLL_CAMBER], mr[MT_ROLL_STEER]);
+	check_roll(&d, mr, name);
+	d.g.frame.side = d.g.frame.side == SIDE_LEFT ? SIDE_RIGHT : SIDE_LEFT;
 	cost_eval(&d, &c);
 	tap_ok(m[MT_COST] == c.total, "%s: cost is cost_eval's total", name);
 }
