@@ -148,18 +148,20 @@ const char *charac_key(const char *word, char *buf, size_t size)
 	return buf;
 }
 
-/* Steering-axis angles and its ground offsets from the contact patch. */
-static void axis_terms(const struct rig *r, const struct chain *c, double *v)
+/* Steering-axis angles and its ground offsets from the contact patch:
+ * across the wheel's heading h (spin x z) and along l, the spin axis's
+ * ground-plane direction; both units of (spin.x, spin.y)'s length hs. */
+static void axis_terms(const struct rig *r, const struct chain *c, double hs, double *v)
 {
-	vec3 k = c->k, hraw = v3_cross(c->spin, v3(0, 0, 1)), h, l, g, d;
-	double t;
+	vec3 k = c->k, s = c->spin, h, l, g, d;
+	double t, ih = 1.0 / hs;
 
 	v[CH_CASTER] = geom_atan2(-v3_dot(k, r->fwd), k.z) * DEG;
 	v[CH_KPI] = geom_atan2(-v3_dot(k, r->out), k.z) * DEG;
-	h = v3_unit(hraw);
+	h = v3(s.y * ih, -s.x * ih, 0);
 	if (v3_dot(h, r->fwd) < 0)
 		h = v3_scale(h, -1);
-	l = v3_unit(v3(c->spin.x, c->spin.y, 0));
+	l = v3(s.x * ih, s.y * ih, 0);
 	t = (c->T.z - c->A.z) / k.z;
 	g = v3_axpy(c->A, t, k);
 	d = v3_sub(c->T, g);
@@ -171,13 +173,13 @@ static void axis_terms(const struct rig *r, const struct chain *c, double *v)
  * spin axis from its design direction: at design that change is exactly
  * 0, so the design pose reports static-camber and static-toe themselves
  * (atan2 of their sines and cosines would differ in the last digit). */
-static void wheel_terms(const struct rig *r, const struct chain *c, double *v)
+static void wheel_terms(const struct rig *r, const struct chain *c, double hs, double *v)
 {
 	const struct geom *g = &r->g;
 	vec3 s = c->spin, dp = v3_sub(c->P, g->pt[PT_P]);
 	double dtoe = geom_toe_of(r->fwd, r->out, s) - r->toe_s0;
 
-	v[CH_CAMBER] = g->camber0 + (geom_camber_of(s) - r->camber_s0);
+	v[CH_CAMBER] = g->camber0 + (geom_camber_at(s.z, hs) - r->camber_s0);
 	v[CH_TOE] = g->toe0 + dtoe;
 	v[CH_STEER] = dtoe * (g->frame.side == SIDE_LEFT ? -1 : 1);
 	v[CH_TRACK] = v3_dot(v3_sub(c->T, r->T0), r->out);
@@ -270,7 +272,7 @@ static void charac_blank(double *v)
 
 void charac_compute(const struct rig *r, const struct pose *p, struct charac *out)
 {
-	double *v = out->v;
+	double *v = out->v, hs;
 
 	charac_blank(v);
 	memset(&out->rc, 0, sizeof out->rc);
@@ -280,8 +282,9 @@ void charac_compute(const struct rig *r, const struct pose *p, struct charac *ou
 	out->status = p->status;
 	if (p->status != SOLVE_OK)
 		return;
-	wheel_terms(r, &p->c, v);
-	axis_terms(r, &p->c, v);
+	hs = sqrt(p->c.spin.x * p->c.spin.x + p->c.spin.y * p->c.spin.y);
+	wheel_terms(r, &p->c, hs, v);
+	axis_terms(r, &p->c, hs, v);
 	v[CH_THETA] = p->c.theta * DEG;
 	v[CH_STRUT] = p->c.strut; /* NaN for a kind without a strut */
 	v[CH_STRUT_RATIO] = p->c.dstrut / p->c.dTz;

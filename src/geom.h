@@ -86,9 +86,13 @@ static inline double geom_atan2(double y, double x)
 /* Camber and toe angles (deg) of a wheel's spin axis s, with fwd and out
  * those of geom_fwd and geom_out: the solver keeps those of the design's
  * own axis (struct rig), and every pose reports its change from them. */
+static inline double geom_camber_at(double sz, double hs) /* hs: |s| in the ground plane */
+{
+	return geom_atan2(-sz, hs) * (180.0 / M_PI);
+}
 static inline double geom_camber_of(vec3 s)
 {
-	return geom_atan2(-s.z, sqrt(s.x * s.x + s.y * s.y)) * (180.0 / M_PI);
+	return geom_camber_at(s.z, sqrt(s.x * s.x + s.y * s.y));
 }
 static inline double geom_toe_of(vec3 fwd, vec3 out, vec3 s)
 {

@@ -84,11 +84,6 @@ static void offset(struct vpt p, double u0, double v0, double *du, double *dv)
 	*dv = p.v - v0 * p.w;
 }
 
-static int far_off(double du, double dv, double w)
-{
-	return !(len2(du, dv) <= VEL_FAR * fabs(w));
-}
-
 static double at_infinity(double d, double len, double w, double base)
 {
 	if (fabs(d) <= AXIS_ZERO * len)
@@ -98,7 +93,7 @@ static double at_infinity(double d, double len, double w, double base)
 
 double vpt_place(struct vpt p, double u0, double v0, double *u, double *v)
 {
-	double du, dv, len;
+	double du, dv, len, iw;
 
 	offset(p, u0, v0, &du, &dv);
 	len = len2(du, dv);
@@ -106,14 +101,15 @@ double vpt_place(struct vpt p, double u0, double v0, double *u, double *v)
 		*u = *v = NAN; /* no point at all */
 		return NAN;
 	}
-	if (far_off(du, dv, p.w)) {
+	if (!(len <= VEL_FAR * fabs(p.w))) { /* far off */
 		*u = at_infinity(du, len, p.w, u0);
 		*v = at_infinity(dv, len, p.w, v0);
 		return INFINITY;
 	}
-	*u = u0 + du / p.w;
-	*v = v0 + dv / p.w;
-	return len / fabs(p.w);
+	iw = 1.0 / p.w;
+	*u = u0 + du * iw;
+	*v = v0 + dv * iw;
+	return len * fabs(iw);
 }
 
 void vpt_coords(struct vpt p, double u0, double v0, double *u, double *v)
@@ -152,32 +148,34 @@ struct vpt vline_meet(struct vline a, struct vline b)
 
 
 /* Height above the ground line through both contact patches and lateral
- * offset from the centre plane of a finite point (y, z). */
-static void place(struct vline a, struct vline b, double y, double z, double centre,
+ * offset from the centre plane of the point (u/w, v/w), w not 0.  The
+ * ground line's upward normal is (nu, nv) / g, g its length: one division
+ * by w g serves both. */
+static void place(struct vline a, struct vline b, double u, double v, double w, double centre,
                   double left, double *height, double *lateral)
 {
-	double gu = b.u0 - a.u0, gv = b.v0 - a.v0, g = len2(gu, gv);
-	double nu = -gv / g, nv = gu / g;
+	double gu = b.u0 - a.u0, gv = b.v0 - a.v0, g = len2(gu, gv), iwg = 1.0 / (w * g);
+	double nu = -gv, nv = gu;
 
 	if (nv < 0) {
 		nu = -nu;
 		nv = -nv;
 	}
-	*height = (y - a.u0) * nu + (z - a.v0) * nv;
-	*lateral = (y - centre) * left;
+	*height = ((u - a.u0 * w) * nu + (v - a.v0 * w) * nv) * iwg;
+	*lateral = (u - centre * w) * (iwg * g) * left;
 }
 
 void vel_roll_centre(struct vline a, struct vline b, double centre, double left,
                      double *height, double *lateral)
 {
 	struct vpt m = vline_meet(a, b);
-	double la = len2(a.du, a.dv), lb = len2(b.du, b.dv);
+	double la2 = a.du * a.du + a.dv * a.dv, lb2 = b.du * b.du + b.dv * b.dv;
 
 	*height = *lateral = NAN;
-	if (!(la > 0) || !(lb > 0))
+	if (!(la2 > 0) || !(lb2 > 0))
 		return;
-	if (fabs(m.w) <= PARALLEL * la * lb) {
-		double off = fabs(a.du * (b.v0 - a.v0) - a.dv * (b.u0 - a.u0)) / la;
+	if (m.w * m.w <= PARALLEL * PARALLEL * la2 * lb2) {
+		double la = sqrt(la2), off = fabs(a.du * (b.v0 - a.v0) - a.dv * (b.u0 - a.u0)) / la;
 		double du = a.dv < 0 ? -a.du : a.du;
 		if (off > COINCIDE) { /* parallel: they meet at infinity */
 			*height = INFINITY;
@@ -186,10 +184,10 @@ void vel_roll_centre(struct vline a, struct vline b, double centre, double left,
 		}
 		if (a.du == 0) /* one vertical line: it never crosses the centre plane */
 			return;
-		place(a, b, centre, a.v0 + (centre - a.u0) * a.dv / a.du, centre, left, height, lateral);
+		place(a, b, centre, a.v0 + (centre - a.u0) * a.dv / a.du, 1, centre, left, height, lateral);
 		return;
 	}
-	place(a, b, m.u / m.w, m.v / m.w, centre, left, height, lateral);
+	place(a, b, m.u, m.v, m.w, centre, left, height, lateral);
 }
 
 double vel_anti_tan(const struct vstate *s, int fwd, int at_centre)
