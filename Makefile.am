@@ -58,7 +58,7 @@ libengine_a_SOURCES += src/cost.h src/cost.c src/problem.h src/problem.c src/eva
 # --- study sources (engine: metrics, studies) ---
 libengine_a_SOURCES += src/metric.h src/metric.c src/rng.h src/rng.c src/study.h src/study.c
 libcmd_a_SOURCES += src/cmd-study.h src/cmd-metric.c src/cmd-study.c src/study-plot.h src/study-plot.c
-libcmd_a_SOURCES += src/cost-cmd.h src/cmd-cost.c src/cost-report.c src/optim.h src/optim-opts.h src/optim-eval.h src/optim.c src/optim-eval.c src/cmd-optim.c
+libcmd_a_SOURCES += src/cost-cmd.h src/cmd-cost.c src/cost-report.c src/optim.h src/optim-opts.h src/optim-eval.h src/optim.c src/optim-eval.c src/optim-gn.c src/optim-kkt.c src/optim-nnls.c src/cmd-optim.c
 nodist_libcmd_a_SOURCES = src/presets-data.c src/paths.h
 # --- steering-column dynamics (engine: the model; libcmd: GSL in column-gsl.c alone) ---
 libengine_a_SOURCES += src/column.h src/column.c

@@ -7,8 +7,9 @@
  * bounds; each runs the default local optimizer, and each -a METHOD given
  * for comparison: an algorithm (cobyla, slsqp, bobyqa, sbplx) and flags,
  * comma-separated: noelim (keep-tie-rod as an equality), nopolish (no
- * restart from the result), noexplore (no bound-flip restarts), loose
- * (xtol 1e-2 mm, ftol 1e-9); "before" is slsqp,noelim,nopolish,noexplore,loose,
+ * restart from the result), noexplore (no bound-flip restarts), nogn (no
+ * Gauss-Newton steps before SLSQP), loose
+ * (xtol 1e-2 mm, ftol 1e-9); "before" is slsqp,noelim,nopolish,noexplore,nogn,loose,
  * the default before issue 15.  Bounds-only
  * methods skip constrained tasks.  The best cost is the lowest of every run and of a
  * global run of GLOBAL_EVALS (200000) cost evaluations from the preset.  A run
@@ -78,6 +79,8 @@ static void method_opts(const char *m, struct optim_opts *o)
 		o->polish = 0;
 	if (has(m, "noexplore") || has(m, "before"))
 		o->explore = 0;
+	if (has(m, "nogn") || has(m, "before"))
+		o->gn = 0;
 	if (has(m, "loose") || has(m, "before")) {
 		o->xtol = 1e-2;
 		o->ftol = 1e-9;

@@ -124,10 +124,11 @@ static void print_optimality(struct session *s, const struct optim_result *r)
 	if (r->exhausted)
 		session_out(s, "optimality: NOT converged: the evaluation budget (maxeval) is used up; "
 		            "run optimize again or raise maxeval\n");
-	if (!isnan(r->pgrad))
-		session_out(s, "optimality: projected gradient %.3g per mm (%s)\n", r->pgrad,
-		            r->pgrad <= GAIN_SMALL * fmax(fabs(r->cost), 1e-12) ? "small"
-		                                                                 : "NOT small: not a local optimum");
+	if (!isnan(r->kkt))
+		session_out(s, "optimality: KKT residual %.2g, %.2g of the objective or its gradient (%.2g; "
+		            "per bound width; %d constraints, %d bounds active): %s\n", r->kkt, optim_kkt_rel(r),
+		            r->kkt_grad, r->kkt_cons, r->kkt_bounds,
+		            optim_kkt_small(r) ? "small" : "NOT small: not a local optimum");
 	if (isnan(r->optimality) || r->exhausted)
 		return;
 	if (r->optimality <= GAIN_SMALL)

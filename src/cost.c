@@ -137,6 +137,15 @@ static int steer_interval(const struct cost_spec *c, const struct grid *g, doubl
 	return -u >= c->split * g->umax[1] && g->umax[1] > 0 ? 2 : 1;
 }
 
+/* The grid's travel and rack node counts under spec c; -1 if not valid. */
+static int grid_size(const struct cost_spec *c, size_t *nt, size_t *nr)
+{
+	struct range tr = { c->bounds[0], c->bounds[3], c->step };
+	*nt = sweep_count(&tr);
+	*nr = (size_t)c->nodes;
+	return *nt < 2 || *nt > GRID_MAX || *nr < 3 || *nr > GRID_MAX ? -1 : 0;
+}
+
 /* Travel nodes over the interval bounds; rack nodes evenly from right to
  * left full lock (eq. 4-19 or 4-21 from the turning radius), found for
  * this geometry.  The steering measure is s = rack / lock rack, in
@@ -146,9 +155,7 @@ static const char *make_grid(const struct cost_spec *c, const struct steer_rig *
 	struct range tr = { c->bounds[0], c->bounds[3], c->step };
 	const char *why;
 
-	g->nt = sweep_count(&tr);
-	g->nr = (size_t)c->nodes;
-	if (g->nt < 2 || g->nt > GRID_MAX || g->nr < 3 || g->nr > GRID_MAX)
+	if (grid_size(c, &g->nt, &g->nr) < 0)
 		return "the cost grid is not valid (cost-bounds, cost-step, cost-nodes)";
 	if ((why = steer_full_lock(sr, 1, &g->lock)) != NULL)
 		return why;
@@ -269,8 +276,26 @@ static void solve_row(const struct cost_spec *c, const struct rig *r, const stru
 	}
 }
 
+/* The residuals of grid g: per node and characteristic, and per rack node. */
+static size_t residual_count(const struct grid *g)
+{
+	return g->nt * g->nr * CC_COUNT + g->nr;
+}
+
+/* The errors of row j into errs (travel node i at (j nt + i) CC_COUNT; 0 where it failed). */
+static void keep_row(const struct grid *g, size_t j, double row[][CC_COUNT], const int *bad, double *errs)
+{
+	if (!errs)
+		return;
+	errs += j * g->nt * CC_COUNT;
+	for (size_t i = 0; i < g->nt; i++)
+		for (size_t k = 0; k < CC_COUNT; k++)
+			errs[i * CC_COUNT + k] = bad[i] ? 0 : row[i][k];
+}
+
+/* The cost's wheel-travel part; the node errors into errs too, if given. */
 static void travel_cost(const struct cost_spec *c, const struct rig *r, const struct grid *g,
-                        const struct refs *rf, struct cost_result *out)
+                        const struct refs *rf, double *errs, struct cost_result *out)
 {
 	double rows[2][GRID_MAX][CC_COUNT];
 	int bad[2][GRID_MAX];
@@ -278,9 +303,11 @@ static void travel_cost(const struct cost_spec *c, const struct rig *r, const st
 	struct solve_warm first = { 0 };
 
 	solve_row(c, r, g, rf, 0, rows[0], bad[0], &first, out);
+	keep_row(g, 0, rows[0], bad[0], errs);
 	for (size_t j = 0; j < nr; j++) {
 		int a = (int)(j & 1), b = 1 - a;
 		solve_row(c, r, g, rf, j + 1, rows[b], bad[b], &first, out);
+		keep_row(g, j + 1, rows[b], bad[b], errs);
 		for (size_t i = 0; i + 1 < g->nt; i++) {
 			double e[4][CC_COUNT];
 			if (bad[a][i] || bad[a][i + 1] || bad[b][i] || bad[b][i + 1])
@@ -305,7 +332,63 @@ static void steer_cost(const struct cost_spec *c, const struct grid *g, const st
 	out->steer_part = c->w_steer * J * RAD_PER_DEG * RAD_PER_DEG;
 }
 
+/* The residuals' weights, squared: each node's share of the cells around
+ * it (a quarter of each valid cell's area, times its weights), and each
+ * rack node's share of the steering integral. */
+static void residual_weights(const struct cost_spec *c, const struct grid *g, const struct refs *rf,
+                             double *res)
+{
+	size_t nt = g->nt;
+	for (size_t j = 0; j + 1 < g->nr; j++)
+		for (size_t i = 0; i + 1 < nt; i++) {
+			double area = 1e-3 * (g->t[i + 1] - g->t[i]) * fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock);
+			int ti = travel_interval(c, 0.5 * (g->t[i] + g->t[i + 1]));
+			int si = steer_interval(c, g, 0.5 * (g->u[j] + g->u[j + 1]));
+			for (size_t q = 0; q < 4; q++) {
+				size_t node = (j + q / 2) * nt + i + q % 2;
+				for (size_t k = 0; k < CC_COUNT; k++)
+					res[node * CC_COUNT + k] += 0.25 * area * c->grid[k][ti][si] * c->w[k];
+			}
+		}
+	res += nt * g->nr * CC_COUNT;
+	for (size_t j = 0; j + 1 < g->nr; j++) {
+		double h = 0.5 * fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock) * c->w_steer * RAD_PER_DEG * RAD_PER_DEG;
+		if (rf->ok[j] && rf->ok[j + 1]) {
+			res[j] += h;
+			res[j + 1] += h;
+		}
+	}
+}
+
+/* The residuals: each weight's root times its error. */
+static void residuals(const struct cost_spec *c, const struct grid *g, const struct refs *rf,
+                      const double *errs, double *res)
+{
+	size_t n = g->nt * g->nr * CC_COUNT;
+
+	memset(res, 0, (n + g->nr) * sizeof *res);
+	residual_weights(c, g, rf, res);
+	for (size_t i = 0; i < n; i++)
+		res[i] = sqrt(fmax(0, res[i])) * errs[i];
+	for (size_t j = 0; j < g->nr; j++)
+		res[n + j] = sqrt(fmax(0, res[n + j])) * rf->err[j];
+}
+
+size_t cost_residual_count(const struct cost_spec *c)
+{
+	struct grid g;
+	if (c->form != FORM_SQUARES || grid_size(c, &g.nt, &g.nr) < 0)
+		return 0;
+	return residual_count(&g);
+}
+
 void cost_eval_rig(const struct cost_spec *c, const struct steer_rig *sr, struct cost_result *out)
+{
+	cost_eval_res(c, sr, out, NULL, NULL);
+}
+
+void cost_eval_res(const struct cost_spec *c, const struct steer_rig *sr, struct cost_result *out, double *res,
+                   double *work)
 {
 	struct refs rf = { { { 0 } }, { 0 }, { 0 } };
 	struct grid g;
@@ -320,8 +403,10 @@ void cost_eval_rig(const struct cost_spec *c, const struct steer_rig *sr, struct
 	out->statics[ST_LOCK_RACK] = fabs(g.lock);
 	g.sigma = mod == WHEEL_LEFT ? 1 : -1;
 	zero_travel(sr, mod, &g, &rf, out);
-	travel_cost(c, &sr->axle.wheel[mod], &g, &rf, out);
+	travel_cost(c, &sr->axle.wheel[mod], &g, &rf, res ? work : NULL, out);
 	steer_cost(c, &g, &rf, out);
+	if (res)
+		residuals(c, &g, &rf, work, res);
 	out->penalty = COST_FAIL_PENALTY * (double)out->failed;
 	out->total = out->travel_part + out->steer_part + out->penalty;
 	out->ok = 1;

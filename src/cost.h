@@ -70,6 +70,20 @@ void cost_spec_init(struct cost_spec *c);  /* the thesis's family-car weights */
 #define COST_FAIL_PENALTY 1e6
 void cost_eval_rig(const struct cost_spec *c, const struct steer_rig *sr, struct cost_result *out);
 
+/* The squares form is a sum of squares: its residuals, whose squares sum
+ * to travel_part + steer_part when no pose failed (a failed node's cells
+ * are left out of the cost, its residuals are not).  One per
+ * characteristic and grid node (travel node i, rack node j at (j nt + i)
+ * CC_COUNT + k: the node's error times the root of its share of the
+ * weighted cells around it), then one per rack node (its steering error
+ * times the root of its share of the steering integral).  The count for
+ * spec c (0 for the literal form: its squares are of sums), and the
+ * evaluation that fills res (that many) and uses work (as many) for the
+ * errors. */
+size_t cost_residual_count(const struct cost_spec *c);
+void cost_eval_res(const struct cost_spec *c, const struct steer_rig *sr, struct cost_result *out, double *res,
+                   double *work);
+
 /* The deviations of characteristic cc over the travel sweep at rack 0:
  * its change from travel 0 minus its desired change (track: from design),
  * in the characteristic's unit (deg, or mm for track), into e.  Returns

@@ -280,7 +280,12 @@ static void evaluate(struct ctx *c, struct point *q)
 		q->cons[i] = CONS_UNDEFINED;
 	if (steer_setup(&sr, &c->d.g, &c->d.veh, &c->d.steer, NULL) != SOLVE_OK)
 		return;
-	q->f = optim_objective(c, &c->d, &sr, &r);
+	if (q->res) { /* the weighted cost, and its residuals */
+		cost_eval_res(&c->d.cost, &sr, &r, q->res, c->work);
+		q->f = r.ok ? r.total : NAN;
+	} else {
+		q->f = optim_objective(c, &c->d, &sr, &r);
+	}
 	c->evals++;
 	if (c->epi && r.ok)
 		q->f = epi_point(c, &sr, q->x, &q->cons[c->epi_base]) + r.penalty;
@@ -331,6 +336,7 @@ const struct point *optim_point(struct ctx *c, const double *x)
 		return q;
 	}
 	q = &c->cache[c->next];
+	q->res = c->resbuf ? c->resbuf + (size_t)c->next * c->nres : NULL;
 	c->next = (c->next + 1) % CACHE;
 	if (c->ncache < CACHE)
 		c->ncache++;
@@ -338,6 +344,26 @@ const struct point *optim_point(struct ctx *c, const double *x)
 	evaluate(c, q);
 	note_best(c, q);
 	return q;
+}
+
+/* A bound-flip restart gone back: its coordinate has been within RETREAT
+ * of its range from the bound it was flipped from at RETREAT_ITERS
+ * iterations in a row.  (A first step may overshoot back and then go on
+ * into the other basin.) */
+#define RETREAT 0.02
+#define RETREAT_ITERS 3
+int optim_retreating(struct ctx *c, const double *x, int iteration)
+{
+	if (c->watch < 0 || !iteration)
+		return 0;
+	if (fabs(x[c->watch] - c->watch_from) >= RETREAT) {
+		c->watch_iters = 0;
+		return 0;
+	}
+	if (++c->watch_iters < RETREAT_ITERS)
+		return 0;
+	c->retreats++;
+	return 1;
 }
 
 double optim_tie_error(struct ctx *c, const double *x)
@@ -367,25 +393,4 @@ void optim_report(struct ctx *c, double f, double viol, int force)
 		c->last_report = t;
 		c->cb->progress(c->cb->ctx, &p);
 	}
-}
-
-double optim_pgrad(struct ctx *c, const double *x)
-{
-	double xs[VAR_MAX], sum = 0, h = 1e-5;
-
-	memcpy(xs, x, (size_t)c->n * sizeof *x);
-	for (int i = 0; i < c->n; i++) {
-		double a = fmax(0, x[i] - h), b = fmin(1, x[i] + h), fp, fm, g;
-		xs[i] = b;
-		fp = optim_point(c, xs)->f;
-		xs[i] = a;
-		fm = optim_point(c, xs)->f;
-		xs[i] = x[i];
-		g = (fp - fm) / (b - a);
-		if ((x[i] <= 0 && g > 0) || (x[i] >= 1 && g < 0))
-			g = 0;
-		g /= c->hi[i] - c->lo[i]; /* per mm */
-		sum += g * g;
-	}
-	return sqrt(sum);
 }

@@ -27,7 +27,8 @@ struct point {
 	double f;                /* the objective (penalties included) */
 	double cons[CONS_MAX];   /* each constraint's violation, <= 0 holds */
 	double range_viol;       /* the range constraints' own largest violation */
-	int ok;                  /* the cost grid could be evaluated */
+	int ok;                  /* the cost grid could be evaluated, every pose */
+	double *res;             /* Gauss-Newton: the cost's residuals (cost.h), or NULL */
 };
 
 struct ctx {
@@ -72,6 +73,10 @@ struct ctx {
 	int retreats;                /* bound-flip restarts ended heading back */
 	struct point cache[CACHE];   /* recent points */
 	int ncache, next;
+	/* Gauss-Newton (optim-gn.c): the weighted cost's residuals at each
+	 * cached point, nres each, in resbuf; work is cost_eval_res's */
+	size_t nres;
+	double *resbuf, *work;
 };
 
 double optim_now(void);
@@ -101,8 +106,29 @@ int optim_epi_values(const struct ctx *c, const struct design *d, const struct s
 /* The objective's value for design d, and its cost evaluation. */
 double optim_objective(const struct ctx *c, const struct design *d, const struct steer_rig *sr,
                        struct cost_result *r);
-/* Projected gradient norm at x (objective per mm, central differences,
- * one-sided at a bound; components pushing out of the box dropped). */
-double optim_pgrad(struct ctx *c, const double *x);
+/* A bound-flip restart heading back (optim.c's explore): its watched
+ * coordinate has stayed near the bound it left; iteration: x is a new
+ * iterate, not a trial or gradient point. */
+int optim_retreating(struct ctx *c, const double *x, int iteration);
+
+/* Gauss-Newton on the weighted cost (optim-gn.c): whether it applies to
+ * the run (set up its residual storage if so), and a run of it from x
+ * (overwritten with its end point), which returns nonzero when the local
+ * run is to end there (stopped, budget spent, a restart retreating). */
+int optim_gn_setup(struct ctx *c, const struct design *start);
+int optim_gn(struct ctx *c, double *x);
+
+/* The first-order optimality (KKT) measure at x (optim-kkt.c): the norm
+ * of the objective's gradient left when the active constraints and bounds
+ * balance it with their best nonnegative multipliers, objective per bound
+ * width; the gradient's own norm, and how many constraints and bounds
+ * were active. */
+struct kkt { double residual, gradient; int constraints, bounds; };
+double optim_kkt(struct ctx *c, const double *x, struct kkt *out);
+
+/* Nonnegative least squares (optim.c, NLopt): l minimising |g + A' l|
+ * with l_j >= lmin_j (0, or -HUGE_VAL for a free one); A is k x n
+ * row-major.  Returns the residual's norm. */
+double optim_nnls(int n, int k, const double *g, const double *A, const double *lmin, double *l);
 
 #endif

@@ -22,6 +22,7 @@ struct optim_opts {
 	int tie_elim;      /* keep-tie-rod by eliminating a coordinate (problem.h) */
 	int polish;        /* restart from the result while that gains */
 	int explore;       /* restart with a coordinate on a bound moved to the other */
+	int gn;            /* slsqp on the weighted cost: Gauss-Newton steps first */
 	struct objective obj;
 };
 

@@ -28,27 +28,8 @@ void optim_opts_init(struct optim_opts *o)
 	o->tie_elim = 1;
 	o->polish = 1;
 	o->explore = 1;
+	o->gn = 1;
 	o->obj.kind = OBJ_COST;
-}
-
-/* A bound-flip restart (explore) gone back: its coordinate has been
- * within RETREAT of its range from the bound it was flipped from at
- * RETREAT_ITERS iterations (gradient points) in a row.  (A first step
- * may overshoot back and then go on into the other basin.) */
-#define RETREAT 0.02
-#define RETREAT_ITERS 3
-static int retreating(struct ctx *c, const double *x, int iteration)
-{
-	if (c->watch < 0 || !iteration)
-		return 0;
-	if (fabs(x[c->watch] - c->watch_from) >= RETREAT) {
-		c->watch_iters = 0;
-		return 0;
-	}
-	if (++c->watch_iters < RETREAT_ITERS)
-		return 0;
-	c->retreats++;
-	return 1;
 }
 
 /* NLopt's view: forward differences of the objective, n + 1 points per
@@ -61,7 +42,7 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
 
 	if (isnan(f0))
 		f0 = 1e12;
-	if (c->stopped || c->spent || retreating(c, x, grad != NULL)) {
+	if (c->stopped || c->spent || optim_retreating(c, x, grad != NULL)) {
 		nlopt_force_stop(c->nl);
 		return f0;
 	}
@@ -199,12 +180,24 @@ static nlopt_result local_run(struct ctx *c, nlopt_algorithm alg, double *x, lon
 	c->spent = 0;
 	if (c->evals >= limit)
 		return NLOPT_MAXEVAL_REACHED;
+	if (c->nres && alg == NLOPT_LD_SLSQP && optim_gn(c, x))
+		return c->spent ? NLOPT_MAXEVAL_REACHED : NLOPT_FORCED_STOP;
 	opt = make_opt(c, alg);
 	c->nl = opt;
 	r = nlopt_optimize(opt, x, &f);
 	c->nl = NULL;
 	nlopt_destroy(opt);
 	return c->spent ? NLOPT_MAXEVAL_REACHED : r;
+}
+
+double optim_kkt_rel(const struct optim_result *r)
+{
+	return r->kkt / fmax(fmax(fabs(r->kkt_f), r->kkt_grad), 1e-300);
+}
+
+int optim_kkt_small(const struct optim_result *r)
+{
+	return optim_kkt_rel(r) <= KKT_SMALL;
 }
 
 /* A deterministic pseudo-random start around x0: start k moves each
@@ -346,15 +339,21 @@ static void finish(struct ctx *c, const struct design *start, double f0, struct 
 		if (steer_setup(&sr, &c->best_d.g, &c->best_d.veh, &c->best_d.steer, NULL) == SOLVE_OK)
 			out->cost = optim_objective(c, &c->best_d, &sr, &r);
 	}
-	out->pgrad = NAN;
+	out->kkt = out->kkt_grad = NAN;
 	out->exhausted = c->evals >= c->o->maxeval;
 	c->limit = LONG_MAX; /* the checks below are not the method's */
 	c->d = out->best;
 	optim_scaled_of(c, &out->best, x);
 	c->ncache = c->next = 0; /* (a cleared cache fills from its first entry) */
 	out->viol = optim_violation(c, x);
-	if (c->ncons == 0 && !c->equality && c->have_best && !c->stopped)
-		out->pgrad = optim_pgrad(c, x);
+	if (c->have_best && !c->stopped) {
+		struct kkt k;
+		out->kkt = optim_kkt(c, x, &k);
+		out->kkt_grad = k.gradient;
+		out->kkt_cons = k.constraints;
+		out->kkt_bounds = k.bounds;
+		out->kkt_f = optim_point(c, x)->f;
+	}
 	out->evals = c->evals;
 }
 
@@ -400,6 +399,8 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 		return -1;
 	}
 	optim_range_setup(c, start, &sr);
+	if (alg == NLOPT_LD_SLSQP)
+		optim_gn_setup(c, start);
 	optim_scaled_of(c, start, x0);
 	budget = o->maxeval;
 	res = run_starts(c, alg, x0, budget);
@@ -435,6 +436,8 @@ int optim_run(const struct design *start, const struct optim_opts *o,
 	c->watch = -1;
 	*why = NULL;
 	rc = run(c, start, out, why);
+	free(c->resbuf);
+	free(c->work);
 	free(c);
 	return rc;
 }

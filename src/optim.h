@@ -28,12 +28,30 @@ struct optim_result {
 	double optimality;      /* relative gain of the last polish restart; NaN: none made */
 	int polishes;           /* polish restarts made */
 	int explored;           /* bound-flip restarts made */
-	double pgrad;           /* projected gradient norm, objective per mm; NaN with constraints */
+	/* First-order optimality (KKT) at the result, in the scaled variables
+	 * the method moved (each coordinate over its bounds' width): what is
+	 * left of the objective's gradient when the active constraints and
+	 * bounds balance it with their best nonnegative multipliers (objective
+	 * per bound width), the gradient's norm, the objective there (its
+	 * epigraph form for a range or min-max), and what was active.  NaN when
+	 * not measured (no feasible result, stopped). */
+	double kkt, kkt_grad, kkt_f;
+	int kkt_cons, kkt_bounds;
 	int starts, best_start; /* local runs made, and which found the result (1-based) */
 	struct design best;     /* the result (the start if nothing better) */
 };
 
 void optim_opts_init(struct optim_opts *o);
+
+/* r's KKT residual relative to the larger of its objective and the
+ * objective's gradient (both per bound width), and whether that is small:
+ * at most KKT_SMALL, the gradient balanced to 1 %.  Measured on the trust
+ * benchmark's tasks: 3e-7 to 1e-3 at their optima (what is left is the
+ * stopping tolerance's, 1e-4 mm, and the differences'), 0.1 and more at
+ * a run stopped by its budget before the optimum (help optimize). */
+#define KKT_SMALL 1e-2
+double optim_kkt_rel(const struct optim_result *r);
+int optim_kkt_small(const struct optim_result *r);
 
 /* Run.  Returns 0, or -1 with a static reason in *why (no free coordinate,
  * unknown algorithm, the start cannot be evaluated). */

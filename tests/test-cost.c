@@ -9,6 +9,7 @@
  * cost of track alone is then a one-dimensional trapezoid sum of that
  * formula, computed here without the solver. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "axle.h"
@@ -207,8 +208,51 @@ static void test_names(void)
 	tap_ok(same, "the cost weighs the %d characteristics flagged CF_COST (%d)", n, CC_COUNT);
 }
 
+/* The squares form as a sum of squares: its residuals' squares add up to
+ * the trapezoid integration's travel and steering parts, on the case
+ * studies, with every characteristic weighed (and a desired camber gain,
+ * and a grid of unequal cells: steps of 7 mm, 9 rack nodes).  The literal
+ * form has none. */
+static void test_residuals(void)
+{
+	static const char *const names[] = { "family-step1", "suv-study", "sports-study" };
+	struct design d;
+
+	for (int v = 0; v < 6; v++) {
+		struct cost_result r;
+		struct steer_rig sr;
+		double *res, sum = 0;
+		size_t n;
+
+		preset_load(names[v % 3], &d);
+		if (v >= 3) {
+			for (int k = 0; k < CC_COUNT; k++)
+				d.cost.w[k] = 1 + k;
+			d.cost.want[CC_CAMBER].kind = DESIRED_GAIN;
+			d.cost.want[CC_CAMBER].gain = -0.01;
+			d.cost.step = 7;
+			d.cost.nodes = 9;
+		}
+		n = cost_residual_count(&d.cost);
+		res = calloc(2 * n, sizeof *res);
+		steer_setup(&sr, &d.g, &d.veh, &d.steer, NULL);
+		cost_eval_res(&d.cost, &sr, &r, res, res + n);
+		for (size_t i = 0; i < n; i++)
+			sum += res[i] * res[i];
+		tap_ok(r.ok && r.failed == 0 && n > 0, "%s%s: %zu residuals, every pose solved", names[v % 3],
+		       v >= 3 ? ", all weighed" : "", n);
+		tap_ok(fabs(sum - r.travel_part - r.steer_part) <= 1e-12 * sum,
+		       "%s: the squares of the residuals sum to the cost: %.15g vs %.15g", names[v % 3], sum,
+		       r.travel_part + r.steer_part);
+		free(res);
+	}
+	d.cost.form = FORM_LITERAL;
+	tap_ok(cost_residual_count(&d.cost) == 0, "the literal form has no residuals (its squares are of sums)");
+}
+
 int main(void)
 {
+	test_residuals();
 	test_names();
 	test_parallelogram();
 	test_rc_term();

@@ -14,6 +14,8 @@
 #include "evaluate.h"
 #include "metric.h"
 #include "optim.h"
+#include "optim-eval.h"
+#include "rng.h"
 #include "solve.h"
 #include "tap.h"
 #include "trust-tasks.h"
@@ -88,27 +90,92 @@ static const struct trust_task *task(const char *name)
 	return NULL;
 }
 
+/* The KKT measure: small at the optimum, as a global run from the task
+ * finds it (the best of its starts, whose restarts polish it), and large
+ * at a run stopped by a small budget (maxeval) from the same start, on a
+ * problem with bounds only (bump-peugeot: B and B0 free) and on a case
+ * study with 21 constraints and keep-tie-rod (family-step1). */
+static void kkt_on(const char *name, long stop_at)
+{
+	struct design *d = xmalloc(sizeof *d);
+	struct optim_opts o;
+	struct optim_result *r;
+
+	trust_load(task(name), d);
+	optim_opts_init(&o);
+	o.global = 1;
+	o.starts = 4;
+	r = run(d, &o);
+	tap_ok(r->feasible && optim_kkt_small(r) && optim_kkt_rel(r) < KKT_SMALL,
+	       "%s, at the optimum of a global run (cost %.6g): KKT residual %.2g, %.2g of its objective or gradient "
+	       "(%d constraints, %d bounds active)", name, r->cost, r->kkt, optim_kkt_rel(r), r->kkt_cons, r->kkt_bounds);
+	free(r);
+	optim_opts_init(&o);
+	o.maxeval = stop_at;
+	o.polish = 0;
+	o.explore = 0;
+	r = run(d, &o);
+	tap_ok(r->exhausted && !optim_kkt_small(r) && optim_kkt_rel(r) > 10 * KKT_SMALL,
+	       "%s, stopped after %ld evaluations (cost %.6g): KKT residual %.2g, %.2g of its objective or gradient: "
+	       "NOT small", name, stop_at, r->cost, r->kkt, optim_kkt_rel(r));
+	free(r);
+	free(d);
+}
+
+/* optim_nnls against the optimality conditions of its own problem (a
+ * convex one: they are sufficient): l >= 0 where bounded, and the
+ * residual's pull on each column a_j . (g + A' l) zero where l_j is free
+ * or positive, nonnegative where it is 0.  Random problems, 2 to 7 rows,
+ * 1 to 9 columns (more than rows: dependent columns), one free. */
+static void test_nnls(void)
+{
+	struct rng g;
+	int bad = 0, tried = 0;
+
+	rng_seed(&g, 15);
+	for (int t = 0; t < 200; t++) {
+		int n = 2 + (int)(rng_uniform(&g) * 6), k = 1 + (int)(rng_uniform(&g) * 9);
+		double A[9 * 7], b[7], lmin[9], l[9], r[7], scale = 0, res;
+		for (int j = 0; j < k * n; j++)
+			A[j] = 2 * rng_uniform(&g) - 1;
+		for (int i = 0; i < n; i++)
+			b[i] = 2 * rng_uniform(&g) - 1;
+		for (int j = 0; j < k; j++)
+			lmin[j] = j == 0 && t % 3 == 0 ? -HUGE_VAL : 0;
+		res = optim_nnls(n, k, b, A, lmin, l);
+		for (int i = 0; i < n; i++) {
+			r[i] = b[i];
+			for (int j = 0; j < k; j++)
+				r[i] += A[j * n + i] * l[j];
+		}
+		for (int j = 0; j < k; j++)
+			scale = fmax(scale, fabs(l[j]));
+		for (int j = 0; j < k; j++) {
+			double w = 0;
+			for (int i = 0; i < n; i++)
+				w += A[j * n + i] * r[i];
+			if (l[j] < lmin[j] || (l[j] != 0 || lmin[j] < 0 ? fabs(w) > 1e-9 * (1 + scale) : w < -1e-9))
+				bad++;
+		}
+		tried++;
+		(void)res;
+	}
+	tap_ok(bad == 0, "nonnegative least squares: %d problems, %d optimality conditions broken", tried, bad);
+}
+
 static void test_optimality(void)
 {
 	struct design *d = xmalloc(sizeof *d);
 	struct optim_opts o;
 	struct optim_result *r;
 
+	test_nnls();
+	kkt_on("bump-peugeot", 10);
+	kkt_on("family-step1", 40);
 	trust_load(task("bump-peugeot"), d);
 	optim_opts_init(&o);
-	r = run(d, &o);
-	tap_ok(r->pgrad < 1e-6 * r->cost && r->optimality < 1e-6,
-	       "at the optimum: projected gradient %.2g per mm (cost %.3g), last restart gains %.2g", r->pgrad, r->cost,
-	       r->optimality);
-	free(r);
 	o.maxeval = 3; /* stopped by the budget, long before the optimum */
-	o.polish = 0;
 	o.explore = 0;
-	r = run(d, &o);
-	tap_ok(r->pgrad > 1e-3 * r->cost, "stopped by its budget (%s): projected gradient %.2g per mm (cost %.3g)",
-	       r->reason, r->pgrad, r->cost);
-	free(r);
-	o.polish = 1;
 	r = run(d, &o);
 	*d = r->best;
 	tap_ok(r->exhausted && isnan(r->optimality), "stopped by its budget: it says so, and claims no optimality");
