@@ -56,6 +56,9 @@ struct charac_info {
 	const char *column; /* CSV column: "camber_deg" */
 	const char *summary;
 	unsigned flags;     /* CF_* */
+	const char *needs;  /* what it needs besides a solved pose, for "not
+	                     * defined" messages: "a MacPherson strut"; NULL:
+	                     * every solved pose has it */
 };
 
 const struct charac_info *charac_info(int id);

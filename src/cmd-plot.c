@@ -139,13 +139,24 @@ static void curve_style(struct figure_curve *c, const struct request *q, int di,
 	c->y2 = yi == 1;
 }
 
+/* A characteristic with no value anywhere on the curve: what it needs
+ * (the table's needs), else the design's kind. */
+static int undefined(struct session *s, const struct subject *sj, int y)
+{
+	const struct charac_info *in = charac_info(y);
+
+	if (in->needs)
+		return session_err(s, "%s is not defined for %s: it needs %s", in->name, sj->name, in->needs);
+	return session_err(s, "%s is not defined for %s (a %s design)", in->name, sj->name,
+	                   kind_name(sj->d.g.kind));
+}
+
 static int empty_curve(struct session *s, const struct subject *sj, const struct table *t, int y)
 {
 	if (table_failures(t) == t->n)
 		return session_err(s, "no pose of %s could be solved over this range (%s)", sj->name,
 		                   solve_reason(t->row[0].status));
-	return session_err(s, "%s is not defined for %s (a %s design)", charac_info(y)->name,
-	                   sj->name, kind_name(sj->d.g.kind));
+	return undefined(s, sj, y);
 }
 
 /* For 'relative': the characteristics where the swept input is 0 (travel
@@ -283,8 +294,7 @@ static int roll_curves(struct session *s, const struct request *q, const struct 
 				rc = failed == n
 				     ? session_err(s, "no pose of %s could be solved over this roll range (%s)",
 				                   sj->name, solve_reason(rows[0].status))
-				     : session_err(s, "%s is not defined for %s (a %s design)",
-				                   charac_info(ys[yi])->name, sj->name, kind_name(sj->d.g.kind));
+				     : undefined(s, sj, ys[yi]);
 		}
 	free(rows);
 	return rc;
