@@ -25,7 +25,7 @@ noinst_LIBRARIES = libengine.a
 libengine_a_CFLAGS = $(AM_CFLAGS) -fno-math-errno -fno-trapping-math
 libengine_a_SOURCES = \
 	src/vec3.h src/xalloc.h src/xalloc.c src/geom.h src/geom.c \
-	src/rig.h src/solve.h src/solve.c src/kind-list.h src/kind.h src/kind.c src/arm.h src/arm.c \
+	src/rig.h src/solve.h src/solve.c src/kind-list.h src/kind.h src/kind.c src/arm.h src/arm.c src/arm-solve.c \
 	src/kind-macpherson.c src/kind-wishbone.c src/equiv.h src/equiv.c src/topo.h src/topo.c \
 	src/charac.h src/charac.c src/sweep.h src/sweep.c \
 	src/design.h src/design.c src/steer.h src/steer.c src/vehicle.h src/vehicle.c src/axle.h src/axle.c \

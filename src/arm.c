@@ -1,20 +1,14 @@
-/* arm.c - the arm + upright family: one pose from wheel and rack travel.
+/* arm.c - the arm + upright family: the chain at a lower-arm angle.
  *
  * The chain: theta places A on its circle about D-E; the topology driver
  * places the steering axis; the tie rod closes by a rotation psi about that
  * axis (a cos psi + b sin psi = c, branch fixed at design).  The upright's
  * angular velocity comes from the linear velocity constraints, which gives
- * d(contact patch z)/dtheta exactly, so the root-find on theta is a Newton
- * iteration.  Every solved pose checks its own constraints.  No I/O. */
+ * d(contact patch z)/dtheta exactly, so the root-find on theta
+ * (arm-solve.c) is a Newton iteration.  No I/O. */
 #include "arm.h"
 
 #include <string.h>
-
-#define TOL_TRAVEL 1e-10   /* mm: the root-find's target */
-#define TOL_CHECK  1e-9    /* mm: the self-check on every solved pose */
-#define THETA_MAX  1.5     /* rad: the lower arm stops short of +-86 deg */
-#define MAX_STEP   0.1     /* rad: largest Newton step */
-#define LINEAR_STEP 1e-7   /* rad: a last step this small moves the pose to first order */
 
 int solve_cos_sin(double a, double b, double c, int sig, double *co, double *si)
 {
@@ -62,14 +56,14 @@ static enum solve_status close_tie_rod(const struct rig *r, struct chain *c)
 }
 
 /* Contact patch: the lowest point of the tyre circle. */
-static int place_patch(const struct rig *r, struct chain *c, vec3 *n, double *mlen)
+static int place_patch(const struct rig *r, struct chain *c)
 {
 	vec3 m = v3_axpy(v3(0, 0, -1), c->spin.z, c->spin);
-	*mlen = v3_norm(m);
-	if (!(*mlen > 1e-9))
+	c->mlen = v3_norm(m);
+	if (!(c->mlen > 1e-9))
 		return 0;
-	*n = v3_scale(m, 1.0 / *mlen);
-	c->T = v3_axpy(c->P, r->g.radius, *n);
+	c->n = v3_scale(m, 1.0 / c->mlen);
+	c->T = v3_axpy(c->P, r->g.radius, c->n);
 	return 1;
 }
 
@@ -92,8 +86,10 @@ static int solve_omega(const struct rig *r, struct chain *c)
 	return 1;
 }
 
-static void patch_rate(const struct rig *r, struct chain *c, vec3 n, double mlen)
+static void patch_rate(const struct rig *r, struct chain *c)
 {
+	vec3 n = c->n;
+	double mlen = c->mlen;
 	vec3 dP = v3_add(c->dA, v3_cross(c->omega, v3_sub(c->P, c->A)));
 	vec3 ds = v3_cross(c->omega, c->spin);
 	vec3 dm = v3_add(v3_scale(c->spin, ds.z), v3_scale(ds, c->spin.z));
@@ -102,15 +98,11 @@ static void patch_rate(const struct rig *r, struct chain *c, vec3 n, double mlen
 	c->dTz = c->dT.z;
 }
 
-/* The contact patch and the velocity state of placed points. */
-static int chain_rates(const struct rig *r, struct chain *c)
+int arm_rates(const struct rig *r, struct chain *c)
 {
-	double mlen;
-	vec3 n;
-
-	if (!place_patch(r, c, &n, &mlen) || !solve_omega(r, c))
+	if (!solve_omega(r, c))
 		return 0;
-	patch_rate(r, c, n, mlen);
+	patch_rate(r, c);
 	return 1;
 }
 
@@ -134,6 +126,12 @@ static void design_pose(const struct rig *r, struct chain *c)
 	}
 }
 
+/* The strut's rate at A and dA (the kind's; NaN without a strut). */
+static double strut_rate(const struct rig *r, const struct chain *c)
+{
+	return r->kind->strut_rate ? r->kind->strut_rate(r, c) : NAN;
+}
+
 /* Place the upright, close the tie rod, and move the body points. */
 static enum solve_status close_chain(const struct rig *r, double rack, struct chain *c)
 {
@@ -154,8 +152,7 @@ static enum solve_status close_chain(const struct rig *r, double rack, struct ch
 	return SOLVE_OK;
 }
 
-enum solve_status arm_chain(const struct rig *r, double theta, double rack,
-                            struct chain *c)
+enum solve_status arm_close(const struct rig *r, double theta, double rack, struct chain *c)
 {
 	double ct = cos(theta), st = sin(theta);
 	enum solve_status s;
@@ -169,20 +166,32 @@ enum solve_status arm_chain(const struct rig *r, double theta, double rack,
 	c->B0 = rack == 0 ? r->g.pt[PT_B0] : v3_axpy(r->g.pt[PT_B0], rack, v3(0, 1, 0));
 	if ((s = close_chain(r, rack, c)) != SOLVE_OK)
 		return s;
-	return chain_rates(r, c) ? SOLVE_OK : SOLVE_SINGULAR;
+	c->dstrut = strut_rate(r, c);
+	return place_patch(r, c) ? SOLVE_OK : SOLVE_SINGULAR;
 }
 
-/* Move a solved chain by a tiny lower-arm rotation d along its own
- * velocities.  The error is of order d^2 times the link lengths: below
- * 1e-12 mm for |d| < LINEAR_STEP, far under the self-check's tolerance,
- * and it saves the closures of the last chain evaluation of most poses in
- * a sweep.  The velocity state is then solved again at the moved points,
- * so the instant centres (velocity.c) are those of the pose itself.  The
- * cosine and sine of the new angle are the old ones turned by d (cos d and
- * sin d to within 1e-28 at that size), not two more libm calls. */
-static void chain_advance(const struct rig *r, struct chain *c, double d)
+enum solve_status arm_chain(const struct rig *r, double theta, double rack,
+                            struct chain *c)
 {
-	vec3 w = v3_scale(c->omega, d), a0 = c->A;
+	enum solve_status s = arm_close(r, theta, rack, c);
+
+	if (s != SOLVE_OK)
+		return s;
+	return arm_rates(r, c) ? SOLVE_OK : SOLVE_SINGULAR;
+}
+
+/* Move a placed chain by a small lower-arm rotation d along its path: A
+ * to its place on its circle, and the upright's points and rotation
+ * carried with A and turned about it by the small rotation vector w (the
+ * upright's own turn for d, omega d; the caller's estimate of it, or a
+ * correction).  The error is of order |w|^2 times the link lengths: below
+ * 1e-12 mm for |w| < 1e-7.  The cosine and sine of the new angle are the
+ * old ones turned by d (cos d and sin d to within 1e-28 at that size),
+ * not two more libm calls.  The contact patch is placed again; the
+ * velocity state is left as it was (arm_rates). */
+void arm_move(const struct rig *r, struct chain *c, double d, vec3 w)
+{
+	vec3 a0 = c->A;
 	double cd = 1 - 0.5 * d * d, sd = d - d * d * d / 6;
 	double ct = c->ct * cd - c->st * sd, st = c->st * cd + c->ct * sd;
 
@@ -203,8 +212,9 @@ static void chain_advance(const struct rig *r, struct chain *c, double d)
 		MOVE(c->Q);
 #undef MOVE
 	c->strut += d * c->dstrut;
+	c->dstrut = strut_rate(r, c);
 	c->k = v3_unit(v3_sub(c->Q, c->A));
-	chain_rates(r, c); /* the velocity state of the moved pose, exactly */
+	place_patch(r, c);
 }
 
 /* Spin axis at design: outward, turned by static toe (in) and camber. */
@@ -276,6 +286,7 @@ enum solve_status arm_prepare(struct rig *r, const char **why)
 		return s; /* solve_setup says which closure failed */
 	r->T0 = c.T;
 	r->k0 = c.dTz;
+	r->reach = dmax(dmax(v3_norm(r->bB), v3_norm(r->bC)), v3_norm(r->bP) + r->g.radius);
 	if (!(fabs(r->k0) > 1e-6)) {
 		*why = "the contact patch does not rise with the lower arm";
 		return SOLVE_BAD_GEOM;
@@ -297,165 +308,3 @@ const char *arm_check(const struct geom *g)
 	return NULL;
 }
 
-static double link_err(vec3 a, vec3 b, double len)
-{
-	return fabs(v3_dist(a, b) - len);
-}
-
-/* Every solved pose checks its own joints and the requested travel. */
-static enum solve_status self_check(const struct rig *r, const struct chain *c, double travel)
-{
-	double e = link_err(c->A, r->g.pt[PT_D], r->dAD);
-	e = dmax(e, link_err(c->A, r->g.pt[PT_E], r->dAE));
-	e = dmax(e, link_err(c->B, c->B0, r->l_tie));
-	e = dmax(e, r->kind->residual(r, c));
-	e = dmax(e, fabs(c->T.z - r->T0.z - travel));
-	return e <= TOL_CHECK ? SOLVE_OK : SOLVE_CHECK;
-}
-
-static int same_sign(double a, double b) { return (a > 0) == (b > 0); }
-
-/* Newton from a guess.  Returns OK, a closure failure, or SOLVE_LOCKUP when
- * it leaves the design's monotonic branch (the caller then scans). */
-static enum solve_status newton(const struct rig *r, double travel, double rack,
-                                double theta, struct chain *c)
-{
-	double last = 0;
-	int have_last = 0;
-
-	for (int it = 0; it < 40; it++) {
-		enum solve_status s = arm_chain(r, theta, rack, c);
-		double f, step;
-		if (s != SOLVE_OK) {
-			if (!have_last)
-				return s;
-			theta = 0.5 * (theta + last); /* back off towards the last good */
-			continue;
-		}
-		f = c->T.z - r->T0.z - travel;
-		if (!same_sign(c->dTz, r->k0))
-			return SOLVE_LOCKUP;
-		if (fabs(f) <= TOL_TRAVEL)
-			return SOLVE_OK;
-		step = -f / c->dTz;
-		if (fabs(step) < LINEAR_STEP) {
-			chain_advance(r, c, step);
-			return SOLVE_OK;
-		}
-		step = dmax(-MAX_STEP, dmin(MAX_STEP, step));
-		last = theta;
-		have_last = 1;
-		theta += step;
-		if (fabs(theta) > THETA_MAX)
-			return SOLVE_LOCKUP;
-	}
-	return SOLVE_NO_CONVERGE;
-}
-
-/* Bisection on a bracket [lo, hi] of f, with f(lo) < 0 < f(hi) in the
- * direction of travel; finishes with Newton inside the bracket. */
-static enum solve_status bisect(const struct rig *r, double travel, double rack,
-                                double lo, double hi, struct chain *c)
-{
-	for (int it = 0; it < 200 && fabs(hi - lo) > 1e-15; it++) {
-		double mid = 0.5 * (lo + hi), f;
-		enum solve_status s = arm_chain(r, mid, rack, c);
-		if (s != SOLVE_OK)
-			return s;
-		f = (c->T.z - r->T0.z - travel) * (r->k0 > 0 ? 1 : -1);
-		if (fabs(f) <= TOL_TRAVEL)
-			return same_sign(c->dTz, r->k0) ? SOLVE_OK : SOLVE_LOCKUP;
-		if (f < 0)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return SOLVE_NO_CONVERGE;
-}
-
-/* The robust path: march theta from design towards the travel until f
- * changes sign (then bisect), the mechanism fails to close, or the contact
- * patch turns back (lock-up). */
-static enum solve_status scan(const struct rig *r, double travel, double rack,
-                              struct chain *c)
-{
-	const double h = 0.01;
-	enum solve_status s = arm_chain(r, 0.0, rack, c);
-	double f0, dir, th = 0;
-
-	if (s != SOLVE_OK)
-		return s;
-	f0 = c->T.z - r->T0.z - travel;
-	if (fabs(f0) <= TOL_TRAVEL)
-		return SOLVE_OK;
-	dir = (f0 > 0) == (r->k0 > 0) ? -1.0 : 1.0;
-	while (fabs(th) < THETA_MAX) {
-		double f;
-		th += dir * h;
-		if ((s = arm_chain(r, th, rack, c)) != SOLVE_OK)
-			return s;
-		if (!same_sign(c->dTz, r->k0))
-			return SOLVE_LOCKUP;
-		f = c->T.z - r->T0.z - travel;
-		if ((f > 0) != (f0 > 0))
-			return dir > 0 ? bisect(r, travel, rack, th - h, th, c)
-			               : bisect(r, travel, rack, th, th + h, c);
-	}
-	return SOLVE_LOCKUP;
-}
-
-/* The starting angle: the cubic Hermite through the last two solutions
- * and their slopes, extrapolated, when the rack is the same (then Newton
- * usually starts within the tolerance); else along the last slope. */
-static double guess_theta(const struct rig *r, double travel, double rack,
-                          const struct solve_warm *w)
-{
-	double h, u;
-
-	if (travel == 0 && rack == 0)
-		return 0; /* the design: a root by construction (T0 is its patch) */
-	if (!w || !w->valid)
-		return travel / r->k0;
-	h = w->travel - w->travel2;
-	if (w->valid < 2 || rack != w->rack || !(fabs(h) > 1e-9) ||
-	    fabs(travel - w->travel) > 4 * fabs(h))
-		return w->theta + (travel - w->travel) * w->slope;
-	u = (travel - w->travel2) / h; /* 1 at the last point */
-	{
-		double u2 = u * u, u3 = u2 * u;
-		double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u;
-		double h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-		return h00 * w->theta2 + h10 * h * w->slope2 + h01 * w->theta + h11 * h * w->slope;
-	}
-}
-
-static void keep_warm(struct solve_warm *w, const struct pose *p)
-{
-	if (w->valid && w->rack == p->rack && w->travel != p->travel) {
-		w->theta2 = w->theta;
-		w->travel2 = w->travel;
-		w->slope2 = w->slope;
-		w->valid = 2;
-	} else {
-		w->valid = 1;
-	}
-	w->theta = p->c.theta;
-	w->travel = p->travel;
-	w->rack = p->rack;
-	w->slope = 1.0 / p->c.dTz;
-}
-
-enum solve_status arm_solve(const struct rig *r, double travel, double rack,
-                            struct solve_warm *warm, struct pose *out)
-{
-	enum solve_status s;
-
-	s = newton(r, travel, rack, guess_theta(r, travel, rack, warm), &out->c);
-	if (s != SOLVE_OK)
-		s = scan(r, travel, rack, &out->c);
-	if (s == SOLVE_OK)
-		s = self_check(r, &out->c, travel);
-	if (s == SOLVE_OK && warm)
-		keep_warm(warm, out);
-	return s;
-}

@@ -24,6 +24,18 @@ const char *arm_check(const struct geom *g);
 enum solve_status arm_chain(const struct rig *r, double theta, double rack,
                             struct chain *c);
 
+/* The chain in two parts (arm_chain is both): the closures at theta with
+ * the contact patch placed, and then the velocity state of the placed
+ * points (0 if singular).  For arm-solve.c. */
+enum solve_status arm_close(const struct rig *r, double theta, double rack, struct chain *c);
+int arm_rates(const struct rig *r, struct chain *c);
+
+/* Move a placed chain by a small lower-arm rotation d, turning the
+ * upright by the rotation vector w (omega d, or an estimate of it) about
+ * A as it goes; the contact patch follows, the velocity state does not
+ * (arm.c).  For the root-find's last steps. */
+void arm_move(const struct rig *r, struct chain *c, double d, vec3 w);
+
 /* Solve a cos x + b sin x = c on branch sig (+1/-1): x = atan2(b,a) +
  * sig*acos(c/rho), returned as its cosine and sine.  0 if no solution. */
 int solve_cos_sin(double a, double b, double c, int sig, double *co, double *si);

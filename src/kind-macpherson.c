@@ -58,8 +58,14 @@ static enum solve_status mac_upright(const struct rig *r, struct chain *c)
 	c->Mc = m3_rot_between(b, c->k);
 	c->Q = r->g.pt[PT_C0];
 	c->strut = s - m->sig_c;
-	c->dstrut = -v3_dot(w, c->dA) / s;
 	return SOLVE_OK;
+}
+
+/* The strut's rate: its length s + sig_c from A's foot on the axis, s^2 =
+ * |C0 - A|^2 - d^2 with d fixed, so ds = -(C0 - A) . dA / s. */
+static double mac_strut_rate(const struct rig *r, const struct chain *c)
+{
+	return -v3_dot(v3_sub(r->g.pt[PT_C0], c->A), c->dA) / (c->strut + r->u.mac.sig_c);
 }
 
 static void mac_rows(const struct rig *r, const struct chain *c, vec3 row[2], double rhs[2])
@@ -148,6 +154,7 @@ const struct kind kind_macpherson = {
 	.setup = mac_setup,
 	.upright = mac_upright,
 	.rows = mac_rows,
+	.strut_rate = mac_strut_rate,
 	.residual = mac_residual,
 	.equiv = mac_equiv,
 };

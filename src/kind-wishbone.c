@@ -72,7 +72,7 @@ static enum solve_status dw_upright(const struct rig *r, struct chain *c)
 		return SOLVE_UPPER_ARM;
 	c->Mc = m3_rot_between(w->ubC, c->k);
 	c->Q = c->C;
-	c->strut = c->dstrut = NAN; /* no strut */
+	c->strut = NAN; /* no strut */
 	return SOLVE_OK;
 }
 

@@ -42,6 +42,8 @@ struct kind {
 	enum solve_status (*upright)(const struct rig *r, struct chain *c);
 	/* Two velocity-constraint rows: row[i] . omega = rhs[i]. */
 	void (*rows)(const struct rig *r, const struct chain *c, vec3 row[2], double rhs[2]);
+	/* d(c->strut)/dtheta at c->strut, A and dA (NULL: no strut, NaN). */
+	double (*strut_rate)(const struct rig *r, const struct chain *c);
 	/* Largest residual (mm) of the kind's own joint constraints. */
 	double (*residual)(const struct rig *r, const struct chain *c);
 	int top_on_upright;            /* c->Q moves with the upright */

@@ -42,6 +42,8 @@ struct chain {
 	vec3 dT;         /* d(contact patch)/dtheta */
 	double dTz;      /* its z component */
 	double strut, dstrut; /* strut length C->C0 and d/dtheta (strut only) */
+	vec3 n;          /* unit, wheel centre towards the contact patch */
+	double mlen;     /* the length n was scaled from (arm.c, place_patch) */
 };
 
 struct rig_mac { vec3 u, e1; double d, sig_s, sig_c; };
@@ -68,6 +70,7 @@ struct rig {
 	double dAD, dAE;            /* lower-arm link lengths */
 	vec3 fwd, out;              /* vehicle directions in the hard-point frame */
 	double camber_s0, toe_s0;   /* geom_camber_of and geom_toe_of spin0 */
+	double reach;               /* farthest the upright's points and patch are from A */
 	union { struct rig_mac mac; struct rig_dw dw; } u;
 };
 
@@ -77,11 +80,13 @@ struct pose {
 	struct chain c;
 };
 
-/* Carries the last solution along a sweep; zero it to start cold. */
+/* Carries the last solutions along a sweep; zero it to start cold. */
 struct solve_warm {
-	int valid;         /* 1: the last solution; 2: and the one before */
+	int valid;         /* 1: the last solution; 2: and the one before; 3: and one more */
 	double theta, travel, rack, slope; /* slope: dtheta/dtravel there */
 	double theta2, travel2, slope2;    /* the solution before it */
+	double travel3;                    /* and the one before that */
+	vec3 omega, omega2, omega3;        /* the upright's angular velocity at the three */
 };
 
 #endif
