@@ -7,6 +7,7 @@
 
 #include "evaluate.h"
 #include "metric.h"
+#include "xalloc.h"
 
 double optim_now(void)
 {
@@ -317,6 +318,20 @@ static void note_best(struct ctx *c, const struct point *q)
 		c->stopped = 1;
 }
 
+void optim_store(struct ctx *c)
+{
+	size_t each = (size_t)c->n + (size_t)c->ncons + c->nres;
+	double *p = c->store = xcalloc((CACHE + 1) * each, sizeof *c->store);
+
+	for (int i = 0; i <= CACHE; i++) {
+		struct point *q = i < CACHE ? &c->cache[i] : &c->refused;
+		q->x = p;
+		q->cons = p + c->n;
+		q->res = c->nres && i < CACHE ? p + c->n + c->ncons : NULL;
+		p += each;
+	}
+}
+
 const struct point *optim_point(struct ctx *c, const double *x)
 {
 	struct point *q;
@@ -336,7 +351,6 @@ const struct point *optim_point(struct ctx *c, const double *x)
 		return q;
 	}
 	q = &c->cache[c->next];
-	q->res = c->resbuf ? c->resbuf + (size_t)c->next * c->nres : NULL;
 	c->next = (c->next + 1) % CACHE;
 	if (c->ncache < CACHE)
 		c->ncache++;

@@ -23,9 +23,9 @@
 #define CONS_MAX (CONSTRAINT_MAX + 3 + 4 * EPI_MAX + 2 * EPI_MAX * RANGE_CONS_MAX)
 
 struct point {
-	double x[VAR_MAX];
+	double *x;               /* n variables */
 	double f;                /* the objective (penalties included) */
-	double cons[CONS_MAX];   /* each constraint's violation, <= 0 holds */
+	double *cons;            /* ncons: each constraint's violation, <= 0 holds */
 	double range_viol;       /* the range constraints' own largest violation */
 	int ok;                  /* the cost grid could be evaluated, every pose */
 	double *res;             /* Gauss-Newton: the cost's residuals (cost.h), or NULL */
@@ -73,10 +73,11 @@ struct ctx {
 	int retreats;                /* bound-flip restarts ended heading back */
 	struct point cache[CACHE];   /* recent points */
 	int ncache, next;
-	/* Gauss-Newton (optim-gn.c): the weighted cost's residuals at each
-	 * cached point, nres each, in resbuf; work is cost_eval_res's */
+	/* Gauss-Newton (optim-gn.c): the weighted cost's residuals, nres at
+	 * each point; work is cost_eval_res's */
 	size_t nres;
-	double *resbuf, *work;
+	double *work;
+	double *store;               /* the points' arrays, sized to the run (optim_store) */
 };
 
 double optim_now(void);
@@ -84,6 +85,9 @@ double optim_now(void);
 int optim_collect(struct ctx *c, const struct design *start);
 void optim_apply(struct ctx *c, const double *x);
 void optim_scaled_of(const struct ctx *c, const struct design *d, double *x);
+/* The points' storage, once the variables, the constraints and nres
+ * are known (before the first optim_point); freed with store. */
+void optim_store(struct ctx *c);
 /* Everything at x, cached; a new point counts one evaluation, keeps the
  * best feasible design and asks the stop callback.  Once c->limit
  * evaluations are made a new point is not evaluated: it is refused (not

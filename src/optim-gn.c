@@ -45,13 +45,12 @@ int optim_gn_setup(struct ctx *c, const struct design *start)
 		return 0;
 	if ((c->nres = cost_residual_count(&start->cost)) == 0)
 		return 0;
-	c->resbuf = xmalloc(CACHE * c->nres * sizeof *c->resbuf);
 	c->work = xmalloc(c->nres * sizeof *c->work);
 	return 1;
 }
 
 /* The state at the current point: residuals, constraints, cost. */
-struct here { double *r, g[CONS_MAX], f, v; };
+struct here { double *r, *g, f, v; };
 
 static void take(const struct ctx *c, const struct point *q, struct here *h)
 {
@@ -63,7 +62,7 @@ static void take(const struct ctx *c, const struct point *q, struct here *h)
 		h->v = fmax(h->v, q->cons[k]);
 }
 
-struct model { double *J, G[CONS_MAX * VAR_MAX], H[VAR_MAX * VAR_MAX], b[VAR_MAX]; };
+struct model { double *J, *G, H[VAR_MAX * VAR_MAX], b[VAR_MAX]; };
 
 /* The Jacobians at x by forward differences, then H = J'J and b = J'r.
  * -1: a point could not be evaluated; 1: the run is to stop. */
@@ -374,13 +373,19 @@ int optim_gn(struct ctx *c, double *x)
 	int rc;
 
 	md->J = xmalloc(c->nres * (size_t)c->n * sizeof *md->J);
-	h[0].r = xmalloc(c->nres * sizeof *h[0].r);
-	h[1].r = xmalloc(c->nres * sizeof *h[1].r);
+	md->G = xmalloc(((size_t)c->ncons + 1) * (size_t)c->n * sizeof *md->G);
+	for (int i = 0; i < 2; i++) {
+		h[i].r = xmalloc(c->nres * sizeof *h[i].r);
+		h[i].g = xmalloc(((size_t)c->ncons + 1) * sizeof *h[i].g);
+	}
 	rc = gn_run(c, x, md, &h[0], &h[1]);
-	free(h[0].r);
-	free(h[1].r);
+	for (int i = 0; i < 2; i++) {
+		free(h[i].r);
+		free(h[i].g);
+	}
 	free(h);
 	free(md->J);
+	free(md->G);
 	free(md);
 	return rc;
 }

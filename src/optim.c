@@ -401,6 +401,7 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 	optim_range_setup(c, start, &sr);
 	if (alg == NLOPT_LD_SLSQP)
 		optim_gn_setup(c, start);
+	optim_store(c);
 	optim_scaled_of(c, start, x0);
 	budget = o->maxeval;
 	res = run_starts(c, alg, x0, budget);
@@ -436,7 +437,7 @@ int optim_run(const struct design *start, const struct optim_opts *o,
 	c->watch = -1;
 	*why = NULL;
 	rc = run(c, start, out, why);
-	free(c->resbuf);
+	free(c->store);
 	free(c->work);
 	free(c);
 	return rc;
