@@ -124,6 +124,23 @@ static void report(struct session *s, const struct geom *before, enum topo_done 
 	sb_free(&b);
 }
 
+/* Kind k's kept points, about to be used, when shared points have moved
+ * since they were kept: one warning naming them. */
+static void warn_stale(struct session *s, enum geom_kind k)
+{
+	unsigned moved = topo_moved_since_kept(&s->d.g, &s->d.topo, k);
+	char names[80] = "";
+
+	if (!moved)
+		return;
+	for (int i = 0; i < PT_COUNT; i++)
+		if (moved & (1u << i))
+			snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s",
+			         *names ? ", " : "", geom_point_name(i));
+	session_warn(s, "%s moved since the %s's points were kept, so they are not its equivalent"
+	             " any more (type %s build rebuilds it)", names, kind_name(k), kind_name(k));
+}
+
 int cmd_type(struct session *s, int argc, char **argv)
 {
 	struct geom before = s->d.g;
@@ -147,6 +164,8 @@ int cmd_type(struct session *s, int argc, char **argv)
 	if (how == TOPO_BUILD && k == (int)s->d.g.kind)
 		return session_err(s, "the design is a %s already; build makes another topology",
 		                   kind_name((enum geom_kind)k));
+	if (how == TOPO_AUTO)
+		warn_stale(s, (enum geom_kind)k);
 	why = topo_switch(&s->d.g, &s->d.topo, &s->d.equiv, (enum geom_kind)k, (enum topo_how)how,
 	                  &done);
 	if (why)
@@ -161,6 +180,7 @@ int topo_other(struct session *s, enum geom_kind k, struct design *out, enum top
 	const char *why;
 
 	*out = s->d;
+	warn_stale(s, k);
 	why = topo_view(&s->d.g, &s->d.topo, &s->d.equiv, k, &out->g, done);
 	if (why)
 		return session_err(s, "cannot build the %s: %s", kind_name(k), why);

@@ -14,10 +14,15 @@
 #include "equiv.h"
 
 /* The own points of the topologies that are not active; has[k] is a bit
- * mask over enum geom_pt, 0 for the active kind. */
+ * mask over enum geom_pt, 0 for the active kind.  shared[k] is where the
+ * shared points kind k needs were when a switch kept its points
+ * (shared_has[k] says which; 0 when the kept points came from a file or
+ * were typed), so that a restore can tell they have moved since. */
 struct topo_store {
 	vec3 pt[GEOM_NKINDS][PT_COUNT];
 	unsigned has[GEOM_NKINDS];
+	vec3 shared[GEOM_NKINDS][PT_COUNT];
+	unsigned shared_has[GEOM_NKINDS];
 };
 
 void topo_store_init(struct topo_store *t);
@@ -43,6 +48,12 @@ const char *topo_switch(struct geom *g, struct topo_store *t, const struct equiv
 const char *topo_view(const struct geom *g, const struct topo_store *t,
                       const struct equiv_spec *sp, enum geom_kind to, struct geom *out,
                       enum topo_done *done);
+
+/* The shared points that have moved (or gone) since a switch kept kind
+ * k's points: a bit mask over enum geom_pt, 0 when none has or nothing
+ * is known.  Kept points restored then are no longer the equivalent of
+ * the design's other topology. */
+unsigned topo_moved_since_kept(const struct geom *g, const struct topo_store *t, enum geom_kind k);
 
 /* Is pt one of kind k's own points? */
 int topo_owns(enum geom_kind k, int pt);

@@ -166,5 +166,21 @@ ok $? "optimize topologies names the topology with the lower cost"
 hp -c 'save a.hp; type wishbone; undo; save u.hp' >out 2>err && cmp -s a.hp u.hp
 ok $? "undo takes the switch back"
 
+# Kept points restored after a shared point moved: one warning naming it.
+hp -c 'type wishbone; type macpherson; move A 0 0 5; move B 1 0 0; type wishbone' >out 2>err
+ok "$([ $? -eq 0 ] && [ "$(lines err)" -eq 1 ] &&
+	grep -q "warning: A, B moved since the wishbone's points were kept.*type wishbone build rebuilds it" err &&
+	grep -q 'restored as kept' out; echo $?)" "a restore after A and B moved warns once, naming them ($(head -c 160 err))"
+hp -c 'type wishbone; type macpherson; move A 0 0 5; compare topology' >out 2>err
+ok "$([ $? -eq 0 ] && [ "$(grep -c 'warning: A moved since' err)" -eq 1 ]; echo $?)" "compare topology warns the same"
+for quiet in 'type wishbone; type macpherson; type wishbone' \
+	'type wishbone; type macpherson; move A 0 0 5; move A 0 0 -5; type wishbone' \
+	'type wishbone; type macpherson; move A 0 0 5; type wishbone build' \
+	'type wishbone; type macpherson; point C 513 650 404 wishbone; move A 0 0 5; type wishbone' \
+	'type wishbone; type macpherson; move A 0 0 5; save s.hp; load s.hp; type wishbone'; do
+	hp -c "$quiet" >out 2>err
+	ok "$([ $? -eq 0 ] && [ ! -s err ]; echo $?)" "no warning: $quiet ($(head -c 100 err))"
+done
+
 echo "1..$n"
 [ "$failed" -eq 0 ]
