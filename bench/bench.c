@@ -49,6 +49,14 @@ static double poses_per_second(const struct rig *r, const struct sweep_spec *sp,
 	return best;
 }
 
+#define POSE_TARGET 3.1e6 /* poses per second, every preset (issue 10) */
+
+/* What a figure is against the target: nothing when it is met. */
+static const char *verdict(double pps)
+{
+	return pps >= POSE_TARGET ? "" : "  below the target";
+}
+
 static void bench_preset(const char *name)
 {
 	struct session s;
@@ -63,11 +71,11 @@ static void bench_preset(const char *name)
 	script_run_text(&s, preset_find(name)->text, name);
 	r = session_rig(&s);
 	pps = poses_per_second(r, &travel, &n);
-	printf("%-18s %-10s travel sweep (%4zu poses): %6.2f M poses/s\n", name,
-	       kind_name(r->g.kind), n, pps / 1e6);
+	printf("%-18s %-10s travel sweep (%4zu poses): %6.2f M poses/s%s\n", name,
+	       kind_name(r->g.kind), n, pps / 1e6, verdict(pps));
 	pps = poses_per_second(r, &grid, &n);
-	printf("%-18s %-10s grid sweep   (%4zu poses): %6.2f M poses/s\n", name,
-	       kind_name(r->g.kind), n, pps / 1e6);
+	printf("%-18s %-10s grid sweep   (%4zu poses): %6.2f M poses/s%s\n", name,
+	       kind_name(r->g.kind), n, pps / 1e6, verdict(pps));
 	session_free(&s);
 }
 
@@ -179,7 +187,8 @@ static void bench_dynamics(const char *model)
 
 int main(void)
 {
-	printf("hardpoint benchmark: one core, poses with all characteristics, best of 5 rounds (target >= 3.1 M/s, issue 10)\n");
+	printf("hardpoint benchmark: one core, poses with all characteristics, best of 5 rounds (target >= %.1f M/s, issue 10)\n",
+	       POSE_TARGET / 1e6);
 	bench_preset("peugeot405");
 	bench_preset("sports");
 	bench_preset("suv");
