@@ -129,6 +129,9 @@ static void print_optimality(struct session *s, const struct optim_result *r)
 		            "per bound width; %d constraints, %d bounds active): %s\n", r->kkt, optim_kkt_rel(r),
 		            r->kkt_grad, r->kkt_cons, r->kkt_bounds,
 		            optim_kkt_small(r) ? "small" : "NOT small: not a local optimum");
+	if (r->floor && !r->exhausted)
+		session_out(s, "optimality: the objective is %.2g of its start value (under 1e-5): nothing"
+		            " left to gain, so the restarts stop\n", r->cost / r->cost0);
 	if (isnan(r->optimality) || r->exhausted)
 		return;
 	if (r->optimality <= GAIN_SMALL)

@@ -60,6 +60,7 @@ struct ctx {
 	int ncons;                   /* entries of point.cons in use */
 	int equality;                /* keep-tie-rod as an NLopt equality */
 	long evals;
+	long start_evals;            /* evals after the starts: the yardstick of a restart (optim.c) */
 	long limit;                  /* evaluations the current run may reach */
 	int spent;                   /* a point was refused: the limit is reached */
 	struct point refused;        /* what optim_point gives then */

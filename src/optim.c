@@ -16,6 +16,7 @@
 #define FD_STEP 1e-6   /* forward-difference step, scaled units (0.2 um on 200 mm) */
 #define POLISH_MAX 4   /* polish runs at most */
 #define POLISH_GAIN 1e-7 /* a polish run that gains less (relative) ends it */
+#define POLISH_FLOOR 1e-5 /* a cost or min-max this far below its start value is nothing left to gain */
 
 void optim_opts_init(struct optim_opts *o)
 {
@@ -238,17 +239,38 @@ static nlopt_result run_starts(struct ctx *c, nlopt_algorithm alg, const double 
 	return best_r;
 }
 
+/* The evaluation limit of one restart (explore, polish): as many
+ * evaluations as the starts took, twice over, within the budget.  A
+ * restart that has not got anywhere with that is not going to; on a
+ * min-max whose objective keeps shrinking towards 0 one restart would
+ * otherwise take the whole budget. */
+static long restart_limit(const struct ctx *c, long budget)
+{
+	long more = 2 * (c->start_evals > 100 ? c->start_evals : 100);
+	return c->evals + more < budget ? c->evals + more : budget;
+}
+
+/* Has a nonnegative objective (the weighted cost, a min-max deviation)
+ * fallen to POLISH_FLOOR of its start value f0?  Relative gains there
+ * measure nothing an engineer can use (a min-max of 2e-6 deg halved), and
+ * restarts chasing them would spend the whole budget. */
+static int at_floor(const struct ctx *c, double f0)
+{
+	return c->o->obj.kind != OBJ_METRIC && f0 > 0 && c->best >= 0 && c->best <= POLISH_FLOOR * f0;
+}
+
 /* Restart the local method from the best design while that gains: a
  * fresh start drops the quasi-Newton model the last run ended with.  The
  * relative gain of the last restart is the run's optimality measure. */
-static double polish(struct ctx *c, nlopt_algorithm alg, long budget, int *runs)
+static double polish(struct ctx *c, nlopt_algorithm alg, long budget, double f0, int *runs)
 {
 	double gain = NAN;
 
-	for (*runs = 0; *runs < POLISH_MAX && c->have_best && !c->stopped && c->evals < budget; (*runs)++) {
+	for (*runs = 0; *runs < POLISH_MAX && c->have_best && !c->stopped && c->evals < budget &&
+	     !at_floor(c, f0); (*runs)++) {
 		double x[VAR_MAX], before = c->best;
 		optim_scaled_of(c, &c->best_d, x);
-		local_run(c, alg, x, budget);
+		local_run(c, alg, x, restart_limit(c, budget));
 		gain = (before - c->best) / fmax(fabs(before), 1e-300);
 		if (gain < POLISH_GAIN) {
 			(*runs)++;
@@ -271,12 +293,12 @@ static double polish(struct ctx *c, nlopt_algorithm alg, long budget, int *runs)
  * never gained, and each cost a whole local run.  At most EXPLORE_MAX
  * restarts; the best result is kept. */
 #define EXPLORE_MAX 8
-static int explore(struct ctx *c, nlopt_algorithm alg, long budget)
+static int explore(struct ctx *c, nlopt_algorithm alg, long budget, double f0)
 {
 	double xb[VAR_MAX];
 	int runs = 0;
 
-	if (!c->have_best)
+	if (!c->have_best || at_floor(c, f0))
 		return 0;
 	optim_scaled_of(c, &c->best_d, xb);
 	for (int i = 0; i < c->nx && runs < EXPLORE_MAX && !c->stopped && c->evals < budget; i++) {
@@ -288,7 +310,7 @@ static int explore(struct ctx *c, nlopt_algorithm alg, long budget)
 		c->watch = i;
 		c->watch_from = xb[i];
 		c->watch_iters = 0;
-		local_run(c, alg, x, budget);
+		local_run(c, alg, x, restart_limit(c, budget));
 		c->watch = -1;
 		runs++;
 	}
@@ -405,6 +427,7 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 	optim_scaled_of(c, start, x0);
 	budget = o->maxeval;
 	res = run_starts(c, alg, x0, budget);
+	c->start_evals = c->evals;
 	memset(out, 0, sizeof *out);
 	out->reason = reason_of(res, c->stopped);
 	out->optimality = NAN;
@@ -412,9 +435,11 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 	 * starts of their own */
 	c->start = c->best_start;
 	if (o->explore)
-		out->explored = explore(c, alg, budget);
+		out->explored = explore(c, alg, budget, f0);
 	if (o->polish)
-		out->optimality = polish(c, alg, budget, &out->polishes);
+		out->optimality = polish(c, alg, budget, f0, &out->polishes);
+	if ((out->floor = at_floor(c, f0)) != 0)
+		out->optimality = NAN; /* a relative gain down there measures nothing */
 	out->reason = reason_of(res, c->stopped);
 	if (res != NLOPT_MAXEVAL_REACHED && !c->stopped && c->evals >= o->maxeval)
 		out->reason = "the evaluation budget is used up in the restarts";

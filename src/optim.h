@@ -27,6 +27,8 @@ struct optim_result {
 	const char *reason;     /* why the local run that found the result stopped */
 	double optimality;      /* relative gain of the last polish restart; NaN: none made */
 	int polishes;           /* polish restarts made */
+	int floor;              /* the restarts ended with the cost or min-max under
+	                         * 1e-5 of its start value: nothing left to gain */
 	int explored;           /* bound-flip restarts made */
 	/* First-order optimality (KKT) at the result, in the scaled variables
 	 * the method moved (each coordinate over its bounds' width): what is

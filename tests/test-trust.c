@@ -237,6 +237,17 @@ static void test_named(void)
 	tap_near(r->cost, dev1, 1e-9, "minimax toe: the reported objective is that largest change");
 	tap_ok(problem_violation(&r->best) <= 1e-6, "minimax toe: every constraint holds");
 	free(r);
+	/* A min-max that falls to nothing: the restarts stop at the floor
+	 * instead of spending the budget on relative gains of 1e-6 deg. */
+	trust_load(task("family-step1"), d);
+	toe_sweep(d, &range0, &dev0);
+	r = run(d, &o);
+	toe_sweep(&r->best, &range1, &dev1);
+	tap_ok(r->feasible && dev1 <= 1e-5 * dev0 && r->floor && !r->exhausted && r->evals < o.maxeval / 5,
+	       "family-step1, minimax toe: %.4g -> %.3g deg (solved here) in %ld of %ld evaluations, the restarts"
+	       " stopped at the floor", dev0, dev1, r->evals, o.maxeval);
+	tap_ok(problem_violation(&r->best) <= 1e-6, "family-step1, minimax toe: every constraint holds");
+	free(r);
 	free(d);
 }
 
