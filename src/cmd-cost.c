@@ -63,6 +63,7 @@ int cmd_weight_list(struct session *s)
 static int set_grid(struct session *s, int k, char **argv)
 {
 	double g[9];
+	_Static_assert(sizeof g == sizeof s->d.cost.grid[0], "W1 ... W9 fill one characteristic's grid");
 	for (int i = 0; i < 9; i++) {
 		if (arg_number(s, "grid weight", argv[i], &g[i]))
 			return -1;

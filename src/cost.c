@@ -113,7 +113,7 @@ double desired_at(const struct desired *w, double t)
 	return w->v[w->n - 1];
 }
 
-#define GRID_MAX 256
+#define GRID_MAX COST_GRID_MAX
 
 /* The grid of one evaluation. */
 struct grid {

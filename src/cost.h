@@ -32,6 +32,10 @@ struct desired {
 	double t[DESIRED_MAX], v[DESIRED_MAX];
 };
 
+/* The most travel or rack nodes of one cost grid (the cost-nodes setting's
+ * upper bound is tied to it). */
+#define COST_GRID_MAX 256
+
 struct cost_spec {
 	double w[CC_COUNT];          /* characteristic weights (Tables 2, 5) */
 	double grid[CC_COUNT][3][3]; /* [char][travel interval, bump first][steer interval, inner first] */
@@ -39,7 +43,7 @@ struct cost_spec {
 	double bounds[4];            /* travel interval bounds, mm: -80 -40 40 80 */
 	double split;                /* steer interval split, fraction of lock (1/3) */
 	double step;                 /* travel grid step, mm */
-	int nodes;                   /* rack nodes from right to left full lock */
+	int nodes;                   /* rack nodes from right to left full lock, at most COST_GRID_MAX */
 	enum cost_form form;
 	struct desired want[CC_COUNT];
 };

@@ -71,7 +71,7 @@ static const struct param cost[] = {
 	{ "cost-bounds", P_BOUNDS, "mm", -500, 500, D(cost.bounds), "wheel-travel interval bounds of the cost: LOW MID1 MID2 HIGH", NULL },
 	{ "cost-split", P_NUMBER, "", 0.01, 0.99, D(cost.split), "steering intervals split at this fraction of each lock (1/3)", NULL },
 	{ "cost-step", P_NUMBER, "mm", 0.5, 100, D(cost.step), "wheel-travel step of the cost grid", NULL },
-	{ "cost-nodes", P_INT, "", 3, 255, D(cost.nodes), "rack nodes of the cost grid, from right to left full lock", NULL },
+	{ "cost-nodes", P_INT, "", 3, COST_GRID_MAX - 1, D(cost.nodes), "rack nodes of the cost grid, from right to left full lock", NULL },
 	{ "keep-tie-rod", P_CHOICE, "", 0, 0, D(prob.keep_tie_rod), "optimizer keeps the tie-rod length (eq. 5-14): on or off", on_off },
 };
 PARAM_GROUP(cost_params, "cost", cost);

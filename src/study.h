@@ -18,7 +18,7 @@ struct design;
 
 /* One coordinate of a hard point. */
 struct coord { int pt, axis; };
-#define STUDY_MAX_COORDS 30 /* every coordinate of every hard point */
+#define STUDY_MAX_COORDS (3 * PT_COUNT) /* every coordinate of every hard point */
 
 /* The coordinates of every point the design defines, in point order, x y z. */
 size_t study_all_coords(const struct design *d, struct coord *c);
