@@ -239,6 +239,12 @@ check_PROGRAMS += tests/test-roundtrip
 tests_test_roundtrip_SOURCES = tests/test-roundtrip.c tests/tap.h
 tests_test_roundtrip_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
 TESTS += tests/test-roundtrip tests/reliability.sh tests/fuzz.sh tests/signals.sh
+# --- a design file is data: the table's commands through every entry ---
+check_PROGRAMS += tests/test-design-data
+tests_test_design_data_SOURCES = tests/test-design-data.c tests/tap.h
+tests_test_design_data_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
+TESTS += tests/test-design-data tests/design-data.sh
+EXTRA_DIST += tests/design-data.sh
 EXTRA_DIST += tests/reliability.sh tests/fuzz.sh tests/fuzz docs/fuzzing.md tests/signals.sh
 # make fuzz: a libFuzzer campaign (docs/fuzzing.md); FUZZ_TIME seconds,
 # FUZZ_JOBS processes, FUZZ_DIR for its corpus, crashes and logs.

@@ -20,13 +20,15 @@
 static int rebuild(struct session *s, int (*run)(struct session *, const char *, const char *),
                    const char *arg, const char *name)
 {
-	const char *cmd = s->cmd;
+	const char *cmd = s->cmd, *file = s->design_file;
 	int rc;
 
 	design_init(&s->d);
 	s->depth++;
 	s->cmd = NULL;
+	s->design_file = file ? file : name;
 	rc = run(s, arg, name);
+	s->design_file = file;
 	s->cmd = cmd;
 	s->depth--;
 	return rc;

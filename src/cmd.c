@@ -78,11 +78,23 @@ static int unknown_command(struct session *s, const char *name)
 	return session_err(s, "unknown command '%s' (type 'help' for the list)", name);
 }
 
+/* A design file is data (DESIGN.md): what it may not do, in one line that
+ * points to help files rather than to the command's own help. */
+static int refuse_in_design(struct session *s, const struct cmd *c)
+{
+	s->cmd = NULL;
+	return session_err(s, "'%s' is not allowed in a design file: building a design writes "
+	                   "no file, reads no other file and starts no program (see 'help files'; "
+	                   "'source FILE' runs a file you trust)", c->name);
+}
+
 static int run_found(struct session *s, const struct cmd *c, int argc, char **argv)
 {
 	struct design before;
 	int rc;
 
+	if (s->design_file && !(c->flags & CMD_DATA))
+		return refuse_in_design(s, c);
 	if (argc - 1 < c->min_args || (c->max_args >= 0 && argc - 1 > c->max_args))
 		return session_err(s, "wrong number of arguments; usage: %s", c->usage);
 	if ((c->flags & CMD_TTY) && !s->interactive)

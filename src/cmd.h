@@ -19,6 +19,10 @@
 enum {
 	CMD_CHANGES = 1 << 0,  /* may change the design: snapshot, undo */
 	CMD_TTY = 1 << 1,      /* needs a terminal */
+	CMD_DATA = 1 << 2,     /* allowed while a file builds a design (load,
+	                        * compare FILE, diff FILE, plot ... with FILE):
+	                        * writes no file, reads no file but a design
+	                        * file, starts no program */
 };
 
 enum cmd_complete {

@@ -19,8 +19,10 @@ int design_build(struct session *s, const struct preset *p, const char *path,
 	o.depth++;
 	if (p) {
 		snprintf(name, sizeof name, "preset %s", p->name);
+		o.design_file = name;
 		rc = script_run_text(&o, p->text, name);
 	} else {
+		o.design_file = path;
 		rc = script_run_file(&o, path);
 	}
 	*out = o.d;

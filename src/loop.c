@@ -351,7 +351,7 @@ static int run_loop(struct session *s, const struct prog *p, size_t at)
 			f.up = s->loop;
 			s->loop = &f;
 			s->loop_total = outer * (double)v.n;
-			for (size_t i = 0; i < v.n && (rc == 0 || s->keep_going) && !s->quit; i++) {
+			for (size_t i = 0; i < v.n && (rc == 0 || session_keep_going(s)) && !s->quit; i++) {
 				f.i = i + 1;
 				value_text(&v, i, f.value, sizeof f.value);
 				if (s->interrupted) {
@@ -396,7 +396,7 @@ static int run_range(struct session *s, const struct prog *p, size_t from, size_
 			return REFUSED; /* a loop too long stops every loop, even with -k */
 		if (r != 0) {
 			rc = -1;
-			if (!s->keep_going || s->interrupted)
+			if (!session_keep_going(s))
 				break;
 		}
 	}

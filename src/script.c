@@ -103,11 +103,11 @@ int script_run_stream(struct session *s, FILE *f, const char *name)
 		r = got == GOT_LINE ? run_one(s, &p, &loc, buf) : bad_line(s, got);
 		if (r != 0) {
 			rc = -1;
-			if (!s->keep_going || session_interrupted(s) || got == GOT_BIG || got == GOT_INTR)
+			if (!session_keep_going(s) || got == GOT_BIG || got == GOT_INTR)
 				break;
 		}
 	}
-	if (p.depth > 0 && (rc == 0 || s->keep_going) && !s->quit) {
+	if (p.depth > 0 && (rc == 0 || session_keep_going(s)) && !s->quit) {
 		loc.line = p.it[p.open[0] - 1].line;
 		rc = session_err(s, "this 'for' has no closing '}' before the end of %s", name);
 	}

@@ -33,6 +33,11 @@ void session_init_child(struct session *child, struct session *parent)
 	child->parent = parent;
 }
 
+int session_keep_going(const struct session *s)
+{
+	return s->keep_going && !s->design_file && !session_interrupted(s);
+}
+
 int session_interrupted(const struct session *s)
 {
 	for (; s; s = s->parent)

@@ -101,6 +101,9 @@ struct session {
 	int quit;                 /* set by quit; the front end leaves */
 	volatile int interrupted; /* set by SIGINT; long commands poll it */
 	int depth;                /* source nesting */
+	const char *design_file;  /* the file building the design (load, compare
+	                           * FILE ...): only CMD_DATA commands run; NULL
+	                           * for -f, source and the prompt */
 	struct dyn_state *dyn;    /* dynamics: the last run (dyn-state.h) */
 	struct loop_frame *loop;  /* the running loops, innermost first */
 	double loop_total;        /* iterations the running loops make in all */
@@ -118,6 +121,9 @@ void session_free(struct session *s);
 /* A session that serves another (diff FILE, plot with FILE): its output,
  * location, limits, and its Ctrl-C. */
 void session_init_child(struct session *child, struct session *parent);
+/* Whether to go on after a failed command: -k, but never while a file
+ * builds a design (it stops at its first error) or after Ctrl-C. */
+int session_keep_going(const struct session *s);
 /* Ctrl-C was pressed: in s or in the session it serves. */
 int session_interrupted(const struct session *s);
 /* 0 if the limits allow a file name, else -1 after an error. */

@@ -176,4 +176,17 @@ sleep 0.2
 [ $st -eq 1 ] && [ "$(wc -l <err)" -eq 1 ] && [ -s dying.pid ] && gone "$(cat dying.pid)"
 ok $? "a gnuplot that exits but leaves a child holding its pipes: the plot fails in one line and the child is killed"
 
+# --- issue 23.1: studies over every coordinate of every point -------------------
+# 15 points give 45 coordinates: sensitivity and tolerance once wrote past
+# arrays of 30.
+hp -q -c 'point L 600 600 200; point L0 610 600 300; point K 620 600 700; sensitivity' >out 2>err
+[ $? -eq 0 ] && grep -q '^ *K\.z' out && grep -q '^ *L0\.x' out
+ok $? "sensitivity on a MacPherson with L, L0 and K: every coordinate ranked, no crash"
+hp -q -c 'preset suv; point F -200 -360 160; point G 200 -360 160; point L -50 -300 -180; point L0 -50 -300 -100; point K -50 -500 -100; point S 0 -300 -150; point S0 0 -320 300; sensitivity all' >out 2>err
+[ $? -eq 0 ] && grep -q '^ *S0\.z' out && grep -q '^ *G\.y' out
+ok $? "sensitivity on a wishbone with F, G, an anti-roll bar and a spring: every coordinate, no crash"
+hp -q -c 'preset suv; point F -200 -360 160; point G 200 -360 160; point L -50 -300 -180; point L0 -50 -300 -100; point K -50 -500 -100; point S 0 -300 -150; point S0 0 -320 300; tolerance 20 +-0.1 toe-range' >out 2>err
+[ $? -eq 0 ] && grep -q 'toe-range' out
+ok $? "tolerance over every coordinate of 15 points: no crash"
+
 echo "1..$n"

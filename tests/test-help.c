@@ -680,6 +680,38 @@ static void check_examples(void)
 		printf("# could not remove %s\n", tmp);
 }
 
+/* The commands refused in a design file, as hardpoint(5) lists them after
+ * its '.\\" refused:' comment and help files in its sentence, are the
+ * table's commands without CMD_DATA. */
+static void check_design_data(void)
+{
+	char *man = read_src("man", "hardpoint", ".5"), *files = read_src("help", "files", ".txt");
+	const char *m = man ? strstr(man, "refused: the commands without CMD_DATA") : NULL;
+	const char *h = files ? strstr(files, "starts no program: ") : NULL;
+	size_t n, listed = 0;
+	const struct cmd *t = cmd_table(&n);
+
+	tap_ok(m && h, "hardpoint(5) and help files list the commands refused in a design file");
+	for (size_t i = 0; m && h && i < n; i++) {
+		char roff[64];
+		const char *hend = strstr(h, " are refused");
+		size_t hlen = hend ? (size_t)(hend - h) : 0;
+		char *hs = strndup(h, hlen);
+		int refused = !(t[i].flags & CMD_DATA);
+		snprintf(roff, sizeof roff, "\n.BR %s ", t[i].name);
+		const char *at = strstr(m, roff), *end = strstr(m, "\n.B hardpoint");
+		int in_man = at && end && at < end;
+		tap_ok(in_man == refused && has_word(hs, t[i].name) == refused,
+		       "'%s' is %s in a design file, and hardpoint(5) and help files say so", t[i].name,
+		       refused ? "refused" : "allowed");
+		listed += (size_t)refused;
+		free(hs);
+	}
+	tap_ok(listed > 0, "some commands are refused in a design file (%zu)", listed);
+	free(man);
+	free(files);
+}
+
 int main(void)
 {
 	const char *env = getenv("srcdir");
@@ -697,6 +729,7 @@ int main(void)
 	check_manual();
 	check_kinds();
 	check_compare_rows();
+	check_design_data();
 	check_examples();
 	return tap_done();
 }
