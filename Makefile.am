@@ -1,88 +1,107 @@
-# Non-recursive build: the engine library, the program, tests, benchmark.
+# Non-recursive build.  Four folders, four layers (docs/DESIGN.md): each
+# library is compiled with the include path of its own folder and of the
+# folders below it only, so an upward include does not compile.
+#   src/engine   libengine.a   the mechanism: plain C, no I/O, no foreign library
+#   src/numeric  libnumeric.a  the optimizer (NLopt) and the column dynamics (GSL)
+#   src/cmd      libcmd.a      the command language, settings, reports, files, gnuplot
+#   src/ui       hardpoint     main, the readline REPL and the ncurses view
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SANITIZE_CFLAGS)
 AM_LDFLAGS = $(SANITIZE_CFLAGS)
-AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src -I$(top_builddir)/src
+ENGINE_INC = -I$(top_srcdir)/src/engine
+NUMERIC_INC = -I$(top_srcdir)/src/numeric $(ENGINE_INC)
+CMD_INC = -I$(top_srcdir)/src/cmd -I$(top_builddir)/src/cmd $(NUMERIC_INC)
+UI_INC = -I$(top_srcdir)/src/ui -I$(top_builddir) $(CMD_INC)
+AM_CPPFLAGS = -D_GNU_SOURCE $(UI_INC) -I$(top_srcdir)/tests/unit
+
+noinst_LIBRARIES = libengine.a libnumeric.a libcmd.a
+
+# The engine.  It never reads errno from libm, so sqrt and friends may
+# inline; nor does it trap on floating-point exceptions, so comparisons and
+# selects may be branch-free.  Neither changes a result (no -ffast-math:
+# the order and rounding of every operation stay as written).
+libengine_a_CPPFLAGS = -D_GNU_SOURCE $(ENGINE_INC)
+libengine_a_CFLAGS = $(AM_CFLAGS) -fno-math-errno -fno-trapping-math
+libengine_a_SOURCES = \
+	src/engine/arb.c src/engine/arb.h src/engine/arm-solve.c src/engine/arm.c src/engine/arm.h \
+	src/engine/axle.c src/engine/axle.h src/engine/charac.c src/engine/charac.h \
+	src/engine/column.c src/engine/column.h src/engine/cost.c src/engine/cost.h \
+	src/engine/design.c src/engine/design.h src/engine/engine.h src/engine/equiv.c \
+	src/engine/equiv.h src/engine/evaluate.c src/engine/evaluate.h src/engine/geom.c \
+	src/engine/geom.h src/engine/kind-list.h src/engine/kind-macpherson.c \
+	src/engine/kind-wishbone.c src/engine/kind.c src/engine/kind.h src/engine/lookup.c \
+	src/engine/lookup.h src/engine/metric.c src/engine/metric.h src/engine/mount.c \
+	src/engine/mount.h src/engine/problem.c src/engine/problem.h src/engine/rig.h \
+	src/engine/rng.c src/engine/rng.h src/engine/roll.c src/engine/roll.h src/engine/sanity.c \
+	src/engine/sanity.h src/engine/solve.c src/engine/solve.h src/engine/spring.c \
+	src/engine/spring.h src/engine/steer.c src/engine/steer.h src/engine/study.c \
+	src/engine/study.h src/engine/sweep.c src/engine/sweep.h src/engine/topo.c \
+	src/engine/topo.h src/engine/vec3.h src/engine/vehicle.c src/engine/vehicle.h \
+	src/engine/velocity.c src/engine/velocity.h src/engine/xalloc.c src/engine/xalloc.h
+
+# The numeric layer: NLopt in optim.c, GSL in column-gsl.c; no session.
+libnumeric_a_CPPFLAGS = -D_GNU_SOURCE $(NUMERIC_INC)
+libnumeric_a_CFLAGS = $(AM_CFLAGS) $(NLOPT_CFLAGS) $(GSL_CFLAGS)
+libnumeric_a_SOURCES = \
+	src/numeric/column-gsl.c src/numeric/column-gsl.h src/numeric/optim-eval.c \
+	src/numeric/optim-eval.h src/numeric/optim-gn.c src/numeric/optim-kkt.c \
+	src/numeric/optim-nnls.c src/numeric/optim-opts.h src/numeric/optim.c src/numeric/optim.h
+
+# The command layer: the language, reports and files; no terminal code.
+libcmd_a_CPPFLAGS = -D_GNU_SOURCE $(CMD_INC)
+libcmd_a_CFLAGS = $(AM_CFLAGS)
+libcmd_a_SOURCES = \
+	src/cmd/cmd-analysis.c src/cmd/cmd-args.c src/cmd/cmd-check.c src/cmd/cmd-check.h \
+	src/cmd/cmd-cost.c src/cmd/cmd-design.c src/cmd/cmd-dynamics.c src/cmd/cmd-file.c \
+	src/cmd/cmd-metric.c src/cmd/cmd-optim.c src/cmd/cmd-plot-req.c src/cmd/cmd-plot-req.h \
+	src/cmd/cmd-plot.c src/cmd/cmd-points.c src/cmd/cmd-session.c src/cmd/cmd-show.c \
+	src/cmd/cmd-steer.c src/cmd/cmd-study.c src/cmd/cmd-study.h src/cmd/cmd-table.c \
+	src/cmd/cmd-topo-optim.c src/cmd/cmd-topo.c src/cmd/cmd-topo.h src/cmd/cmd-tui.c \
+	src/cmd/cmd.c src/cmd/cmd.h src/cmd/compare.c src/cmd/compare.h src/cmd/cost-cmd.h \
+	src/cmd/cost-report.c src/cmd/design-name.c src/cmd/design-name.h src/cmd/dyn-plot.c src/cmd/dyn-plot.h \
+	src/cmd/dyn-run.c src/cmd/dyn-run.h src/cmd/dyn-state.c src/cmd/dyn-state.h src/cmd/handlers.h src/cmd/help.c src/cmd/help.h \
+	src/cmd/loop.c src/cmd/loop.h src/cmd/number.c src/cmd/number.h src/cmd/param-accessory.c \
+	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c \
+	src/cmd/param-registry.c src/cmd/param.c src/cmd/param.h src/cmd/plot-figure.c \
+	src/cmd/plot-figure.h src/cmd/plot-send.c src/cmd/plot-send.h src/cmd/plot.c \
+	src/cmd/plot.h src/cmd/points-csv.h src/cmd/preset.c src/cmd/preset.h \
+	src/cmd/report-roll.c src/cmd/report-steer.c src/cmd/report.c src/cmd/report.h \
+	src/cmd/save.c src/cmd/save.h src/cmd/script.c src/cmd/script.h src/cmd/serial.c \
+	src/cmd/serial.h src/cmd/session.c src/cmd/session.h src/cmd/statefile.c \
+	src/cmd/statefile.h src/cmd/strbuf.c src/cmd/strbuf.h src/cmd/study-plot.c \
+	src/cmd/study-plot.h src/cmd/textfile.c src/cmd/textfile.h
+nodist_libcmd_a_SOURCES = src/cmd/presets-data.c src/cmd/paths.h
+
+# What links the layers below the front ends.
+LIB_LAYERS = libcmd.a libnumeric.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
+
+# The front ends.
+bin_PROGRAMS = hardpoint
+TUI_SOURCES = src/ui/tui-gnuplot.c src/ui/tui-int.h src/ui/tui-io.c src/ui/tui-keys.c src/ui/tui-model.c src/ui/tui-model.h \
+	src/ui/tui-plot.c src/ui/tui-screen.c src/ui/tui-sens.c src/ui/tui-text.c src/ui/tui.c src/ui/tui.h
+hardpoint_SOURCES = src/ui/main.c src/ui/repl.h src/ui/repl.c $(TUI_SOURCES)
+hardpoint_CPPFLAGS = -D_GNU_SOURCE $(UI_INC)
+hardpoint_CFLAGS = $(AM_CFLAGS) $(READLINE_CFLAGS) $(NCURSES_CFLAGS)
+hardpoint_LDADD = $(LIB_LAYERS) $(READLINE_LIBS) $(NCURSES_LIBS)
+# The frame time of the view on a virtual screen: ./bench/tui-frame
+EXTRA_PROGRAMS = bench/tui-frame
+bench_tui_frame_SOURCES = bench/tui-frame.c $(TUI_SOURCES)
+bench_tui_frame_CPPFLAGS = -D_GNU_SOURCE $(UI_INC)
+bench_tui_frame_CFLAGS = $(AM_CFLAGS) -O2 $(NCURSES_CFLAGS)
+bench_tui_frame_LDADD = $(LIB_LAYERS) $(NCURSES_LIBS)
+CLEANFILES = bench/tui-frame$(EXEEXT)
 
 # Where the program finds its data at run time, as a header that changes
 # (and so rebuilds what includes it) exactly when the paths do: re-running
 # configure with another --prefix rebuilds help.o.  -D flags would not.
-src/paths.h: Makefile
-	$(AM_V_GEN)$(MKDIR_P) src && { \
+src/cmd/paths.h: Makefile
+	$(AM_V_GEN)$(MKDIR_P) src/cmd && { \
 	  echo '/* paths.h - generated by make from the configured paths. */'; \
 	  echo '#ifndef HP_PKGDATADIR'; echo '#define HP_PKGDATADIR "$(pkgdatadir)"'; echo '#endif'; \
 	  echo '#ifndef HP_SRCDIR'; echo '#define HP_SRCDIR "$(abs_top_srcdir)"'; echo '#endif'; \
 	  echo '#ifndef HP_BUILDDIR'; echo '#define HP_BUILDDIR "$(abs_top_builddir)"'; echo '#endif'; \
 	} >$@.tmp && if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv -f $@.tmp $@; fi
-src/libcmd_a-help.$(OBJEXT): src/paths.h
-
-# The engine: plain C over plain structs, no readline/curses/NLopt/gnuplot.
-noinst_LIBRARIES = libengine.a
-# The engine never reads errno from libm, so sqrt and friends may inline;
-# nor does it trap on floating-point exceptions, so comparisons and
-# selects may be branch-free.  Neither changes a result (no -ffast-math:
-# the order and rounding of every operation stay as written).
-libengine_a_CFLAGS = $(AM_CFLAGS) -fno-math-errno -fno-trapping-math
-libengine_a_SOURCES = \
-	src/vec3.h src/xalloc.h src/xalloc.c src/geom.h src/geom.c \
-	src/rig.h src/solve.h src/solve.c src/kind-list.h src/kind.h src/kind.c src/arm.h src/arm.c src/arm-solve.c \
-	src/kind-macpherson.c src/kind-wishbone.c src/equiv.h src/equiv.c src/topo.h src/topo.c \
-	src/charac.h src/charac.c src/sweep.h src/sweep.c \
-	src/design.h src/design.c src/steer.h src/steer.c src/vehicle.h src/vehicle.c src/axle.h src/axle.c \
-	src/velocity.h src/velocity.c src/roll.h src/roll.c src/lookup.h src/lookup.c
-# --- accessories (engine): anti-roll bar, spring/damper, their carried points ---
-libengine_a_SOURCES += src/mount.h src/mount.c src/arb.h src/arb.c src/spring.h src/spring.c
-
-# The command layer: the language, reports and files; no terminal code.
-noinst_LIBRARIES += libcmd.a
-libcmd_a_SOURCES = \
-	src/session.h src/session.c \
-	src/cmd.h src/cmd.c src/cmd-args.c src/cmd-table.c src/handlers.h \
-	src/cmd-design.c src/cmd-topo.h src/cmd-topo.c src/design-name.h src/design-name.c src/cmd-topo-optim.c src/cmd-show.c src/cmd-analysis.c src/cmd-file.c \
-	src/cmd-session.c src/cmd-steer.c src/report-steer.c src/report-roll.c src/help.h src/help.c src/param.h src/param.c \
-	src/param-registry.c src/param-base.c src/param-equiv.c \
-	src/report.h src/report.c src/serial.h src/serial.c src/save.h src/save.c src/script.h src/script.c \
-	src/strbuf.h src/strbuf.c src/preset.h src/preset.c src/compare.h src/compare.c \
-	src/loop.h src/loop.c src/textfile.h src/textfile.c \
-	src/points-csv.h src/cmd-points.c
-# --- plausibility checks (engine) and the check command (libcmd) ---
-libengine_a_SOURCES += src/sanity.h src/sanity.c
-libcmd_a_SOURCES += src/cmd-check.h src/cmd-check.c
-# --- reliability sources (libcmd): the number grammar ---
-libcmd_a_SOURCES += src/number.h src/number.c src/statefile.h src/statefile.c
-# --- plot sources (libcmd) ---
-libcmd_a_SOURCES += src/plot.h src/plot.c src/plot-figure.h src/plot-figure.c src/cmd-plot.c \
-	src/cmd-plot-req.h src/cmd-plot-req.c src/plot-send.h src/plot-send.c
-# --- cost and optimizer sources (libcmd) ---
-libengine_a_SOURCES += src/cost.h src/cost.c src/problem.h src/problem.c src/evaluate.h src/evaluate.c
-# --- study sources (engine: metrics, studies) ---
-libengine_a_SOURCES += src/metric.h src/metric.c src/rng.h src/rng.c src/study.h src/study.c
-libcmd_a_SOURCES += src/cmd-study.h src/cmd-metric.c src/cmd-study.c src/study-plot.h src/study-plot.c
-libcmd_a_SOURCES += src/cost-cmd.h src/cmd-cost.c src/cost-report.c src/optim.h src/optim-opts.h src/optim-eval.h src/optim.c src/optim-eval.c src/optim-gn.c src/optim-kkt.c src/optim-nnls.c src/cmd-optim.c
-nodist_libcmd_a_SOURCES = src/presets-data.c src/paths.h
-# --- steering-column dynamics (engine: the model; libcmd: GSL in column-gsl.c alone) ---
-libengine_a_SOURCES += src/column.h src/column.c
-libcmd_a_SOURCES += src/column-gsl.h src/column-gsl.c src/cmd-dynamics.c src/dyn-state.h \
-	src/dyn-state.c src/dyn-plot.c src/param-dynamics.c
-# --- accessories (libcmd): their settings ---
-libcmd_a_SOURCES += src/param-accessory.c
-
-# The front ends.
-bin_PROGRAMS = hardpoint
-hardpoint_SOURCES = src/main.c src/repl.h src/repl.c
-# --- tui sources (front end) ---
-libcmd_a_SOURCES += src/cmd-tui.c
-TUI_SOURCES = src/tui.h src/tui-int.h src/tui-model.h src/tui.c src/tui-keys.c \
-	src/tui-model.c src/tui-plot.c src/tui-gnuplot.c src/tui-screen.c src/tui-sens.c
-hardpoint_SOURCES += $(TUI_SOURCES)
-# The frame time of the view on a virtual screen: ./bench/tui-frame
-EXTRA_PROGRAMS = bench/tui-frame
-bench_tui_frame_SOURCES = bench/tui-frame.c $(TUI_SOURCES)
-bench_tui_frame_CFLAGS = $(AM_CFLAGS) -O2 $(NCURSES_CFLAGS)
-bench_tui_frame_LDADD = libcmd.a libengine.a $(NCURSES_LIBS) $(NLOPT_LIBS) $(GSL_LIBS)
-hardpoint_CFLAGS = $(AM_CFLAGS) $(READLINE_CFLAGS) $(NCURSES_CFLAGS)
-libcmd_a_CFLAGS = $(AM_CFLAGS) $(NLOPT_CFLAGS) $(GSL_CFLAGS)
-hardpoint_LDADD = libcmd.a libengine.a $(READLINE_LIBS) $(NCURSES_LIBS) $(NLOPT_LIBS) $(GSL_LIBS)
+src/cmd/libcmd_a-help.$(OBJEXT): src/cmd/paths.h
 
 # Every presets/*.hp, in name order: a new preset is just a new file.
 PRESETS = $(patsubst $(srcdir)/%,%,$(sort $(wildcard $(srcdir)/presets/*.hp)))
@@ -92,15 +111,15 @@ dist_presets_DATA = $(PRESETS)
 # The embedded presets depend on the files and on their list: a removed or
 # renamed preset changes no file's time, so the list is a file of its own,
 # rewritten (and so newer) only when the set of presets changes.
-src/presets.list: FORCE
-	@$(MKDIR_P) src && echo '$(PRESETS)' >$@.tmp && \
+src/cmd/presets.list: FORCE
+	@$(MKDIR_P) src/cmd && echo '$(PRESETS)' >$@.tmp && \
 	if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; fi
 FORCE:
 .PHONY: FORCE
-src/presets-data.c: $(PRESETS) src/presets.list $(srcdir)/presets/embed.sh
-	$(AM_V_GEN)$(MKDIR_P) src && sh $(srcdir)/presets/embed.sh $@ $(addprefix $(srcdir)/,$(PRESETS))
-BUILT_SOURCES = src/presets-data.c src/paths.h
-CLEANFILES = src/presets-data.c src/presets.list src/paths.h
+src/cmd/presets-data.c: $(PRESETS) src/cmd/presets.list $(srcdir)/presets/embed.sh
+	$(AM_V_GEN)$(MKDIR_P) src/cmd && sh $(srcdir)/presets/embed.sh $@ $(addprefix $(srcdir)/,$(PRESETS))
+BUILT_SOURCES = src/cmd/presets-data.c src/cmd/paths.h
+CLEANFILES += src/cmd/presets-data.c src/cmd/presets.list src/cmd/paths.h
 
 helpdir = $(pkgdatadir)/help
 dist_help_DATA = $(wildcard $(srcdir)/help/*.txt)
@@ -119,102 +138,30 @@ EXTRA_DIST = bootstrap presets/embed.sh README.md HACKING NEWS LICENSE .ci/run d
 	studies/family.hp studies/sports.hp studies/suv.hp studies/dynamics.hp \
 	$(wildcard $(srcdir)/docs/figures/*.png) studies/fan-out.sh
 
-# Tests: unit tests link the engine alone, or with the command layer when
-# they read presets through the program's loader (tests/preset-load.h);
-# the rest drive the program.
-PRESET_LOAD_LIBS = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
-check_PROGRAMS = tests/test-solve tests/test-steer
-tests_test_solve_SOURCES = tests/test-solve.c tests/tap.h tests/preset-load.h
-tests_test_solve_LDADD = $(PRESET_LOAD_LIBS)
-tests_test_steer_SOURCES = tests/test-steer.c tests/tap.h tests/preset-load.h
-tests_test_steer_LDADD = $(PRESET_LOAD_LIBS)
+# Tests.  Every tests/unit/test-NAME.c is a TAP program built from that
+# one file and linked with the layers (a static library adds only what a
+# test calls, so an engine test links the engine alone); the shell suites
+# drive the program.  A new unit test is a file and a word in check_PROGRAMS.
+check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost \
+	tests/unit/test-design-data tests/unit/test-dynamics tests/unit/test-equiv \
+	tests/unit/test-help tests/unit/test-metric tests/unit/test-optim \
+	tests/unit/test-ratio tests/unit/test-roundtrip tests/unit/test-sanity \
+	tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
+	tests/unit/test-trust tests/unit/test-vehicle
+LDADD = $(LIB_LAYERS)
+noinst_HEADERS = tests/unit/tap.h tests/unit/preset-load.h
+tests_unit_test_trust_SOURCES = tests/unit/test-trust.c bench/trust-tasks.h bench/trust-tasks.c
+tests_unit_test_trust_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/bench
+SHELL_TESTS = tests/check-bad.sh tests/check-golden.sh tests/check.sh tests/compare.sh \
+	tests/constrain.sh tests/csv.sh tests/cycles.sh tests/design-data.sh \
+	tests/dynamics.sh tests/files.sh tests/fuzz.sh tests/install.sh tests/listing.sh \
+	tests/loop.sh tests/man.sh tests/plot.sh tests/readme.sh tests/reliability.sh \
+	tests/repl.sh tests/signals.sh tests/study.sh tests/topology.sh tests/tui.sh \
+	tests/verify.sh
+TESTS = $(check_PROGRAMS) $(SHELL_TESTS)
+EXTRA_DIST += $(SHELL_TESTS) tests/tap.sh tests/numdiff.awk tests/golden tests/bad \
+	tests/fuzz .ci/readme-command tests/valgrind.sh docs/fuzzing.md
 
-TESTS = tests/test-solve tests/test-steer
-# --- steering ratio and column dynamics tests ---
-check_PROGRAMS += tests/test-arb
-tests_test_arb_SOURCES = tests/test-arb.c tests/tap.h
-tests_test_arb_LDADD = $(PRESET_LOAD_LIBS)
-TESTS += tests/test-arb
-check_PROGRAMS += tests/test-ratio
-tests_test_ratio_SOURCES = tests/test-ratio.c tests/tap.h tests/preset-load.h
-tests_test_ratio_LDADD = $(PRESET_LOAD_LIBS)
-TESTS += tests/test-ratio
-check_PROGRAMS += tests/test-dynamics
-tests_test_dynamics_SOURCES = tests/test-dynamics.c tests/tap.h
-tests_test_dynamics_LDADD = libcmd.a libengine.a $(GSL_LIBS)
-TESTS += tests/test-dynamics tests/dynamics.sh
-EXTRA_DIST += tests/dynamics.sh
-# --- help and man-page tests ---
-check_PROGRAMS += tests/test-help
-tests_test_help_SOURCES = tests/test-help.c tests/tap.h
-tests_test_help_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
-TESTS += tests/test-help tests/man.sh
-EXTRA_DIST += tests/man.sh tests/tap.sh
-# --- structure: no include or module cycles, the engine below the commands ---
-TESTS += tests/cycles.sh
-EXTRA_DIST += tests/cycles.sh
-# --- golden and bad-input tests ---
-TESTS += tests/check-golden.sh tests/verify.sh tests/check-bad.sh tests/files.sh tests/csv.sh tests/compare.sh tests/listing.sh tests/loop.sh tests/install.sh
-EXTRA_DIST += tests/golden tests/bad tests/numdiff.awk tests/check-golden.sh tests/verify.sh \
-	tests/check-bad.sh tests/files.sh tests/csv.sh tests/compare.sh tests/listing.sh tests/loop.sh tests/install.sh
-# --- README commands (the lines CI runs) ---
-TESTS += tests/readme.sh
-EXTRA_DIST += tests/readme.sh .ci/readme-command
-# --- REPL tests ---
-TESTS += tests/repl.sh
-EXTRA_DIST += tests/repl.sh
-# --- plausibility checks ---
-check_PROGRAMS += tests/test-sanity
-tests_test_sanity_SOURCES = tests/test-sanity.c tests/tap.h
-tests_test_sanity_LDADD = libengine.a
-TESTS += tests/test-sanity tests/check.sh
-EXTRA_DIST += tests/check.sh
-# --- plot tests ---
-TESTS += tests/plot.sh
-EXTRA_DIST += tests/plot.sh
-# --- tui tests ---
-TESTS += tests/tui.sh
-EXTRA_DIST += tests/tui.sh
-CLEANFILES += bench/tui-frame$(EXEEXT)
-# --- cost and optimizer tests ---
-check_PROGRAMS += tests/test-cost
-tests_test_cost_SOURCES = tests/test-cost.c tests/tap.h tests/preset-load.h
-tests_test_cost_LDADD = $(PRESET_LOAD_LIBS)
-TESTS += tests/test-cost
-check_PROGRAMS += tests/test-optim
-tests_test_optim_SOURCES = tests/test-optim.c tests/tap.h
-tests_test_optim_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
-TESTS += tests/test-optim
-check_PROGRAMS += tests/test-trust
-tests_test_trust_SOURCES = tests/test-trust.c tests/tap.h bench/trust-tasks.h bench/trust-tasks.c
-tests_test_trust_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/bench
-tests_test_trust_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
-TESTS += tests/test-trust
-# --- study tests ---
-check_PROGRAMS += tests/test-metric
-tests_test_metric_SOURCES = tests/test-metric.c tests/tap.h tests/preset-load.h
-tests_test_metric_LDADD = $(PRESET_LOAD_LIBS)
-TESTS += tests/test-metric
-# --- vehicle-level kinematics tests ---
-check_PROGRAMS += tests/test-vehicle
-tests_test_vehicle_SOURCES = tests/test-vehicle.c tests/tap.h tests/preset-load.h
-tests_test_vehicle_LDADD = $(PRESET_LOAD_LIBS)
-TESTS += tests/test-vehicle
-# --- the other topology as an equivalent design ---
-check_PROGRAMS += tests/test-equiv
-tests_test_equiv_SOURCES = tests/test-equiv.c tests/tap.h tests/preset-load.h
-tests_test_equiv_LDADD = $(PRESET_LOAD_LIBS)
-TESTS += tests/test-equiv tests/topology.sh tests/constrain.sh
-EXTRA_DIST += tests/topology.sh tests/constrain.sh
-check_PROGRAMS += tests/test-charac
-tests_test_charac_SOURCES = tests/test-charac.c tests/tap.h tests/preset-load.h
-tests_test_charac_LDADD = $(PRESET_LOAD_LIBS)
-TESTS += tests/test-charac
-check_PROGRAMS += tests/test-study
-tests_test_study_SOURCES = tests/test-study.c tests/tap.h tests/preset-load.h
-tests_test_study_LDADD = $(PRESET_LOAD_LIBS)
-TESTS += tests/test-study tests/study.sh
-EXTRA_DIST += tests/study.sh
 # --- suites: fast and slow ---
 # `make check` runs every suite.  `make check-fast` leaves out the slow
 # ones (terminals driven through tmux, gnuplot, the optimizer and the
@@ -222,7 +169,7 @@ EXTRA_DIST += tests/study.sh
 # which builds itself with sanitizers), which `make check-slow` runs
 # alone.  `make check-valgrind` runs the command-level
 # suites with every run of the program under valgrind (CI does).
-SLOW_TESTS = tests/repl.sh tests/tui.sh tests/plot.sh tests/test-optim tests/test-trust tests/test-study \
+SLOW_TESTS = tests/repl.sh tests/tui.sh tests/plot.sh tests/unit/test-optim tests/unit/test-trust tests/unit/test-study \
 	tests/study.sh tests/verify.sh tests/install.sh tests/signals.sh tests/fuzz.sh
 check-fast: all
 	$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(filter-out $(SLOW_TESTS),$(TESTS))'
@@ -233,19 +180,6 @@ check-valgrind: all
 .PHONY: check-fast check-slow check-valgrind
 # make distcheck builds the tarball with warnings as errors.
 AM_DISTCHECK_CONFIGURE_FLAGS = --enable-debug
-EXTRA_DIST += tests/valgrind.sh
-# --- reliability: round trip, limits, files, signals, fuzzing ---
-check_PROGRAMS += tests/test-roundtrip
-tests_test_roundtrip_SOURCES = tests/test-roundtrip.c tests/tap.h
-tests_test_roundtrip_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
-TESTS += tests/test-roundtrip tests/reliability.sh tests/fuzz.sh tests/signals.sh
-# --- a design file is data: the table's commands through every entry ---
-check_PROGRAMS += tests/test-design-data
-tests_test_design_data_SOURCES = tests/test-design-data.c tests/tap.h
-tests_test_design_data_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
-TESTS += tests/test-design-data tests/design-data.sh
-EXTRA_DIST += tests/design-data.sh
-EXTRA_DIST += tests/reliability.sh tests/fuzz.sh tests/fuzz docs/fuzzing.md tests/signals.sh
 # make fuzz: a libFuzzer campaign (docs/fuzzing.md); FUZZ_TIME seconds,
 # FUZZ_JOBS processes, FUZZ_DIR for its corpus, crashes and logs.
 FUZZ_TIME = 600
@@ -268,12 +202,12 @@ AM_TESTS_ENVIRONMENT = HARDPOINT=$(abs_top_builddir)/hardpoint$(EXEEXT) \
 # Benchmark: figures, not pass/fail.
 EXTRA_PROGRAMS += bench/bench
 bench_bench_SOURCES = bench/bench.c
-bench_bench_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
+bench_bench_LDADD = $(LIB_LAYERS)
 bench_bench_CFLAGS = $(AM_CFLAGS) -O2
 # The trust benchmark (issue 15): ./bench/trust [-n STARTS] [-t TASK] [-a ALGO]
 EXTRA_PROGRAMS += bench/trust
 bench_trust_SOURCES = bench/trust.c bench/trust-tasks.h bench/trust-tasks.c
-bench_trust_LDADD = libcmd.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
+bench_trust_LDADD = $(LIB_LAYERS)
 bench_trust_CFLAGS = $(AM_CFLAGS) -O2
 .PHONY: bench
 bench: bench/bench$(EXEEXT) bench/tui-frame$(EXEEXT) bench/trust$(EXEEXT)

@@ -1,6 +1,6 @@
 AC_PREREQ([2.69])
 AC_INIT([hardpoint], [0.1.0], [], [hardpoint])
-AC_CONFIG_SRCDIR([src/solve.c])
+AC_CONFIG_SRCDIR([src/engine/solve.c])
 AC_CONFIG_HEADERS([config.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIRS([m4])

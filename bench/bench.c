@@ -7,13 +7,11 @@
 #include <time.h>
 
 #include "cmd.h"
-#include "kind.h"
+#include "engine.h"
 #include "optim.h"
 #include "preset.h"
 #include "script.h"
 #include "session.h"
-#include "study.h"
-#include "sweep.h"
 
 static double now(void)
 {

@@ -4,12 +4,10 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "evaluate.h"
+#include "engine.h"
 #include "optim.h"
 #include "preset.h"
-#include "rng.h"
 #include "script.h"
-#include "xalloc.h"
 #include "session.h"
 
 const struct trust_task trust_tasks[] = {

@@ -13,7 +13,7 @@
 
 #include <stdint.h>
 
-#include "design.h"
+#include "engine.h"
 
 struct trust_task {
 	const char *name;

@@ -24,7 +24,7 @@
 
 #include "optim.h"
 #include "trust-tasks.h"
-#include "xalloc.h"
+#include "engine.h"
 
 #define STARTS_MAX 200
 #define METHODS_MAX 6

@@ -34,12 +34,12 @@ printf '# expect: line longer than 4096 bytes\n# never: AAAAAAAAAA\necho before\
 printf '# expect: non-text byte 0x00\n# never: nul\necho before\necho nul\000byte\necho after\n' >nul-byte.hp
 printf '# expect: non-text byte 0x01\n# never: ctrl\necho before\necho ctrl\001byte\necho after\n' >control-byte.hp
 # More words than a line may have (CMD_MAX_ARGS).
-max=$(sed -n 's/^#define CMD_MAX_ARGS \([0-9]*\).*/\1/p' "$srcdir/src/cmd.h")
+max=$(sed -n 's/^#define CMD_MAX_ARGS \([0-9]*\).*/\1/p' "$srcdir/src/cmd/cmd.h")
 printf '# expect: too many words on the line\n# never: %s\necho before\necho %s\necho after\n' \
 	"$((max + 9))" "$(seq 1 $((max + 10)) | tr '\n' ' ')" >too-many-words.hp
 # A chain deep-1.inc -> deep-2.inc -> ...: with the -f file counted, the
 # file at depth LIMIT - 1 is the one whose `source` goes past the limit.
-limit=$(sed -n 's/^#define SCRIPT_MAX_DEPTH \([0-9]*\).*/\1/p' "$srcdir/src/script.h")
+limit=$(sed -n 's/^#define SCRIPT_MAX_DEPTH \([0-9]*\).*/\1/p' "$srcdir/src/cmd/script.h")
 printf '# expect: command files nested more than %s deep\n# at: deep-%s.inc:1\necho before\nsource deep-1.inc\necho after\n' \
 	"$limit" "$((limit - 1))" >nested-too-deep.hp
 i=1

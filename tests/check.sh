@@ -8,7 +8,7 @@
 # command file the warning is located file:line:; `load` of a bad design
 # warns once, at the load; every built-in preset passes every check.
 # The checks themselves are tested against hand calculations in
-# tests/test-sanity.c.  Environment (Makefile.am): HARDPOINT, srcdir.
+# tests/unit/test-sanity.c.  Environment (Makefile.am): HARDPOINT, srcdir.
 
 : "${HARDPOINT:?HARDPOINT must name the program}"
 . "${srcdir:-.}/tests/tap.sh"

@@ -1,30 +1,47 @@
 #!/bin/sh
-# cycles.sh - the include graph and the module graph of src/ have no cycles.
+# cycles.sh - the layers of src/ and the cycles of its graphs.
 #
-# Reads the `#include "x.h"` lines of src/*.c and src/*.h.  The include
-# graph has an edge from each header to each header it includes.  The
-# module graph joins x.c and x.h into one module x, with an edge from x to
-# y when x.c or x.h includes y.h.  A cycle is a set of two or more nodes
-# that all reach each other (a strongly connected component).  Each graph
-# must have none.  A cycle still being broken is
-# listed in KNOWN below with the work that breaks it: it is reported as a
-# TODO (an expected failure) until it is gone, and the test fails once it
-# is gone and still listed, so the list only shrinks.
+# src/ has four folders, one per layer, from the bottom: engine, numeric,
+# cmd, ui (docs/DESIGN.md).  Three graphs are read:
+#   include: header -> header it includes (`#include "x.h"`);
+#   module:  x -> y when x.c or x.h includes y.h (x.c and x.h are module x);
+#   call:    x -> y when the code of x.o calls (or takes the address of) a
+#            function that y.o defines, read from the objects' relocations
+#            (readelf), so a call through a header of another name counts.
+#            A table of function pointers (the command table, the kinds'
+#            registry) is data, not a call.
+# Each graph must have no cycle (a strongly connected set of two or more
+# nodes, or a node with a loop), and every edge must point to the same
+# folder or one below.  Files outside src/engine/ reach the engine through
+# its one face, engine.h, only.  docs/DESIGN.md's map names every folder,
+# and every source file is in a folder it names.
 #
-# Also the engine stays below the command layer: no source of libengine.a
-# (Makefile.am) includes a header of a module outside it.
+# A cycle still being broken may be listed in KNOWN with the work that
+# breaks it: it is a TODO (an expected failure) until it is gone, and the
+# test fails once it is gone and still listed, so the list only shrinks.
 #
-# Environment (Makefile.am): srcdir.
+# Environment (Makefile.am): srcdir; the objects are read from the build
+# tree, the current directory (the call graph is skipped when unbuilt).
 
 : "${srcdir:?srcdir must name the source tree}"
 . "${srcdir:-.}/tests/tap.sh"
 
-# "graph: members|why" of each cycle not broken yet, '|'-separated; none
-# today (the last, cost <-> design <-> metric, went with the cost split).
+# "graph: members|why" of each cycle not broken yet, '|'-separated.
 KNOWN=''
+LAYERS='engine numeric cmd ui'
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/cycles.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT HUP INT TERM
+
+# "FILE FOLDER" of every source file, by base name (base names are unique).
+for d in $LAYERS; do
+	for f in "$srcdir/src/$d"/*.[ch]; do
+		[ -e "$f" ] && echo "${f##*/} $d"
+	done
+done >"$tmp/files"
+dups=$(awk '{ print $1 }' "$tmp/files" | sort | uniq -d | tr '\n' ' ')
+[ -z "$dups" ]
+ok $? "every source file's base name is unique across the folders${dups:+ (not: $dups)}"
 
 # FROM TO lines: the includes of each file, by module name (or file name);
 # only the headers of src/ count.
@@ -38,7 +55,24 @@ edges() { # $1 = module | include
 		if (!(h in have)) next
 		if (mode == "include") { if (h != f) print f, h }
 		else { t = h; sub(/\.h$/, "", t); if (t != m) print m, t }
-	}' "$srcdir"/src/*.c "$srcdir"/src/*.h | sort -u
+	}' "$srcdir"/src/*/*.c "$srcdir"/src/*/*.h | sort -u
+}
+
+# The call graph of the built objects: module -> module.  An object is
+# PREFIX-MODULE.o (automake names it after its library or program).
+calls() {
+	for o in src/*/*.o; do
+		[ -e "$o" ] || continue
+		m=${o##*/}
+		m=${m%.o}
+		m=${m#*-}
+		nm --defined-only "$o" | awk -v m="$m" 'NF == 3 && $2 == "T" { print "D", m, $3 }'
+		readelf -rW "$o" | awk -v m="$m" '
+			/^Relocation section/ { sec = $3; gsub(/\047/, "", sec) }
+			sec ~ /^\.rela\.text/ && NF >= 5 && $5 !~ /^\./ { s = $5; sub(/@.*/, "", s); print "U", m, s }'
+	done | awk '$1 == "D" { def[$3] = $2; next } { n++; um[n] = $2; us[n] = $3 }
+		END { for (i = 1; i <= n; i++) if ((us[i] in def) && def[us[i]] != um[i]) print um[i], def[us[i]] }' |
+		sort -u
 }
 
 # The cycles of an edge list, one per line, members sorted: Tarjan's
@@ -75,8 +109,26 @@ cycles() {
 	done | sort
 }
 
-for g in include module; do
-	edges $g >"$tmp/$g.edges"
+# The edges of a graph that point up a layer: "FROM (folder) -> TO (folder)".
+upward() { # edges file, node naming: file | module
+	awk -v naming="$2" -v layers="$LAYERS" '
+	BEGIN { n = split(layers, l, " "); for (i = 1; i <= n; i++) rank[l[i]] = i }
+	FILENAME == ARGV[1] { f = $1; folder[f] = $2; if (naming == "module") { sub(/\.[ch]$/, "", f); folder[f] = $2 } next }
+	($1 in folder) && ($2 in folder) && rank[folder[$2]] > rank[folder[$1]] {
+		printf "%s (%s) -> %s (%s)\n", $1, folder[$1], $2, folder[$2] }' "$tmp/files" "$1"
+}
+
+if [ -n "$(ls src/*/*.o 2>/dev/null)" ] && command -v readelf >/dev/null && command -v nm >/dev/null; then
+	graphs='include module call'
+else
+	graphs='include module'
+	skip "the call graph needs the built objects in src/*/ and readelf and nm"
+fi
+for g in $graphs; do
+	case $g in
+	call) calls >"$tmp/$g.edges" ;;
+	*) edges $g >"$tmp/$g.edges" ;;
+	esac
 	[ -s "$tmp/$g.edges" ]
 	ok $? "src/ has $g edges to check ($(wc -l <"$tmp/$g.edges") of them)"
 	cycles <"$tmp/$g.edges" >"$tmp/$g.cycles"
@@ -92,6 +144,12 @@ for g in include module; do
 		fi
 	done <"$tmp/$g.cycles"
 	[ -s "$tmp/$g.cycles" ] || ok 0 "the $g graph has no cycles"
+	naming=module
+	[ $g = include ] && naming=file
+	upward "$tmp/$g.edges" $naming >"$tmp/$g.up"
+	[ ! -s "$tmp/$g.up" ]
+	ok $? "every $g edge points to its own folder or one below ($LAYERS, bottom first)"
+	sed 's/^/# up: /' "$tmp/$g.up"
 done
 
 # Every known cycle is still there (else drop it from KNOWN).
@@ -100,40 +158,37 @@ done
 	grep -qx "${k#*: }" "$tmp/$g.cycles"
 	echo "$? $k"
 done >"$tmp/known"
+: >>"$tmp/known"
 while read -r st k; do
 	ok "$st" "the known cycle '$k' is still there (else drop it from KNOWN)"
 done <"$tmp/known"
 
-# The engine includes only engine headers.
-engine=$(sed -e ':a' -e '/\\$/N; s/\\\n//; ta' "$srcdir/Makefile.am" | grep '^libengine_a_SOURCES' |
-	grep -o 'src/[a-z0-9_-]*\.[ch]' | sed 's|src/||' | sort -u)
+# Outside the engine, the engine is engine.h: no other engine header is
+# included by name (tests of the engine's insides may, in tests/unit/).
 bad=""
-for f in $(echo "$engine" | grep '\.[ch]$'); do
-	for h in $(sed -n 's/^[ \t]*#[ \t]*include[ \t]*"\([^"]*\)".*/\1/p' "$srcdir/src/$f"); do
-		echo "$engine" | grep -qx "$h" || bad="$bad $f:$h"
+engine_h=$(awk '$2 == "engine" && $1 ~ /\.h$/ && $1 != "engine.h" { print $1 }' "$tmp/files")
+for f in "$srcdir"/src/numeric/*.[ch] "$srcdir"/src/cmd/*.[ch] "$srcdir"/src/ui/*.[ch] \
+	"$srcdir"/bench/*.[ch] "$srcdir"/tests/fuzz/*.c; do
+	for h in $(sed -n 's/^[ \t]*#[ \t]*include[ \t]*"\([^"]*\)".*/\1/p' "$f"); do
+		echo "$engine_h" | grep -qx "$h" && bad="$bad ${f##*/}:$h"
 	done
 done
 [ -z "$bad" ]
-ok $? "the engine's sources include only engine headers${bad:+ (not:$bad)}"
+ok $? "outside src/engine/ the engine is included as engine.h only${bad:+ (not:$bad)}"
 
-# docs/DESIGN.md's architecture diagram names every source file of the
-# engine in its engine rows and every other in the rows above: by name,
-# or by its family ("cmd-*.c", "report*.c").
-sed -n '/^## 1\. Architecture/,/^The cost is split/p' "$srcdir/docs/DESIGN.md" >"$tmp/diagram"
-named() { # file, rows
-	fam=${1%%-*}
-	grep -qw -- "$1" "$2" || grep -qF -- "$fam-*.c" "$2" || grep -qF -- "${1%%[-.]*}*.c" "$2"
-}
-sed -n '/^engine/,$p' "$tmp/diagram" >"$tmp/engine-rows"
-sed -n '1,/^engine/p' "$tmp/diagram" | sed '$d' >"$tmp/upper-rows"
-all=$(sed -e ':a' -e '/\\$/N; s/\\\n//; ta' "$srcdir/Makefile.am" | grep -E '^(nodist_)?(libengine_a|libcmd_a|hardpoint|TUI)_SOURCES' |
-	grep -o 'src/[a-z0-9_-]*\.c' | sed 's|src/||' | sort -u)
-bad=""
-for f in $all; do
-	if echo "$engine" | grep -qx "$f"; then named "$f" "$tmp/engine-rows" || bad="$bad $f"
-	else named "$f" "$tmp/upper-rows" || bad="$bad $f"; fi
+# docs/DESIGN.md's map names each folder, and no source file is outside them.
+sed -n '/^## 1\./,/^## 2\./p' "$srcdir/docs/DESIGN.md" >"$tmp/map"
+for d in $LAYERS; do
+	grep -q "src/$d/" "$tmp/map"
+	ok $? "docs/DESIGN.md's map names src/$d/"
 done
-[ -n "$all" ] && [ -z "$bad" ]
-ok $? "docs/DESIGN.md's diagram names every source file in its layer${bad:+ (not:$bad)}"
+stray=$(ls "$srcdir"/src/*.[ch] 2>/dev/null | sed 's|.*/src/||' | tr '\n' ' ')
+for d in "$srcdir"/src/*/; do
+	d=${d%/}
+	d=${d##*/}
+	echo " $LAYERS " | grep -q " $d " || stray="$stray$d/ "
+done
+[ -z "$stray" ]
+ok $? "every source file is in a folder the map names${stray:+ (not: $stray)}"
 
 echo "1..$n"

@@ -4,7 +4,7 @@
 # is refused through every entry that builds a design from a file (load,
 # compare FILE, diff FILE, plot ... with FILE), in one line naming the file
 # and line, and nothing is written, read or started.  -f and source keep
-# full power.  tests/test-design-data checks every command of the table.
+# full power.  tests/unit/test-design-data checks every command of the table.
 #
 # Environment (Makefile.am): HARDPOINT, srcdir.
 

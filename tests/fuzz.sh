@@ -13,7 +13,7 @@
 # `make fuzz` runs a real campaign (tests/fuzz/campaign.sh, docs/fuzzing.md).
 #
 # Environment (Makefile.am): HARDPOINT (its directory holds config.h and
-# src/presets-data.c), srcdir.
+# src/cmd/presets-data.c), srcdir.
 
 : "${HARDPOINT:?HARDPOINT must name the program}" "${srcdir:?srcdir must name the source tree}"
 . "${srcdir:-.}/tests/tap.sh"
@@ -41,8 +41,8 @@ else
 	echo "1..0 # SKIP no compiler here builds with -fsanitize=address,undefined"
 	exit 0
 fi
-if [ ! -f "$build/src/presets-data.c" ] || [ ! -f "$build/config.h" ]; then
-	echo "1..0 # SKIP no built src/presets-data.c and config.h next to $HARDPOINT"
+if [ ! -f "$build/src/cmd/presets-data.c" ] || [ ! -f "$build/config.h" ]; then
+	echo "1..0 # SKIP no built src/cmd/presets-data.c and config.h next to $HARDPOINT"
 	exit 0
 fi
 cov=

@@ -5,7 +5,7 @@
 # A copy of the built tree is configured again with a non-default prefix
 # (as a user re-running ./configure --prefix=NEW would) and rebuilt, then
 # installed into a DESTDIR.  The rebuilt program must look for its help
-# under the new prefix (the generated src/paths.h rebuilt help.o: `help -k`
+# under the new prefix (the generated src/cmd/paths.h rebuilt help.o: `help -k`
 # names the directory it looked in, and says the topics are missing rather
 # than that no topic mentions the word); run from another directory with
 # HARDPOINT_DATADIR at the installed data it lists and shows help topics,
@@ -31,8 +31,8 @@ prefix=/opt/hardpoint-test
 ./configure --prefix=$prefix >"$tmp/configure.log" 2>&1 && make -j2 >"$tmp/make.log" 2>&1
 ok $? "re-running configure with --prefix=$prefix and make rebuilds the tree"
 [ $? -eq 0 ] || diag "$tmp/make.log"
-grep -q "\"$prefix/share/hardpoint\"" src/paths.h
-ok $? "the generated src/paths.h names the new prefix"
+grep -q "\"$prefix/share/hardpoint\"" src/cmd/paths.h
+ok $? "the generated src/cmd/paths.h names the new prefix"
 make install DESTDIR="$tmp/dest" >"$tmp/install.log" 2>&1
 ok $? "make install DESTDIR=... runs"
 root=$tmp/dest$prefix

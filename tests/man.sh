@@ -72,7 +72,7 @@ expect_exit 1 "a failed command" -c 'frobnicate'
 expect_exit 2 "a bad command line" --no-such-option
 
 section "$man1" ENVIRONMENT > "$tmp/env"
-for var in $(sed -n 's/.*getenv("\([A-Za-z_]*\)").*/\1/p' "$srcdir"/src/*.c | sort -u); do
+for var in $(sed -n 's/.*getenv("\([A-Za-z_]*\)").*/\1/p' "$srcdir"/src/*/*.c | sort -u); do
 	grep -q "^\.B $var\$" "$tmp/env"
 	ok $? "ENVIRONMENT documents $var (read by the source)"
 done

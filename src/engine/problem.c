@@ -1,0 +1,85 @@
+/* problem.c - the empty problem, and keep-tie-rod by elimination. */
+#include "problem.h"
+
+#include <math.h>
+#include <string.h>
+
+void problem_init(struct problem *p)
+{
+	memset(p, 0, sizeof *p);
+}
+
+int problem_fit(struct problem *p, const struct geom *g, struct problem_widened *w)
+{
+	int n = 0;
+
+	for (int i = 0; i < PT_COUNT; i++)
+		for (int a = 0; a < 3; a++) {
+			double v = v3_get(g->pt[i], a);
+			if (!p->free[i][a])
+				continue;
+			if (!geom_has(g, i)) {
+				p->free[i][a] = 0;
+				continue;
+			}
+			if (v >= p->lo[i][a] && v <= p->hi[i][a])
+				continue;
+			p->lo[i][a] = fmin(p->lo[i][a], v);
+			p->hi[i][a] = fmax(p->hi[i][a], v);
+			w[n++] = (struct problem_widened){ i, a, p->lo[i][a], p->hi[i][a], v };
+		}
+	return n;
+}
+
+int tie_dep_choose(const struct problem *p, const struct geom *g, double len, struct tie_dep *t)
+{
+	vec3 d = v3_sub(g->pt[PT_B0], g->pt[PT_B]);
+	int a = 0;
+
+	if (!p->keep_tie_rod || !(len > 0))
+		return -1;
+	for (int k = 1; k < 3; k++)
+		if (fabs(v3_get(d, k)) > fabs(v3_get(d, a)))
+			a = k;
+	t->axis = a;
+	t->len = len;
+	if (p->free[PT_B0][a]) {
+		t->pt = PT_B0;
+		t->sign = v3_get(d, a) >= 0 ? 1 : -1;
+	} else if (p->free[PT_B][a]) {
+		t->pt = PT_B;
+		t->sign = v3_get(d, a) >= 0 ? -1 : 1;
+	} else
+		return -1;
+	return 0;
+}
+
+/* The squared distance of the rod's ends across the dependent axis. */
+static double across(const struct tie_dep *t, const struct geom *g, int *other)
+{
+	vec3 d;
+	double off = 0;
+
+	*other = t->pt == PT_B0 ? PT_B : PT_B0;
+	d = v3_sub(g->pt[t->pt], g->pt[*other]);
+	for (int k = 0; k < 3; k++)
+		if (k != t->axis)
+			off += v3_get(d, k) * v3_get(d, k);
+	return off;
+}
+
+double tie_dep_apply(const struct tie_dep *t, struct geom *g)
+{
+	int other;
+	double off = across(t, g, &other), rad;
+
+	rad = t->len * t->len - off;
+	*v3_at(&g->pt[t->pt], t->axis) = v3_get(g->pt[other], t->axis) + (rad > 0 ? t->sign * sqrt(rad) : 0);
+	return rad >= 0 ? 0 : sqrt(off) - t->len;
+}
+
+double tie_dep_margin(const struct tie_dep *t, const struct geom *g)
+{
+	int other;
+	return (across(t, g, &other) - t->len * t->len) / (2 * t->len);
+}
