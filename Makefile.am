@@ -61,6 +61,7 @@ libcmd_a_SOURCES = \
 	src/cmd/cost-report.c src/cmd/design-name.c src/cmd/design-name.h src/cmd/dyn-plot.c src/cmd/dyn-plot.h \
 	src/cmd/dyn-run.c src/cmd/dyn-run.h src/cmd/dyn-state.c src/cmd/dyn-state.h src/cmd/handlers.h src/cmd/help.c src/cmd/help.h \
 	src/cmd/loop.c src/cmd/loop.h src/cmd/number.c src/cmd/number.h src/cmd/param-accessory.c \
+	src/cmd/optim-explain.c src/cmd/optim-explain.h \
 	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c \
 	src/cmd/param-registry.c src/cmd/param.c src/cmd/param.h src/cmd/plot-figure.c \
 	src/cmd/plot-figure.h src/cmd/plot-send.c src/cmd/plot-send.h src/cmd/plot.c \

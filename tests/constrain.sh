@@ -52,5 +52,56 @@ ok $? "from a start that breaks it, the result is feasible and says so"
 r=$(awk '$1 == "toe-range" && NF > 3 && $3 == "deg" { v = $2 } END { print v }' out)
 awk -v r="$r" 'BEGIN { exit !(r != "" && r <= 0.050001) }'
 ok $? "and its toe range ($r, as metrics prints it) holds the bound"
+
+# --- a range constraint: one constraint, listed, saved and loaded as one
+"$HARDPOINT" -c 'preset peugeot405; constrain 40 < rc-height < 120; constrain toe-range between 0 0.1; constrain; metrics rc-height; save r1.hp; load r1.hp; save r2.hp' >out 2>err
+ok $? "constrain LO < X < HI and X between LO HI are accepted"
+[ "$(grep -c '^ *[0-9]  ' out)" -eq 2 ] && grep -q '^ *1  40 < rc-height < 120 .*VIOLATED' out &&
+	grep -q '^ *2  0 < toe-range < 0.1 .*VIOLATED' out
+ok $? "each range is listed as one constraint, between as LO < X < HI"
+rc=$(awk '$1 == "rc-height" && $3 == "mm" { print $2 }' out)
+m=$(sed -n 's/^ *1  40 < rc-height < 120 *VIOLATED (\(.*\))$/\1/p' out)
+awk -v rc="$rc" -v m="$m" 'BEGIN { exit !(rc != "" && m != "" && (m - (120 - rc)) ^ 2 < 1e-4) }'
+ok $? "a range's margin is its nearer bound's ($m = 120 - $rc)"
+cmp -s r1.hp r2.hp && [ "$(grep -c '^constrain ' r1.hp)" -eq 2 ] && grep -qx 'constrain 40 < rc-height < 120' r1.hp &&
+	grep -qx 'constrain 0 < toe-range < 0.1' r1.hp
+ok $? "save -> load -> save keeps each range as one line, byte for byte"
+"$HARDPOINT" -q -c 'preset peugeot405; free B 20; free B0 20; constrain 160 < rc-height < 165; optimize; metrics rc-height' >out 2>err
+r=$(awk '$1 == "rc-height" && $3 == "mm" && NF > 3 { v = $2 } END { print v }' out)
+grep -q '(feasible)' out && awk -v r="$r" 'BEGIN { exit !(r != "" && r >= 160 - 1e-5 && r <= 165 + 1e-5) }'
+ok $? "optimize holds both halves of a range (rc-height $r in 160 to 165)"
+"$HARDPOINT" -c 'preset family-step1; desired; save d.hp' >out 2>err
+grep '^desired ' d.hp | cmp -s - out && [ "$(wc -l < out)" -eq 6 ]
+ok $? "desired with no arguments lists every desired curve, as saved"
+
+# --- an infeasible optimization explained: only the tie-rod points free,
+# the roll centre cannot come down to 120 mm
+inf='preset peugeot405; free B 20; free B0 20; constrain rc-height > 40; constrain rc-height < 120'
+"$HARDPOINT" -c "$inf; optimize minimize toe-range" >out 2>err
+ok $? "an infeasible optimize is no error"
+grep -q '^toe-range 0.805475 at the start: NO feasible design found in [0-9]* evaluations' out && ! grep -qi 'converged' out
+ok $? "it says in one line what it did, and never 'converged' beside no feasible design"
+grep -q 'constraint 2, rc-height < 120: broken by [0-9.]* mm' out && ! grep -q 'constraint 1,' out
+ok $? "it names the broken constraint by number and as constrain lists it, not the one that holds"
+best=$(sed -n 's/.*rc-height reaches down to \([0-9.]*\) mm at best.*/\1/p' out)
+by=$(sed -n 's/.*constraint 2, rc-height < 120: broken by \([0-9.]*\) mm.*/\1/p' out)
+"$HARDPOINT" -q -c 'preset peugeot405; free B 20; free B0 20; optimize algo cobyla minimize rc-height; metrics rc-height' >cob 2>/dev/null
+cob=$(awk '$1 == "rc-height" && $3 == "mm" && NF > 3 { v = $2 } END { print v }' cob)
+awk -v b="$best" -v c="$cob" 'BEGIN { exit !(b != "" && c != "" && b > 120 && b <= c + 1e-3 && c - b < 0.5) }'
+ok $? "the best rc-height within the bounds ($best) is COBYLA's alone ($cob), and above 120"
+"$HARDPOINT" -c "$inf; optimize minimize toe-range; show optimize; optimize apply; metrics rc-height; sensitivity rc-height; undo; metrics rc-height" >out2 2>err
+ok $? "show optimize and optimize apply run after it"
+grep -q '^position  *infeasible  *initial' out2
+ok $? "show optimize shows the least infeasible design beside the start"
+after=$(awk '$1 == "rc-height" && $3 == "mm" { print $2; exit }' out2)
+back=$(awk '$1 == "rc-height" && $3 == "mm" { v = $2 } END { print v }' out2)
+awk -v a="$after" -v by="$by" -v b="$best" -v k="$back" 'BEGIN { exit !(a != "" && (a - 120 - by) ^ 2 < 1e-4 && a >= b - 1e-3 && (k - 170.773) ^ 2 < 1e-4) }'
+ok $? "optimize apply takes it: rc-height $after breaks the bound by $by as said, no lower than $best; undo goes back"
+sens=$(sed -n 's/.*rc-height moves most with (per mm, `sensitivity rc-height`): //p' out)
+top2=$(awk 'NF == 2 && $1 ~ /^[A-Z][A-Z0-9]*\.[xyz]$/ && $1 !~ /^B0?\./ { print $1 }' out2 | head -2 | sort | tr '\n' ' ')
+ez=$(awk '$1 == "E.z" { print $2 }' out2)
+[ "$top2" = "A.z E.z " ] && echo "$sens" | grep -q "^E.z +\{0,1\}$(printf '%.4g' "$ez")" && echo "$sens" | grep -q 'A.z'
+ok $? "the coordinates not free that move it most are sensitivity's (A.z, E.z; E.z $ez): $sens"
+
 echo "1..$n"
 [ "$failed" -eq 0 ]

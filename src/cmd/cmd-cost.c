@@ -142,21 +142,29 @@ static int desired_table(struct session *s, struct desired *w, int argc, char **
 	return 0;
 }
 
+/* The desired curves of characteristics from..to, as saved. */
+static int list_desired(struct session *s, int from, int to)
+{
+	struct strbuf b;
+	sb_init(&b);
+	for (int k = from; k <= to; k++)
+		design_write_desired(k, &s->d.cost.want[k], &b);
+	session_out(s, "%s", sb_str(&b));
+	sb_free(&b);
+	return 0;
+}
+
 int cmd_desired(struct session *s, int argc, char **argv)
 {
-	int k = cost_word(s, "characteristic", argv[1], 0);
+	int k = argc > 1 ? cost_word(s, "characteristic", argv[1], 0) : 0;
 	struct desired w = { 0 };
 
+	if (argc == 1)
+		return list_desired(s, 0, CC_COUNT - 1);
 	if (k < 0)
 		return -1;
-	if (argc == 2) {
-		struct strbuf b;
-		sb_init(&b);
-		design_write_desired(k, &s->d.cost.want[k], &b);
-		session_out(s, "%s", sb_str(&b));
-		sb_free(&b);
-		return 0;
-	}
+	if (argc == 2)
+		return list_desired(s, k, k);
 	if (strcasecmp(argv[2], "zero") == 0 && argc == 3)
 		w.kind = DESIRED_ZERO;
 	else if (strcasecmp(argv[2], "gain") == 0 && argc == 4) {
@@ -312,6 +320,8 @@ static const char *undefined_operand(const struct design *d, const struct constr
 	if (isnan(operand_value(d, &c->lhs)))
 		return "the left-hand side";
 	if (isnan(operand_value(d, &c->rhs)))
+		return c->range ? "the middle" : "the right-hand side";
+	if (c->range && isnan(operand_value(d, &c->hi)))
 		return "the right-hand side";
 	return NULL;
 }
@@ -337,27 +347,63 @@ static void list_constraints(struct session *s)
 	}
 }
 
+/* "<" or "<=" 1, ">" or ">=" 0, else -1 after an error. */
+static int comparison(struct session *s, const char *op)
+{
+	if (!strcmp(op, "<") || !strcmp(op, "<="))
+		return 1;
+	if (!strcmp(op, ">") || !strcmp(op, ">="))
+		return 0;
+	return session_err(s, "expected < or > between the operands, got '%.10s'", op);
+}
+
+/* The operands of LHS < RHS [< HI], of LHS > RHS [> HI] and of X between
+ * LO HI (the range LO < X < HI), into c. */
+static int parse_constraint(struct session *s, int argc, char **argv, struct constraint *c)
+{
+	char names[128];
+	int less2;
+
+	if (argc == 5 && strcasecmp(argv[2], "between") == 0) {
+		c->less = c->range = 1;
+		if (parse_operand(s, argv[3], &c->lhs) < 0 || parse_operand(s, argv[1], &c->rhs) < 0 ||
+		    parse_operand(s, argv[4], &c->hi) < 0)
+			return -1;
+	} else if (argc == 4 || argc == 6) {
+		if ((c->less = comparison(s, argv[2])) < 0 || parse_operand(s, argv[1], &c->lhs) < 0 ||
+		    parse_operand(s, argv[3], &c->rhs) < 0)
+			return -1;
+		if (argc == 6) {
+			if ((less2 = comparison(s, argv[4])) < 0)
+				return -1;
+			if (less2 != c->less)
+				return session_err(s, "a range goes one way: LO < X < HI or HI > X > LO, got '%s' then '%s'",
+				                   argv[2], argv[4]);
+			c->range = 1;
+			if (parse_operand(s, argv[5], &c->hi) < 0)
+				return -1;
+		}
+	} else
+		return session_err(s, "usage: constrain LHS < RHS | LHS > RHS | LO < X < HI | X between LO HI "
+		                   "(a coordinate A.y, a number, a static %s, or a metric: help metrics)",
+		                   static_list(names, sizeof names, "|"));
+	if (c->range && c->lhs.kind == OPD_NUMBER && c->hi.kind == OPD_NUMBER &&
+	    !(c->less ? c->lhs.value < c->hi.value : c->lhs.value > c->hi.value))
+		return session_err(s, "the range is empty: %g to %g", c->lhs.value, c->hi.value);
+	return 0;
+}
+
 int cmd_constrain(struct session *s, int argc, char **argv)
 {
 	struct constraint c;
 	struct problem *p = &s->d.prob;
-	char names[128];
 
 	memset(&c, 0, sizeof c); /* its padding too: designs are compared bytewise */
 	if (argc == 1) {
 		list_constraints(s);
 		return 0;
 	}
-	if (argc != 4)
-		return session_err(s, "usage: constrain LHS < RHS | LHS > RHS (a coordinate A.y, a number, a static %s, "
-		                   "or a metric: help metrics)", static_list(names, sizeof names, "|"));
-	if (!strcmp(argv[2], "<") || !strcmp(argv[2], "<="))
-		c.less = 1;
-	else if (!strcmp(argv[2], ">") || !strcmp(argv[2], ">="))
-		c.less = 0;
-	else
-		return session_err(s, "expected < or > between the operands, got '%.10s'", argv[2]);
-	if (parse_operand(s, argv[1], &c.lhs) < 0 || parse_operand(s, argv[3], &c.rhs) < 0)
+	if (parse_constraint(s, argc, argv, &c) < 0)
 		return -1;
 	if (p->ncons == CONSTRAINT_MAX)
 		return session_err(s, "at most %d constraints", CONSTRAINT_MAX);
@@ -365,7 +411,8 @@ int cmd_constrain(struct session *s, int argc, char **argv)
 	if (undefined_operand(&s->d, &c))
 		session_warn(s, "%s is not defined on this design (its points are missing: help metrics); "
 		             "until it is, the constraint counts as violated",
-		             isnan(operand_value(&s->d, &c.lhs)) ? argv[1] : argv[3]);
+		             isnan(operand_value(&s->d, &c.lhs)) ? argv[argc == 5 ? 3 : 1]
+		             : isnan(operand_value(&s->d, &c.rhs)) ? argv[argc == 5 ? 1 : 3] : argv[argc == 5 ? 4 : 5]);
 	return 0;
 }
 

@@ -4,6 +4,7 @@
  * result. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -13,6 +14,7 @@
 #include "engine.h"
 #include "handlers.h"
 #include "optim.h"
+#include "optim-explain.h"
 
 /* The callbacks' context: the session, and the evaluations so far (each
  * evaluation polls on_stop once), held to the session's limit. */
@@ -141,10 +143,10 @@ static void print_optimality(struct session *s, const struct optim_result *r)
 		            "run optimize again or raise maxeval\n", r->optimality);
 }
 
-static void print_table(struct session *s, const struct design *a, const struct design *b)
+static void print_table(struct session *s, const struct design *a, const struct design *b, const char *head)
 {
 	static const char ax[3] = { 'x', 'y', 'z' };
-	session_out(s, "%-8s %12s %12s %10s\n", "position", "optimized", "initial", "change");
+	session_out(s, "%-8s %12s %12s %10s\n", "position", head, "initial", "change");
 	for (int i = 0; i < PT_COUNT; i++) {
 		int any = b->prob.free[i][0] || b->prob.free[i][1] || b->prob.free[i][2];
 		for (int k = 0; any && k < 3; k++) {
@@ -169,6 +171,55 @@ static void print_makeup(struct session *s, const struct design *d, int objectiv
 	cost_print_shares(s, &c, &d->cost, objective == OBJ_COST);
 }
 
+/* Keep (or, after a feasible run, forget) the least infeasible design. */
+static void keep_least(struct session *s, const struct optim_result *r)
+{
+	if (r->feasible) {
+		free(s->opt_kept);
+		s->opt_kept = NULL;
+		return;
+	}
+	if (!s->opt_kept)
+		s->opt_kept = xmalloc(2 * sizeof *s->opt_kept);
+	s->opt_kept[0] = s->d;
+	s->opt_kept[1] = r->least;
+}
+
+int optimize_show(struct session *s)
+{
+	if (!s->opt_kept)
+		return session_err(s, "no optimize without a feasible design to show: each run that finds none "
+		                   "keeps its least infeasible design here");
+	session_out(s, "the last optimize found no feasible design; the least infeasible one it evaluated, "
+	            "beside its start (`optimize apply` takes it):\n");
+	print_table(s, &s->opt_kept[0], &s->opt_kept[1], "infeasible");
+	metrics_print_change(s, &s->opt_kept[0], &s->opt_kept[1], -1);
+	return 0;
+}
+
+static int optimize_apply(struct session *s)
+{
+	if (!s->opt_kept)
+		return session_err(s, "no least infeasible design to apply: only an optimize that finds no "
+		                   "feasible design keeps one");
+	if (!design_equal(&s->d, &s->opt_kept[0]))
+		return session_err(s, "the design has changed since the optimize that kept it: run optimize again");
+	s->d = s->opt_kept[1];
+	session_out(s, "the least infeasible design applied (undo goes back)\n");
+	return 0;
+}
+
+/* An infeasible run: what it did, in a line, then why. */
+static void print_infeasible(struct session *s, const struct optim_opts *o, const struct optim_result *r)
+{
+	char name[96];
+	session_out(s, "%s %.6g at the start: NO feasible design found in %ld evaluations (%.2f s, %d free "
+	            "coordinates%s); the start is kept\n", objective_name(&o->obj, name, sizeof name), r->cost0,
+	            r->evals, r->seconds, r->nvar, r->interrupted ? ", stopped by the user" :
+	            r->exhausted ? ", the evaluation budget used up" : "");
+	optim_explain(s, &s->d, r);
+}
+
 int cmd_optimize(struct session *s, int argc, char **argv)
 {
 	struct optim_opts o;
@@ -178,6 +229,9 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 	const char *why;
 	int topologies = argc > 1 && strcasecmp(argv[1], "topologies") == 0;
 	char name[96];
+
+	if (argc == 2 && strcasecmp(argv[1], "apply") == 0)
+		return optimize_apply(s);
 
 	optim_opts_init(&o);
 	if (parse_opts(s, argc - topologies, argv + topologies, &o) < 0)
@@ -192,11 +246,16 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 		return session_err(s, "%s", why);
 	if (s->sink.progress)
 		s->sink.progress(s->sink.ctx, NULL);
-	print_table(s, &s->d, &r.best);
+	keep_least(s, &r);
+	if (!r.feasible) {
+		print_infeasible(s, &o, &r);
+		return 0;
+	}
+	print_table(s, &s->d, &r.best, "optimized");
 	metrics_print_change(s, &s->d, &r.best, o.obj.kind == OBJ_METRIC ? o.obj.metric : -1);
 	session_out(s, "%s %.6g -> %.6g (%s); %ld evaluations in %.2f s (%.0f /s), %d free coordinates, ",
 	            objective_name(&o.obj, name, sizeof name), r.cost0, r.cost,
-	            r.feasible ? "feasible" : "NO feasible design found, kept the start",
+	            "feasible",
 	            r.evals, r.seconds, (double)r.evals / (r.seconds > 0 ? r.seconds : 1), r.nvar);
 	if (o.global)
 		session_out(s, "global: best of %d starts from start %d, %s\n", r.starts, r.best_start, r.reason);
@@ -206,7 +265,6 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 		session_out(s, "largest constraint violation %.4g\n", r.viol);
 	print_optimality(s, &r);
 	print_makeup(s, &r.best, (int)o.obj.kind);
-	if (r.feasible)
-		s->d = r.best;
+	s->d = r.best;
 	return 0;
 }

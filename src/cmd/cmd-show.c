@@ -3,6 +3,7 @@
 #include <strings.h>
 
 #include "cmd.h"
+#include "cost-cmd.h"
 #include "handlers.h"
 #include "engine.h"
 #include "param.h"
@@ -102,11 +103,11 @@ static int show_steering(struct session *s)
 }
 
 static int (*const topic_fn[])(struct session *) = {
-	show_points, show_params, report_statics, show_pose, show_sweep, show_all, show_steering,
+	show_points, show_params, report_statics, show_pose, show_sweep, show_all, show_steering, optimize_show,
 };
 static const struct choice topics[] = {
 	{ "points", 0 }, { "params", 1 }, { "statics", 2 }, { "pose", 3 }, { "sweep", 4 },
-	{ "all", 5 }, { "steering", 6 }, { NULL, 0 },
+	{ "all", 5 }, { "steering", 6 }, { "optimize", 7 }, { "optimise", 7 }, { NULL, 0 },
 };
 
 int cmd_show(struct session *s, int argc, char **argv)
@@ -135,5 +136,5 @@ int cmd_show(struct session *s, int argc, char **argv)
 	}
 	if (lookup_result(&l) == LOOKUP_AMBIGUOUS)
 		return lookup_error(s, "setting", LOOKUP_AMBIGUOUS, &l, what, NULL);
-	return session_err(s, "nothing called '%.40s'; expected points, params, statics, pose, sweep, steering, all, a setting or a point", what);
+	return session_err(s, "nothing called '%.40s'; expected points, params, statics, pose, sweep, steering, optimize, all, a setting or a point", what);
 }

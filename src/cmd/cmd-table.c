@@ -6,7 +6,7 @@
 #include "cmd.h"
 #include "handlers.h"
 
-static const char *const show_words[] = { "points", "params", "statics", "pose", "sweep", "steering", "all", NULL };
+static const char *const show_words[] = { "points", "params", "statics", "pose", "sweep", "steering", "optimize", "all", NULL };
 static const char *const sweep_words[] = { "travel", "rack", "grid", "roll", NULL };
 static const char *const export_words[] = { "csv", "points", NULL };
 static const char *const import_words[] = { "points", NULL };
@@ -40,7 +40,7 @@ static const struct cmd table[] = {
 	{ .name = "set", .usage = "set NAME [VALUE...]", .min_args = 1, .max_args = 5,
 	  .summary = "show or change a setting (show params lists them)", .flags = CMD_CHANGES | CMD_DATA,
 	  .run = cmd_set, .complete = CMPL_PARAM },
-	{ .name = "show", .usage = "show [points|params|statics|pose|sweep|steering|all|SETTING|POINT]",
+	{ .name = "show", .usage = "show [points|params|statics|pose|sweep|steering|optimize|all|SETTING|POINT]",
 	  .min_args = 0, .max_args = 1, .summary = "show the design, its statics or the last sweep",
 	  .flags = CMD_DATA, .run = cmd_show, .complete = CMPL_WORDS, .words = show_words },
 	{ .name = "solve", .usage = "solve [TRAVEL [RACK]]", .min_args = 0, .max_args = 2,
@@ -77,7 +77,7 @@ static const struct cmd table[] = {
 	  .summary = "cost weights: toe camber track caster kpi steer, and their interval grids",
 	  .flags = CMD_CHANGES | CMD_DATA, .run = cmd_weight, .complete = CMPL_WORDS, .words = weight_words,
 	  .charac = CF_COST },
-	{ .name = "desired", .usage = "desired NAME [zero | gain G | table T1 V1 T2 V2 ...]", .min_args = 1, .max_args = 66,
+	{ .name = "desired", .usage = "desired [NAME [zero | gain G | table T1 V1 T2 V2 ...]]", .min_args = 0, .max_args = 66,
 	  .summary = "the desired change of a characteristic over wheel travel",
 	  .flags = CMD_CHANGES | CMD_DATA, .run = cmd_desired, .complete = CMPL_WORDS, .words = weight_words,
 	  .charac = CF_COST },
@@ -87,7 +87,7 @@ static const struct cmd table[] = {
 	{ .name = "fix", .usage = "fix POINT[.x|.y|.z] | all", .min_args = 1, .max_args = 1,
 	  .summary = "keep a point or coordinate fixed (every point is fixed unless freed)",
 	  .flags = CMD_CHANGES | CMD_DATA, .run = cmd_fix, .complete = CMPL_POINT },
-	{ .name = "constrain", .usage = "constrain [LHS < RHS | LHS > RHS]", .min_args = 0, .max_args = 3,
+	{ .name = "constrain", .usage = "constrain [LHS < RHS | LHS > RHS | LO < X < HI | X between LO HI]", .min_args = 0, .max_args = 5,
 	  .summary = "list or add a constraint between coordinates, numbers and design statics",
 	  .flags = CMD_CHANGES | CMD_DATA, .run = cmd_constrain },
 	{ .name = "unconstrain", .usage = "unconstrain N | all", .min_args = 1, .max_args = 1,
@@ -95,7 +95,7 @@ static const struct cmd table[] = {
 	  .flags = CMD_CHANGES | CMD_DATA, .run = cmd_unconstrain },
 	{ .name = "cost", .usage = "cost", .min_args = 0, .max_args = 0,
 	  .summary = "the cost of the design, by characteristic and interval", .flags = CMD_DATA, .run = cmd_cost },
-	{ .name = "optimize", .alias = "optimise", .usage = "optimize [topologies] [local|global] [maxeval N] [tol MM] [starts N] [algo NAME] [minimize METRIC | minimax NAME]",
+	{ .name = "optimize", .alias = "optimise", .usage = "optimize [topologies] [local|global] [maxeval N] [tol MM] [starts N] [algo NAME] [minimize METRIC | minimax NAME] | apply",
 	  .min_args = 0, .max_args = 14, .summary = "move the free coordinates to minimise the cost",
 	  .flags = CMD_CHANGES | CMD_DATA, .run = cmd_optimize },
 	/* --- design studies (metrics, sensitivity, tolerance, study) --- */

@@ -21,4 +21,8 @@ void cost_print_shares(struct session *s, const struct cost_result *r, const str
 void metrics_print_change(struct session *s, const struct design *before, const struct design *after,
                           int mark);
 
+/* show optimize: the least infeasible design of the last optimize that
+ * found no feasible one, beside its start (cmd-optim.c). */
+int optimize_show(struct session *s);
+
 #endif

@@ -34,7 +34,7 @@ void design_write_desired(int k, const struct desired *w, struct strbuf *b)
 	sb_add(b, "\n");
 }
 
-static void write_operand(const struct operand *o, struct strbuf *b)
+void design_write_operand(const struct operand *o, struct strbuf *b)
 {
 	if (o->kind == OPD_NUMBER)
 		sb_num(b, o->value);
@@ -49,9 +49,13 @@ static void write_operand(const struct operand *o, struct strbuf *b)
 void design_write_constraint(const struct constraint *c, struct strbuf *b)
 {
 	sb_add(b, "constrain ");
-	write_operand(&c->lhs, b);
+	design_write_operand(&c->lhs, b);
 	sb_add(b, c->less ? " < " : " > ");
-	write_operand(&c->rhs, b);
+	design_write_operand(&c->rhs, b);
+	if (c->range) {
+		sb_add(b, c->less ? " < " : " > ");
+		design_write_operand(&c->hi, b);
+	}
 }
 
 static void write_weights(const struct cost_spec *c, struct strbuf *b)

@@ -16,5 +16,7 @@ void design_write(const struct design *d, struct strbuf *b);
  * commands list them. */
 void design_write_desired(int k, const struct desired *w, struct strbuf *b);
 void design_write_constraint(const struct constraint *c, struct strbuf *b);
+/* One operand of a constraint as typed: a number, a static, a metric, POINT.c. */
+void design_write_operand(const struct operand *o, struct strbuf *b);
 
 #endif

@@ -62,6 +62,8 @@ void session_free(struct session *s)
 	free(s->file);
 	free(s->data_header);
 	s->data_header = NULL;
+	free(s->opt_kept);
+	s->opt_kept = NULL;
 	plot_state_free(s->plot);
 	if (s->study)
 		s->study_free(s->study);

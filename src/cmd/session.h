@@ -110,6 +110,10 @@ struct session {
 	struct study_state *study; /* the last sensitivity, tolerance or study (cmd-study.h) */
 	void (*study_free)(struct study_state *); /* set with study, so the session
 	                                              needs no study code */
+	/* The last optimize that found no feasible design: its start [0] and
+	 * the least infeasible design it evaluated [1] (show optimize,
+	 * optimize apply); NULL when there is none. */
+	struct design *opt_kept;
 	struct session_limits limits;
 	struct session *parent;   /* diff FILE, plot with FILE: the session they serve */
 };

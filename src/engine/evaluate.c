@@ -62,8 +62,13 @@ static double value_at(const struct design *d, const struct steer_rig *sr,
 double constraint_violation_rig(const struct design *d, const struct steer_rig *sr,
                                 const struct constraint *c, const double statics[ST_COUNT])
 {
-	double a = value_at(d, sr, &c->lhs, statics), b = value_at(d, sr, &c->rhs, statics);
-	return c->less ? a - b : b - a; /* NaN if either is */
+	double a = value_at(d, sr, &c->lhs, statics), b = value_at(d, sr, &c->rhs, statics), v;
+	v = c->less ? a - b : b - a; /* NaN if either is */
+	if (c->range) { /* the larger of the two halves' violations */
+		double h = value_at(d, sr, &c->hi, statics), w = c->less ? b - h : h - b;
+		v = isnan(w) ? w : isnan(v) ? v : fmax(v, w);
+	}
+	return v;
 }
 
 double operand_value(const struct design *d, const struct operand *o)
@@ -77,7 +82,7 @@ double operand_value(const struct design *d, const struct operand *o)
 double constraint_violation(const struct design *d, const struct constraint *c)
 {
 	double st[ST_COUNT] = { 0 };
-	if (c->lhs.kind == OPD_STATIC || c->rhs.kind == OPD_STATIC)
+	if (c->lhs.kind == OPD_STATIC || c->rhs.kind == OPD_STATIC || (c->range && c->hi.kind == OPD_STATIC))
 		cost_statics(d, st);
 	return constraint_violation_rig(d, NULL, c, st);
 }

@@ -9,6 +9,19 @@ void problem_init(struct problem *p)
 	memset(p, 0, sizeof *p);
 }
 
+int constraint_halves(const struct constraint *c, struct constraint h[2])
+{
+	h[0] = *c;
+	h[0].range = 0;
+	memset(&h[0].hi, 0, sizeof h[0].hi);
+	if (!c->range)
+		return 1;
+	h[1] = h[0];
+	h[1].lhs = c->rhs;
+	h[1].rhs = c->hi;
+	return 2;
+}
+
 int problem_fit(struct problem *p, const struct geom *g, struct problem_widened *w)
 {
 	int n = 0;

@@ -23,7 +23,13 @@ struct operand {
 	int metric;                  /* OPD_METRIC: an enum metric_id */
 };
 
-struct constraint { struct operand lhs, rhs; int less; }; /* lhs < rhs, or lhs > rhs */
+/* lhs < rhs, or lhs > rhs; a range (range set) goes on: rhs < hi, or
+ * rhs > hi, as in `constrain 40 < rc-height < 120`: one constraint of
+ * two halves (constraint_halves). */
+struct constraint { struct operand lhs, rhs; int less; int range; struct operand hi; };
+
+/* The simple constraints c is, into h: 1, or 2 for a range. */
+int constraint_halves(const struct constraint *c, struct constraint h[2]);
 
 struct problem {
 	unsigned char free[PT_COUNT][3];

@@ -36,7 +36,10 @@ int optim_collect(struct ctx *c, const struct design *d)
 			c->n++;
 		}
 	c->nx = c->n;
-	c->ncons = d->prob.ncons + (c->have_dep ? 3 : 0);
+	c->nhalf = 0;
+	for (int i = 0; i < d->prob.ncons; i++)
+		c->nhalf += constraint_halves(&d->prob.cons[i], &c->half[c->nhalf]);
+	c->ncons = c->nhalf + (c->have_dep ? 3 : 0);
 	return c->n;
 }
 
@@ -84,12 +87,39 @@ static int range_bounded(const struct constraint *k)
 	return o->kind == OPD_METRIC && metric_is_range(o->metric) ? o->metric : -1;
 }
 
+/* Widen pair v (and v + 1) to hold the n values y as add_pair would. */
+static void widen_pair(struct ctx *c, int v, const double *y, int n)
+{
+	double big = 0;
+	for (int i = 0; i < n; i++)
+		big = fmax(big, fabs(y[i]));
+	for (int k = v; k < v + 2; k++) {
+		c->lo[k] = fmin(c->lo[k], -(5 * big + 1));
+		c->hi[k] = fmax(c->hi[k], 5 * big + 1);
+	}
+}
+
+void optim_epi_widen(struct ctx *c, const struct design *d)
+{
+	struct steer_rig sr;
+	double y[2 * EPI_MAX];
+	int n;
+
+	if ((!c->epi && !c->nrc) || steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL) != SOLVE_OK)
+		return;
+	if (c->epi && (n = optim_epi_values(c, d, &sr, y)) > 0)
+		widen_pair(c, c->nx, y, n);
+	for (int k = 0; k < c->nrc; k++)
+		if ((n = range_values(d, &sr, c->rc[k].metric, y)) > 0)
+			widen_pair(c, c->rc[k].var, y, n);
+}
+
 void optim_range_setup(struct ctx *c, const struct design *d, const struct steer_rig *sr)
 {
-	for (int i = 0; i < d->prob.ncons && c->nrc < RANGE_CONS_MAX; i++) {
+	for (int i = 0; i < c->nhalf && c->nrc < RANGE_CONS_MAX; i++) {
 		struct range_con *rc = &c->rc[c->nrc];
 		double y[EPI_MAX];
-		if ((rc->metric = range_bounded(&d->prob.cons[i])) < 0 ||
+		if ((rc->metric = range_bounded(&c->half[i])) < 0 ||
 		    (rc->n = range_values(d, sr, rc->metric, y)) <= 0)
 			continue;
 		rc->con = i;
@@ -106,7 +136,7 @@ int optim_epi_setup(struct ctx *c, const struct design *d, const struct steer_ri
 	double y[2 * EPI_MAX];
 	int n;
 
-	if (!(ob->kind == OBJ_MINIMAX || (ob->kind == OBJ_METRIC && metric_is_range(ob->metric))))
+	if (!(ob->kind == OBJ_MINIMAX || (ob->kind == OBJ_METRIC && !ob->maximize && metric_is_range(ob->metric))))
 		return 0;
 	if ((n = optim_epi_values(c, d, sr, y)) < 0)
 		return -1;
@@ -202,6 +232,8 @@ double optim_objective(const struct ctx *c, const struct design *d, const struct
 	default:
 		return r->total;
 	}
+	if (ob->maximize)
+		v = -v;
 	return isnan(v) ? NAN : v + r->penalty;
 }
 
@@ -246,7 +278,7 @@ static void range_cons(struct ctx *c, const struct steer_rig *sr, const double *
 	q->range_viol = -INFINITY;
 	for (int k = 0; k < c->nrc; k++) {
 		const struct range_con *rc = &c->rc[k];
-		struct constraint e = c->d.prob.cons[rc->con];
+		struct constraint e = c->half[rc->con];
 		struct operand *o = e.less ? &e.lhs : &e.rhs;
 		double y[EPI_MAX], lo = unscaled(c, q->x, rc->var), hi = unscaled(c, q->x, rc->var + 1);
 
@@ -265,11 +297,27 @@ static void range_cons(struct ctx *c, const struct steer_rig *sr, const double *
 	}
 }
 
+/* The feasibility phase's objective: the squared violations of every
+ * constraint but the objective's own epigraph (which its two variables
+ * always satisfy), the tie-rod equality's too. */
+static double squared_violations(struct ctx *c, const struct point *q)
+{
+	double f = 0;
+	for (int i = 0; i < c->ncons; i++)
+		if (!c->epi || i < c->epi_base || i >= c->epi_base + 2 * c->epi)
+			f += q->cons[i] > 0 ? q->cons[i] * q->cons[i] : 0;
+	if (c->equality) {
+		double e = optim_tie_error(c, q->x);
+		f += e * e;
+	}
+	return f;
+}
+
 static void evaluate(struct ctx *c, struct point *q)
 {
 	struct steer_rig sr;
 	struct cost_result r;
-	int nc = c->d.prob.ncons;
+	int nc = c->nhalf;
 
 	optim_apply(c, q->x);
 	q->ok = 0;
@@ -279,32 +327,48 @@ static void evaluate(struct ctx *c, struct point *q)
 		q->cons[i] = CONS_UNDEFINED;
 	if (steer_setup(&sr, &c->d.g, &c->d.veh, &c->d.steer, NULL) != SOLVE_OK)
 		return;
-	if (q->res) { /* the weighted cost, and its residuals */
+	if (q->res && !c->phase1) { /* the weighted cost, and its residuals */
 		cost_eval_res(&c->d.cost, &sr, &r, q->res, c->work);
 		q->f = r.ok ? r.total : NAN;
 	} else {
 		q->f = optim_objective(c, &c->d, &sr, &r);
 	}
 	c->evals++;
-	if (c->epi && r.ok)
+	if (c->epi && r.ok && !c->phase1)
 		q->f = epi_point(c, &sr, q->x, &q->cons[c->epi_base]) + r.penalty;
+	else if (c->epi) /* the feasibility phase leaves the objective's epigraph out */
+		for (int i = 0; i < 2 * c->epi; i++)
+			q->cons[c->epi_base + i] = 0;
 	if (!r.ok || isnan(q->f))
 		return;
 	q->ok = r.failed == 0;
 	if (!r.have_statics)
 		cost_statics_rig(&sr, r.statics);
 	for (int i = 0; i < nc; i++)
-		q->cons[i] = defined(constraint_violation_rig(&c->d, &sr, &c->d.prob.cons[i], r.statics));
+		q->cons[i] = defined(constraint_violation_rig(&c->d, &sr, &c->half[i], r.statics));
 	if (c->have_dep)
 		dep_cons(c, &q->cons[nc]);
 	if (c->nrc)
 		range_cons(c, &sr, r.statics, q);
+	if (c->phase1)
+		q->f = squared_violations(c, q) + r.penalty;
 }
 
 static void note_best(struct ctx *c, const struct point *q)
 {
-	double viol = optim_violation(c, q->x);
-	if (q->ok && viol <= FEAS_TOL && inside(c, q->x) && (!c->have_best || q->f < c->best)) {
+	double viol = optim_violation(c, q->x), sq = q->ok ? squared_violations(c, q) : 0;
+	/* the least infeasible: the smallest largest violation, and of equal
+	 * ones the smallest squared violations (one bound out of reach leaves
+	 * the others to tell the points apart) */
+	if (q->ok && inside(c, q->x) && (!c->have_least || viol < c->least_viol - 1e-9 * fabs(c->least_viol) ||
+	                                 (viol <= c->least_viol + 1e-9 * fabs(c->least_viol) && sq < c->least_sq))) {
+		c->least_viol = viol;
+		c->least_sq = sq;
+		optim_apply(c, q->x);
+		c->least_d = c->d;
+		c->have_least = 1;
+	}
+	if (q->ok && viol <= FEAS_TOL && inside(c, q->x) && !c->phase1 && (!c->have_best || q->f < c->best)) {
 		c->best = q->f;
 		optim_apply(c, q->x);
 		c->best_d = c->d;

@@ -16,11 +16,11 @@
  * value.  One undefined at the start is an error (optim_run). */
 #define CONS_UNDEFINED 1e6
 #define CACHE 64
-/* constraints of a point: the declared ones; with the tie rod eliminated
+/* constraints of a point: the declared ones (a range as its halves); with the tie rod eliminated
  * its length shortfall and the dependent coordinate's bounds; with an
  * epigraph objective, lo <= y_i <= hi for each sweep value; the same for
  * each range constraint */
-#define CONS_MAX (CONSTRAINT_MAX + 3 + 4 * EPI_MAX + 2 * EPI_MAX * RANGE_CONS_MAX)
+#define CONS_MAX (2 * CONSTRAINT_MAX + 3 + 4 * EPI_MAX + 2 * EPI_MAX * RANGE_CONS_MAX)
 
 struct point {
 	double *x;               /* n variables */
@@ -50,9 +50,11 @@ struct ctx {
 	 * variables.  Its own value still decides feasibility. */
 	int nrc;
 	struct range_con {
-		int con, metric, n;      /* the declared constraint, its metric, its sweep values */
+		int con, metric, n;      /* its simple constraint (half), metric and sweep values */
 		int var, base;           /* its lo variable (hi is next), its first y constraint */
 	} rc[RANGE_CONS_MAX];
+	int nhalf;                   /* the declared constraints as simple ones (a range's two halves) */
+	struct constraint half[2 * CONSTRAINT_MAX];
 	double tie0;                 /* tie-rod length at the start */
 	int have_dep;                /* keep-tie-rod by elimination (problem.h) */
 	struct tie_dep dep;
@@ -67,6 +69,10 @@ struct ctx {
 	double best, last_report;
 	int have_best, start, stopped, best_start, nstarts;
 	struct design best_d;
+	int phase1;                  /* the feasibility phase: f is the squared violations */
+	int have_least;              /* the least infeasible point so far (optim.h's least) */
+	double least_viol, least_sq;
+	struct design least_d;
 	void *nl;                    /* the running NLopt problem (optim.c's) */
 	int watch;                   /* a bound-flip restart's coordinate, or -1 */
 	double watch_from;           /* its scaled value before the flip */
@@ -106,6 +112,10 @@ int optim_epi_setup(struct ctx *c, const struct design *d, const struct steer_ri
  * variables and 2 n constraints each.  One whose sweep cannot be solved
  * at d stays as written. */
 void optim_range_setup(struct ctx *c, const struct design *d, const struct steer_rig *sr);
+/* Widen the epigraphs' variables' bounds to hold d's sweep values (the
+ * feasibility phase's point, far from the start); the cache is the
+ * caller's to clear. */
+void optim_epi_widen(struct ctx *c, const struct design *d);
 /* The epigraph's sweep values at design d (n or -1). */
 int optim_epi_values(const struct ctx *c, const struct design *d, const struct steer_rig *sr, double *y);
 /* The objective's value for design d, and its cost evaluation. */

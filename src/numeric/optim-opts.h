@@ -10,7 +10,9 @@
  * min-max).  The cost grid is evaluated at every point either way, and a
  * pose that cannot be solved is penalised as in the cost. */
 enum objective_kind { OBJ_COST, OBJ_METRIC, OBJ_MINIMAX };
-struct objective { enum objective_kind kind; int metric; int charac; };
+/* maximize: a metric's largest value instead (its negative minimised;
+ * no epigraph), as an infeasible run's explanation asks of an operand */
+struct objective { enum objective_kind kind; int metric; int charac; int maximize; };
 
 struct optim_opts {
 	int global;        /* multi-start */

@@ -149,13 +149,13 @@ static nlopt_opt make_opt(struct ctx *c, nlopt_algorithm alg)
 	nlopt_set_lower_bounds(opt, lb);
 	nlopt_set_upper_bounds(opt, ub);
 	nlopt_set_xtol_abs(opt, xt);
-	nlopt_set_ftol_rel(opt, c->o->ftol);
+	nlopt_set_ftol_rel(opt, c->phase1 ? 0 : c->o->ftol);
 	/* the budget is optim_point's; NLopt's own count (of calls, cached
 	 * points too) is only a guard against a method that stops moving */
 	nlopt_set_maxeval(opt, (int)fmin(1e9, 10.0 * (double)(c->limit - c->evals) + 100));
 	nlopt_set_initial_step(opt, step);
 	nlopt_set_min_objective(opt, objective, c);
-	if (c->ncons > 0) {
+	if (c->ncons > 0 && !c->phase1) {
 		double tol[CONS_MAX];
 		for (int i = 0; i < c->ncons; i++)
 			tol[i] = FEAS_TOL / 10;
@@ -179,7 +179,7 @@ static nlopt_result local_run(struct ctx *c, nlopt_algorithm alg, double *x, lon
 	c->spent = 0;
 	if (c->evals >= limit)
 		return NLOPT_MAXEVAL_REACHED;
-	if (c->nres && alg == NLOPT_LD_SLSQP && optim_gn(c, x))
+	if (c->nres && !c->phase1 && alg == NLOPT_LD_SLSQP && optim_gn(c, x))
 		return c->spent ? NLOPT_MAXEVAL_REACHED : NLOPT_FORCED_STOP;
 	opt = make_opt(c, alg);
 	c->nl = opt;
@@ -315,6 +315,42 @@ static int explore(struct ctx *c, nlopt_algorithm alg, long budget, double f0)
 	return runs;
 }
 
+/* No feasible point found: minimise the squared violations within the
+ * bounds (a method started outside the constraints often stops short,
+ * SLSQP with a failed line search), and if that reaches a feasible point run the method from it.
+ * Returns the feasibility phase's evaluations. */
+static long feasibility(struct ctx *c, nlopt_algorithm alg, const double *x0, long budget)
+{
+	double x[VAR_MAX];
+	long before = c->evals;
+
+	if (c->have_best || !c->have_least || c->stopped || c->evals >= budget)
+		return 0;
+	c->phase1 = 1;
+	c->ncache = c->next = 0; /* the cached points' f is the objective's */
+	/* from the start (the method may have left it for a basin of its
+	 * objective's, where the violations have a local minimum of their
+	 * own), then again from the least infeasible point while that gains */
+	memcpy(x, x0, (size_t)c->n * sizeof *x);
+	for (int k = 0; k < POLISH_MAX && c->least_viol > FEAS_TOL && !c->stopped && c->evals < budget; k++) {
+		double was = c->least_sq;
+		if (k > 0)
+			optim_scaled_of(c, &c->least_d, x);
+		local_run(c, alg, x, restart_limit(c, budget));
+		if (k > 0 && !(c->least_sq < (1 - 1e-3) * was))
+			break;
+	}
+	c->phase1 = 0;
+	c->ncache = c->next = 0;
+	before = c->evals - before;
+	if (c->least_viol <= FEAS_TOL && !c->stopped) {
+		optim_epi_widen(c, &c->least_d);
+		optim_scaled_of(c, &c->least_d, x);
+		local_run(c, alg, x, budget);
+	}
+	return before;
+}
+
 static int prepare(struct ctx *c, const struct design *start, nlopt_algorithm *alg, const char **why)
 {
 	int bounds_only;
@@ -366,6 +402,11 @@ static void finish(struct ctx *c, const struct design *start, double f0, struct 
 	optim_scaled_of(c, &out->best, x);
 	c->ncache = c->next = 0; /* (a cleared cache fills from its first entry) */
 	out->viol = optim_violation(c, x);
+	out->viol0 = out->viol;
+	/* the declared constraints' own violations (not the epigraphs') */
+	out->least = c->have_least && !c->have_best ? c->least_d : out->best;
+	out->least_viol = fmax(0, problem_violation(&out->least));
+	out->viol0 = fmax(0, problem_violation(start));
 	if (c->have_best && !c->stopped) {
 		struct kkt k;
 		out->kkt = optim_kkt(c, x, &k);
@@ -434,6 +475,7 @@ static int run(struct ctx *c, const struct design *start, struct optim_result *o
 	c->start = c->best_start;
 	if (o->explore)
 		out->explored = explore(c, alg, budget, f0);
+	out->phase1_evals = feasibility(c, alg, x0, budget);
 	if (o->polish)
 		out->optimality = polish(c, alg, budget, f0, &out->polishes);
 	if ((out->floor = at_floor(c, f0)) != 0)

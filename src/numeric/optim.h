@@ -41,6 +41,14 @@ struct optim_result {
 	int kkt_cons, kkt_bounds;
 	int starts, best_start; /* local runs made, and which found the result (1-based) */
 	struct design best;     /* the result (the start if nothing better) */
+	/* With no feasible design: the least infeasible one evaluated (the
+	 * smallest largest violation, within the bounds), the start's and its
+	 * largest violations, and the evaluations of the feasibility phase
+	 * (the sum of the squared violations minimised, bounds only), which
+	 * hands a feasible point it finds back to the method. */
+	struct design least;
+	double viol0, least_viol;
+	long phase1_evals;
 };
 
 void optim_opts_init(struct optim_opts *o);

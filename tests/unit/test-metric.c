@@ -178,7 +178,7 @@ static void check_subsets(void)
 static void check_constraint(void)
 {
 	struct design d;
-	struct constraint c = { { .kind = OPD_METRIC, .metric = MT_TOE_RANGE }, { .kind = OPD_NUMBER, .value = 0.05 }, 1 };
+	struct constraint c = { { .kind = OPD_METRIC, .metric = MT_TOE_RANGE }, { .kind = OPD_NUMBER, .value = 0.05 }, .less = 1 };
 	double m[MT_COUNT];
 
 	preset_load_wheel(&d, "peugeot405");

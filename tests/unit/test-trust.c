@@ -191,7 +191,7 @@ static void test_named(void)
 	struct optim_result *r;
 	double range0, dev0, range1, dev1, len0;
 
-	struct constraint ack = { { OPD_METRIC, 0, 0, 0, 0, 0 }, { OPD_NUMBER, 0, 0, 20, 0, 0 }, 0 };
+	struct constraint ack = { { OPD_METRIC, 0, 0, 0, 0, 0 }, { OPD_NUMBER, 0, 0, 20, 0, 0 }, .less = 0 };
 
 	trust_load(task("bump-peugeot"), d); /* with keep-tie-rod and a metric constraint */
 	d->prob.keep_tie_rod = 1;
@@ -257,7 +257,7 @@ static void metric_constraint_on(const char *name, int right)
 	struct design *d = xmalloc(sizeof *d);
 	struct optim_opts o;
 	struct optim_result *r;
-	struct constraint c = { { OPD_METRIC, 0, 0, 0, 0, 0 }, { OPD_NUMBER, 0, 0, 0.05, 0, 0 }, 1 };
+	struct constraint c = { { OPD_METRIC, 0, 0, 0, 0, 0 }, { OPD_NUMBER, 0, 0, 0.05, 0, 0 }, .less = 1 };
 	double range0, range, dev;
 
 	c.lhs.metric = metric_find("toe-range");
@@ -326,7 +326,7 @@ static void test_budget(void)
 static void test_undefined(void)
 {
 	struct design *d = xmalloc(sizeof *d);
-	struct constraint c = { { OPD_METRIC, 0, 0, 0, 0, 0 }, { OPD_NUMBER, 0, 0, 1, 0, 0 }, 1 };
+	struct constraint c = { { OPD_METRIC, 0, 0, 0, 0, 0 }, { OPD_NUMBER, 0, 0, 1, 0, 0 }, .less = 1 };
 	struct optim_opts o;
 	struct optim_result *r = xcalloc(1, sizeof *r);
 	const char *why = NULL;
