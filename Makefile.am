@@ -70,7 +70,7 @@ libcmd_a_SOURCES = \
 	src/cmd/save.c src/cmd/save.h src/cmd/script.c src/cmd/script.h src/cmd/serial.c \
 	src/cmd/serial.h src/cmd/session.c src/cmd/session.h src/cmd/statefile.c \
 	src/cmd/statefile.h src/cmd/strbuf.c src/cmd/strbuf.h src/cmd/study-plot.c \
-	src/cmd/study-plot.h src/cmd/textfile.c src/cmd/textfile.h
+	src/cmd/study-plot.h src/cmd/reader.c src/cmd/reader.h
 nodist_libcmd_a_SOURCES = src/cmd/presets-data.c src/cmd/paths.h
 
 # What links the layers below the front ends.
@@ -146,7 +146,7 @@ EXTRA_DIST = bootstrap presets/embed.sh README.md HACKING NEWS LICENSE .ci/run d
 check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost \
 	tests/unit/test-design-data tests/unit/test-dynamics tests/unit/test-equiv \
 	tests/unit/test-help tests/unit/test-metric tests/unit/test-optim \
-	tests/unit/test-ratio tests/unit/test-roundtrip tests/unit/test-sanity \
+	tests/unit/test-ratio tests/unit/test-reader tests/unit/test-roundtrip tests/unit/test-sanity \
 	tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
 	tests/unit/test-trust tests/unit/test-vehicle
 LDADD = $(LIB_LAYERS)
@@ -156,11 +156,11 @@ tests_unit_test_trust_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/bench
 SHELL_TESTS = tests/check-bad.sh tests/check-golden.sh tests/check.sh tests/compare.sh \
 	tests/constrain.sh tests/csv.sh tests/cycles.sh tests/design-data.sh \
 	tests/dynamics.sh tests/files.sh tests/fuzz.sh tests/install.sh tests/listing.sh \
-	tests/loop.sh tests/man.sh tests/plot.sh tests/readme.sh tests/reliability.sh \
+	tests/loop.sh tests/man.sh tests/one-reader.sh tests/plot.sh tests/readers.sh tests/readme.sh tests/reliability.sh \
 	tests/repl.sh tests/signals.sh tests/study.sh tests/topology.sh tests/tui.sh \
 	tests/verify.sh
 TESTS = $(check_PROGRAMS) $(SHELL_TESTS)
-EXTRA_DIST += $(SHELL_TESTS) tests/tap.sh tests/numdiff.awk tests/golden tests/bad \
+EXTRA_DIST += $(SHELL_TESTS) tests/tap.sh tests/numdiff.awk tests/one-reader.awk tests/golden tests/bad \
 	tests/fuzz .ci/readme-command tests/valgrind.sh docs/fuzzing.md
 
 # --- suites: fast and slow ---

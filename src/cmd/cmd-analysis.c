@@ -12,7 +12,7 @@
 #include "engine.h"
 #include "save.h"
 #include "points-csv.h"
-#include "textfile.h"
+#include "reader.h"
 
 
 int cmd_solve(struct session *s, int argc, char **argv)
@@ -250,13 +250,13 @@ static int append_stdout(struct session *s, const char *text)
 static int append_file(struct session *s, const char *path, const char *text, size_t len)
 {
 	size_t hl, ol, fl;
-	int missing, rc;
+	int rc;
 	const char *why, *rows = csv_rows(text, &hl);
-	char *old = textfile_read(path, &ol, &missing, &why);
+	char *old;
 	struct strbuf b;
 
-	if (!old && !missing)
-		return session_err(s, "cannot append to '%s': %s", path, why);
+	if (reader_slurp(s, path, READER_MAY_BE_ABSENT, &old, &ol) < 0)
+		return -1;
 	if (!old || ol == 0) {
 		free(old);
 		rc = save_atomic(path, text, len, &why);

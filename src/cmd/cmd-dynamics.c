@@ -6,7 +6,6 @@
  * export and plot, and prints a table of at most DYN_PRINT_ROWS samples
  * with a summary. */
 #include <ctype.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,6 +18,7 @@
 #include "dyn-run.h"
 #include "dyn-state.h"
 #include "handlers.h"
+#include "reader.h"
 #include "report.h"
 #include "engine.h"
 
@@ -86,15 +86,14 @@ static int csv_line(char *line, double *t, double *v)
 	return *(end + strspn(end, " \t,")) ? -1 : 1;
 }
 
-static int csv_add(struct session *s, struct dyn_run *r, size_t *cap, const char *path, long ln,
-                   double t, double v)
+static int csv_add(struct session *s, struct dyn_run *r, size_t *cap, double t, double v)
 {
 	if (r->in.n >= DYN_MAX_TABLE)
-		return session_err(s, "%s:%ld: more than %d samples", path, ln, DYN_MAX_TABLE);
+		return session_err(s, "more than %d samples", DYN_MAX_TABLE);
 	if (t < 0 || (r->in.n && !(t > r->tab_t[r->in.n - 1])))
-		return session_err(s, "%s:%ld: times must start at 0 or later and increase", path, ln);
+		return session_err(s, "times must start at 0 or later and increase");
 	if (fabs(v) > 3600)
-		return session_err(s, "%s:%ld: angle %g is beyond +-3600 deg", path, ln, v);
+		return session_err(s, "angle %g is beyond +-3600 deg", v);
 	if (r->in.n == *cap) {
 		*cap = *cap ? 2 * *cap : 256;
 		r->tab_t = xrealloc(r->tab_t, *cap * sizeof *r->tab_t);
@@ -105,35 +104,32 @@ static int csv_add(struct session *s, struct dyn_run *r, size_t *cap, const char
 	return 0;
 }
 
-/* A time series: lines "TIME,DEG" (s, deg), a header line and '#' comments allowed. */
+/* A time series: lines "TIME,DEG" (s, deg), a header line and '#'
+ * comments allowed; read by the checked reader, whose location puts
+ * FILE:LINE: before each error. */
 static int read_series(struct session *s, const char *path, struct dyn_run *r)
 {
-	FILE *f = fopen(path, "r");
-	char line[512];
-	long ln = 0;
+	struct reader rd;
 	size_t cap = 0;
-	int rc = 0;
+	char *line;
+	int rc = 0, got;
 
-	if (!f)
-		return session_err(s, "cannot read '%.200s': %s", path, strerror(errno));
-	while (rc == 0 && fgets(line, sizeof line, f)) {
+	if (reader_open(&rd, s, path, 0) < 0)
+		return -1;
+	while (rc == 0 && (got = reader_line(&rd, &line)) != 0) {
 		double t, v;
 		int k;
-		ln++;
-		if (s->interrupted) {
-			rc = session_err(s, "interrupted");
-			break;
-		}
-		if ((k = csv_line(line, &t, &v)) < 0)
-			rc = session_err(s, "%s:%ld: expected TIME,DEG (two numbers)", path, ln);
+		if (got < 0)
+			rc = -1;
+		else if ((k = csv_line(line, &t, &v)) < 0)
+			rc = session_err(s, "expected TIME,DEG (two numbers)");
 		else if (k > 0)
-			rc = csv_add(s, r, &cap, path, ln, t, v);
+			rc = csv_add(s, r, &cap, t, v);
 	}
-	if (rc == 0 && ferror(f))
-		rc = session_err(s, "cannot read '%.200s'", path);
-	fclose(f);
+	if (reader_close(&rd) < 0)
+		rc = -1;
 	if (rc == 0 && r->in.n < 2)
-		rc = session_err(s, "%s: a time series needs at least two samples", path);
+		rc = session_err(s, "'%s': a time series needs at least two samples", path);
 	r->in.t = r->tab_t;
 	r->in.v = r->tab_v;
 	return rc;

@@ -4,7 +4,8 @@
  * The format is one header line, name,x,y,z, then one row per point: its
  * name (geom_point_list: A B C C0 D E F G B0 P L L0 K S S0) and coordinates in mm, in the hard-point
  * frame.  Blank lines and lines starting with # are skipped, CR LF line
- * ends and spaces around fields are allowed.  An import checks every row
+ * ends, a UTF-8 byte-order mark (the reader drops both) and spaces around
+ * fields are allowed.  An import checks every row
  * before it sets any point. */
 #include <string.h>
 #include <strings.h>
@@ -13,7 +14,7 @@
 #include "cmd.h"
 #include "handlers.h"
 #include "points-csv.h"
-#include "textfile.h"
+#include "reader.h"
 
 void points_csv(const struct geom *g, struct strbuf *b)
 {
@@ -72,59 +73,60 @@ static int parse_row(struct session *s, char *line, struct row *r, const int *se
 	       arg_number(s, "z", f[3], &r->v.z) ? -1 : 0;
 }
 
-/* Read every row of text into rows (at most one per point). */
-static int parse_points(struct session *s, char *text, struct row *rows, int *n)
+/* One line of the file: the header first, then a row; blank lines and
+ * comments skipped.  0, or -1 after an error. */
+static int parse_line(struct session *s, char *line, int *header, struct row *rows, int *n, int *seen)
 {
-	int seen[PT_COUNT] = { 0 }, header = 0;
+	char *t = line + strspn(line, " \t\r");
+
+	if (!*t || *t == '#')
+		return 0;
+	if (!*header) {
+		char *f[4];
+		int k = fields(line, f, 4);
+		if (k != 4 || strcasecmp(f[0], "name") || strcasecmp(f[1], "x") ||
+		    strcasecmp(f[2], "y") || strcasecmp(f[3], "z"))
+			return session_err(s, "expected the header line '" POINTS_CSV_HEADER "'");
+		*header = 1;
+		return 0;
+	}
+	if (parse_row(s, line, &rows[*n], seen) < 0)
+		return -1;
+	seen[rows[*n].pt] = (int)s->loc->line;
+	(*n)++;
+	return 0;
+}
+
+/* Read every row of the file into rows (at most one per point). */
+static int parse_points(struct session *s, struct reader *r, struct row *rows, int *n)
+{
+	int seen[PT_COUNT] = { 0 }, header = 0, got;
+	char *line;
 
 	*n = 0;
-	for (char *p = text; *p; s->loc->line++) {
-		char *nl = strchr(p, '\n'), *line = p, *t;
-		if (nl)
-			*nl = '\0';
-		p = nl ? nl + 1 : p + strlen(p);
-		for (t = line; *t == ' ' || *t == '\t' || *t == '\r'; t++)
-			;
-		if (!*t || *t == '#')
-			continue;
-		if (!header) {
-			char *f[4];
-			int k = fields(line, f, 4);
-			if (k != 4 || strcasecmp(f[0], "name") || strcasecmp(f[1], "x") ||
-			    strcasecmp(f[2], "y") || strcasecmp(f[3], "z"))
-				return session_err(s, "expected the header line '" POINTS_CSV_HEADER "'");
-			header = 1;
-			continue;
-		}
-		if (parse_row(s, line, &rows[*n], seen) < 0)
+	while ((got = reader_line(r, &line)) > 0)
+		if (parse_line(s, line, &header, rows, n, seen) < 0)
 			return -1;
-		seen[rows[*n].pt] = (int)s->loc->line;
-		(*n)++;
-	}
-	if (*n == 0)
+	if (got < 0)
+		return -1;
+	if (*n == 0) /* at the last line read: the header, or what ends the file */
 		return session_err(s, "no points in the file (after its header '" POINTS_CSV_HEADER "')");
 	return 0;
 }
 
 int cmd_import(struct session *s, int argc, char **argv)
 {
-	struct script_loc loc = { argv[2], 1, s->loc }, *saved = s->loc;
 	struct row rows[PT_COUNT];
-	const char *why;
-	size_t len;
-	int missing, n, rc;
-	char *text;
+	struct reader r;
+	int n, rc;
 
 	(void)argc;
 	if (strcasecmp(argv[1], "points") != 0)
 		return session_err(s, "expected 'points', got '%.40s'; usage: import points FILE", argv[1]);
-	if (!(text = textfile_read(argv[2], &len, &missing, &why)))
-		return session_err(s, "cannot read '%s': %s", argv[2], why);
-	s->loc = &loc;
-	rc = parse_points(s, text, rows, &n);
-	s->loc = saved;
-	free(text);
-	if (rc < 0)
+	if (reader_open(&r, s, argv[2], 0) < 0)
+		return -1;
+	rc = parse_points(s, &r, rows, &n);
+	if (reader_close(&r) < 0 || rc < 0)
 		return -1;
 	for (int i = 0; i < n; i++)
 		geom_set_point(&s->d.g, rows[i].pt, rows[i].v);

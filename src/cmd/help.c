@@ -13,7 +13,7 @@
 #include "cmd.h"
 #include "handlers.h"
 #include "strbuf.h"
-#include "textfile.h"
+#include "reader.h"
 
 #include "paths.h" /* HP_PKGDATADIR, HP_SRCDIR, HP_BUILDDIR (Makefile.am) */
 
@@ -60,20 +60,18 @@ static int valid_topic(const char *name)
 	return 1;
 }
 
-static FILE *open_topic(const char *name)
+/* The text of topic name in *text (to free()): 1; 0 when there is no
+ * such topic; -1 after an error (a topic file that is not a regular
+ * file, too long a line ...). */
+static int topic_text(struct session *s, const char *name, char **text)
 {
 	char path[PATH_MAX];
-	if (!valid_topic(name))
-		return NULL;
-	snprintf(path, sizeof path, "%s/%s.txt", help_dir(), name);
-	return fopen(path, "r");
-}
+	size_t len;
 
-static void print_file(struct session *s, FILE *f)
-{
-	char line[1024];
-	while (fgets(line, sizeof line, f))
-		session_out(s, "%s", line);
+	*text = NULL;
+	if (!valid_topic(name) || snprintf(path, sizeof path, "%s/%s.txt", help_dir(), name) >= (int)sizeof path)
+		return 0;
+	return reader_slurp(s, path, READER_MAY_BE_ABSENT | READER_PROGRAM_DATA, text, &len);
 }
 
 static int is_command_topic(const char *name)
@@ -128,20 +126,6 @@ static int list_topics(struct session *s)
 	return 0;
 }
 
-/* The text of topic name (to free()), or NULL. */
-static char *topic_text(const char *name)
-{
-	char path[PATH_MAX];
-	const char *why;
-	size_t len;
-	int missing;
-
-	if (!valid_topic(name))
-		return NULL;
-	snprintf(path, sizeof path, "%s/%s.txt", help_dir(), name);
-	return textfile_read(path, &len, &missing, &why);
-}
-
 /* text with each run of white space (line breaks too) as one space, in
  * out; at[i] is where out[i] came from in text. */
 static void squeeze(const char *text, char *out, size_t *at)
@@ -193,9 +177,11 @@ static int search_topics(struct session *s, const char *word)
 		return session_err(s, "no help topics found in %s (set HARDPOINT_DATADIR to the directory "
 		                   "that holds help/)", help_dir());
 	for (int i = 0; i < k; i++) {
-		char *text = topic_text(names[i]);
+		char *text;
 		const char *line;
 		size_t len;
+		if (topic_text(s, names[i], &text) < 0)
+			return -1;
 		if (text && (line = find_phrase(text, word, &len)) != NULL) {
 			session_out(s, "%-14s %.*s\n", names[i], (int)len, line);
 			hits++;
@@ -212,16 +198,18 @@ static int show_topic(struct session *s, const char *word)
 	int amb;
 	const struct cmd *c = cmd_find(word, &amb);
 	const char *name = c ? c->name : word;
-	FILE *f = open_topic(name);
+	char *text;
+	int rc = topic_text(s, name, &text);
 
-	if (!f && !c)
+	if (rc < 0)
+		return -1;
+	if (rc == 0 && !c)
 		return session_err(s, "no help topic '%.40s' (type 'help' for the list)", word);
-	if (!f) {
+	if (rc == 0)
 		session_out(s, "%s\n    %s\n", c->usage, c->summary);
-		return 0;
-	}
-	print_file(s, f);
-	fclose(f);
+	else
+		session_out(s, "%s", text);
+	free(text);
 	return 0;
 }
 

@@ -74,9 +74,9 @@ static int is_for(const struct item *it)
 	return it->kind == ITEM_CMD && it->argc > 0 && strcasecmp(it->argv[0], "for") == 0;
 }
 
-static int add_brace(struct prog *p, int open, long line, const char **why)
+static int add_brace(struct prog *p, int opening, long line, const char **why)
 {
-	if (open) {
+	if (opening) {
 		if (p->n == 0 || !is_for(&p->it[p->n - 1])) {
 			*why = "'{' must follow 'for VAR in WORD...' or 'for VAR = FROM TO STEP'";
 			return -1;
@@ -87,7 +87,7 @@ static int add_brace(struct prog *p, int open, long line, const char **why)
 			*why = msg;
 			return -1;
 		}
-		p->open[p->depth++] = p->n;
+		p->unclosed[p->depth++] = p->n;
 		push(p, ITEM_OPEN, line);
 		return 0;
 	}
@@ -95,7 +95,7 @@ static int add_brace(struct prog *p, int open, long line, const char **why)
 		*why = "'}' without a 'for ... {' to close";
 		return -1;
 	}
-	p->it[p->open[--p->depth]].match = p->n;
+	p->it[p->unclosed[--p->depth]].match = p->n;
 	push(p, ITEM_CLOSE, line);
 	return 0;
 }

@@ -37,7 +37,7 @@ struct item {
 struct prog {
 	struct item *it;
 	size_t n, cap;
-	size_t open[LOOP_MAX_DEPTH + 1]; /* indices of the unclosed ITEM_OPENs */
+	size_t unclosed[LOOP_MAX_DEPTH + 1]; /* indices of the unclosed ITEM_OPENs */
 	int depth;
 };
 

@@ -165,14 +165,12 @@ static void sync_dir(const char *dir)
 	}
 }
 
-/* The mode of the file replaced, or the umask's for a new one. */
-static mode_t new_mode(const char *target)
+/* The mode of the file replaced, else fresh. */
+static mode_t new_mode(const char *target, mode_t fresh)
 {
 	struct stat st;
-	mode_t um = umask(0);
 
-	umask(um);
-	return stat(target, &st) == 0 ? (st.st_mode & 07777) : (0666 & ~um);
+	return stat(target, &st) == 0 ? (st.st_mode & 07777) : fresh;
 }
 
 /* dir/stem.tmp.XXXXXX with fresh random letters in the X's. */
@@ -244,6 +242,14 @@ static int open_temp(const char *dir, const char *name, mode_t mode, char *tmp, 
 
 int save_atomic(const char *path, const char *text, size_t len, const char **why)
 {
+	mode_t um = umask(0);
+
+	umask(um);
+	return save_atomic_mode(path, text, len, 0666 & ~um, why);
+}
+
+int save_atomic_mode(const char *path, const char *text, size_t len, unsigned fresh, const char **why)
+{
 	char *target = resolve(path), *dir, tmp[PATH_MAX + NAME_MAX + 2] = "";
 	const char *name, *no;
 	int fd, named, err = 0;
@@ -261,7 +267,7 @@ int save_atomic(const char *path, const char *text, size_t len, const char **why
 	dir = dir_of(target);
 	name = name_of(target);
 	clean_stale(dir, name);
-	mode = new_mode(target);
+	mode = new_mode(target, (mode_t)fresh);
 	if ((fd = open_temp(dir, name, mode, tmp, sizeof tmp, &named)) < 0) {
 		err = errno;
 	} else {

@@ -18,5 +18,9 @@
 
 /* Returns 0, or -1 with a one-phrase reason in *why (static storage). */
 int save_atomic(const char *path, const char *text, size_t len, const char **why);
+/* The same, a new file with mode new_mode (save_atomic: 0666 less the
+ * umask); a file replaced keeps its mode. */
+int save_atomic_mode(const char *path, const char *text, size_t len, unsigned new_mode,
+                     const char **why);
 
 #endif

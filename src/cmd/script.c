@@ -1,22 +1,20 @@
 /* script.c - line-by-line execution of command files.
  *
- * Only regular files are run (a directory, FIFO or device is refused
- * before anything is read), at most limits.read_bytes of any file or
- * stream, and Ctrl-C stops the reading between lines and within long
- * ones. */
+ * The lines come from the checked reader (reader.h): regular files only,
+ * at most limits.read_bytes of any file or stream, whole lines, Ctrl-C
+ * between lines and within long ones. */
 #include "script.h"
 
-#include <errno.h>
-#include <fcntl.h>
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "cmd.h"
 #include "loop.h"
+#include "reader.h"
 #include "engine.h"
+
+_Static_assert(READER_MAX_LINE == CMD_MAX_LINE, "a command file's line is a command line");
 
 /* Files being run, innermost last: catches source loops. */
 static char *open_files[SCRIPT_MAX_DEPTH];
@@ -42,78 +40,40 @@ static int run_one(struct session *s, struct prog *p, struct script_loc *loc, co
 	return rc;
 }
 
-enum got { GOT_EOF, GOT_LINE, GOT_LONG, GOT_NUL, GOT_BIG, GOT_INTR };
-
-/* Read one line into buf; *left counts down the bytes the stream may still
- * give.  A line longer than the buffer is skipped to its end. */
-static enum got read_line(struct session *s, FILE *f, char *buf, size_t size, long long *left)
+/* Run the lines of r; 0, or -1 after the first error (after the last
+ * with keep_going). */
+static int run_reader(struct session *s, struct reader *r)
 {
-	size_t n = 0;
-	int c, nul = 0;
+	struct prog p;
+	char *line;
+	int got, rc = 0;
 
-	while ((c = getc(f)) != EOF && c != '\n') {
-		if (--*left < 0)
-			return GOT_BIG;
-		if ((n & 0xffff) == 0xffff && session_interrupted(s))
-			return GOT_INTR;
-		if (c == 0)
-			nul = 1;
-		if (n < size - 1)
-			buf[n] = (char)c;
-		n++;
+	prog_init(&p);
+	while (!s->quit && (got = reader_line(r, &line)) != 0) {
+		s->loc = &r->loc;
+		if ((got < 0 ? -1 : run_one(s, &p, &r->loc, line)) != 0) {
+			rc = -1;
+			if (!session_keep_going(s) || !reader_more(r))
+				break;
+		}
 	}
-	if (c == '\n' && --*left < 0)
-		return GOT_BIG;
-	if (c == EOF && n == 0)
-		return GOT_EOF;
-	buf[n < size - 1 ? n : size - 1] = '\0';
-	if (n > size - 2)
-		return GOT_LONG;
-	return nul ? GOT_NUL : GOT_LINE;
-}
-
-/* The error for a line that is not run, or 0 to run it. */
-static int bad_line(struct session *s, enum got got)
-{
-	switch (got) {
-	case GOT_LONG: return session_err(s, "line longer than %d bytes", CMD_MAX_LINE);
-	case GOT_NUL: return session_err(s, "non-text byte 0x00 in the line");
-	case GOT_BIG: return session_err(s, "more than %lld bytes of commands; stopped reading",
-	                                 s->limits.read_bytes);
-	case GOT_INTR: return session_err(s, "interrupted");
-	default: return 0;
+	s->loc = &r->loc;
+	if (p.depth > 0 && (rc == 0 || session_keep_going(s)) && !s->quit) {
+		r->loc.line = p.it[p.unclosed[0] - 1].line;
+		rc = session_err(s, "this 'for' has no closing '}' before the end of %s", r->loc.file);
 	}
+	prog_free(&p);
+	return rc;
 }
 
 int script_run_stream(struct session *s, FILE *f, const char *name)
 {
-	struct script_loc loc = { name, 0, s->loc };
-	struct script_loc *saved = s->loc;
-	char buf[CMD_MAX_LINE + 2];
-	long long left = s->limits.read_bytes;
-	struct prog p;
-	enum got got;
-	int rc = 0;
+	struct reader r;
+	int rc;
 
-	prog_init(&p);
-	while (!s->quit && (got = read_line(s, f, buf, sizeof buf, &left)) != GOT_EOF) {
-		int r;
-		loc.line++;
-		s->loc = &loc;
-		r = got == GOT_LINE ? run_one(s, &p, &loc, buf) : bad_line(s, got);
-		if (r != 0) {
-			rc = -1;
-			if (!session_keep_going(s) || got == GOT_BIG || got == GOT_INTR)
-				break;
-		}
-	}
-	if (p.depth > 0 && (rc == 0 || session_keep_going(s)) && !s->quit) {
-		loc.line = p.it[p.open[0] - 1].line;
-		rc = session_err(s, "this 'for' has no closing '}' before the end of %s", name);
-	}
-	prog_free(&p);
-	s->loc = saved;
-	return rc;
+	reader_stream(&r, s, f, name);
+	rc = run_reader(s, &r);
+	return reader_close(&r) < 0 ? -1 : rc;
 }
 
 static int already_open(const char *real)
@@ -124,78 +84,37 @@ static int already_open(const char *real)
 	return 0;
 }
 
-/* A regular file of at most limits.read_bytes, opened for reading; NULL
- * after an error.  O_NONBLOCK keeps the open of a FIFO from waiting for a
- * writer; it is cleared once the file is known to be regular. */
-static FILE *open_regular(struct session *s, const char *path)
-{
-	struct stat st;
-	int fd;
-	FILE *f;
-
-	if (session_check_path(s, path) < 0)
-		return NULL;
-	if ((fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)) < 0) {
-		session_err(s, "cannot open '%s': %s", path, strerror(errno));
-		return NULL;
-	}
-	if (fstat(fd, &st) < 0) {
-		session_err(s, "cannot read '%s': %s", path, strerror(errno));
-		close(fd);
-		return NULL;
-	}
-	if (!S_ISREG(st.st_mode) || st.st_size > s->limits.read_bytes) {
-		close(fd);
-		if (S_ISREG(st.st_mode))
-			session_err(s, "cannot read '%s': larger than %lld bytes", path, s->limits.read_bytes);
-		else
-			session_err(s, "cannot read '%s': %s", path,
-			            S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file");
-		return NULL;
-	}
-	if (fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK) < 0 || !(f = fdopen(fd, "r"))) {
-		session_err(s, "cannot read '%s': %s", path, strerror(errno));
-		close(fd);
-		return NULL;
-	}
-	return f;
-}
-
 int script_run_file(struct session *s, const char *path)
 {
+	struct reader r;
 	char *real;
-	FILE *f;
 	int rc;
 
 	if (nopen >= SCRIPT_MAX_DEPTH)
 		return session_err(s, "command files nested more than %d deep", SCRIPT_MAX_DEPTH);
-	if (!(f = open_regular(s, path)))
+	if (reader_open(&r, s, path, 0) < 0)
 		return -1;
 	real = realpath(path, NULL);
 	if (!real)
 		real = xstrdup(path);
 	if (already_open(real)) {
-		fclose(f);
+		reader_close(&r);
 		free(real);
 		return session_err(s, "'%s' sources itself (a source loop)", path);
 	}
 	open_files[nopen++] = real;
-	rc = script_run_stream(s, f, path);
-	if (rc == 0 && ferror(f))
-		rc = session_err(s, "cannot read '%s': %s", path, strerror(errno));
+	rc = run_reader(s, &r);
 	free(open_files[--nopen]);
-	fclose(f);
-	return rc;
+	return reader_close(&r) < 0 ? -1 : rc;
 }
 
 int script_run_text(struct session *s, const char *text, const char *name)
 {
-	FILE *f = fmemopen((void *)text, strlen(text), "r");
+	struct reader r;
 	int rc;
 
-	if (!f)
-		return session_err(s, "cannot read %s", name);
-	rc = script_run_stream(s, f, name);
-	fclose(f);
-	return rc;
+	if (reader_memory(&r, s, text, strlen(text), name) < 0)
+		return -1;
+	rc = run_reader(s, &r);
+	return reader_close(&r) < 0 ? -1 : rc;
 }

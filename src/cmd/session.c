@@ -107,7 +107,10 @@ static void add_location(struct session *s, struct strbuf *b)
 	const struct script_loc *l = s->loc;
 	if (!l || !l->file)
 		return;
-	sb_printf(b, "%s:%ld: ", l->file, l->line);
+	if (l->line > 0)
+		sb_printf(b, "%s:%ld: ", l->file, l->line);
+	else /* about the file, before any line of it */
+		sb_printf(b, "%s: ", l->file);
 }
 
 static void add_sources(struct session *s, struct strbuf *b)
@@ -130,6 +133,45 @@ static void add_loops(const struct loop_frame *l, struct strbuf *b, int inner)
 	sb_printf(b, "%s = %s (%zu of %zu)%s", l->name, l->value, l->i, l->n, inner ? ": " : ", ");
 }
 
+static int is_control(const unsigned char *p, size_t i, size_t n)
+{
+	return (p[i] < 0x20 && i + 1 < n) || p[i] == 0x7f ||
+	       (p[i] == 0xc2 && i + 1 < n && p[i + 1] >= 0x80 && p[i + 1] < 0xa0);
+}
+
+/* Send one line of error text: the control bytes in it (ESC, BEL, CR,
+ * a newline inside it, DEL, and C1 controls written in UTF-8), which a
+ * file's contents may bring into a message and which could retitle or
+ * reprogram a terminal, go as \xHH. */
+static void send_err(struct session *s, const struct strbuf *b)
+{
+	const unsigned char *p = (const unsigned char *)sb_str(b);
+	size_t n = strlen((const char *)p), i = 0;
+	struct strbuf e;
+
+	while (i < n && !is_control(p, i, n))
+		i++;
+	if (i == n) {
+		if (s->sink.err)
+			s->sink.err(s->sink.ctx, sb_str(b));
+		return;
+	}
+	sb_init(&e);
+	sb_printf(&e, "%.*s", (int)i, (const char *)p);
+	for (; i < n; i++) {
+		char c[2] = { (char)p[i], 0 };
+		if (p[i] == 0xc2 && is_control(p, i, n))
+			sb_printf(&e, "\\xc2\\x%02x", p[++i]);
+		else if (is_control(p, i, n))
+			sb_printf(&e, "\\x%02x", p[i]);
+		else
+			sb_add(&e, c);
+	}
+	if (s->sink.err)
+		s->sink.err(s->sink.ctx, sb_str(&e));
+	sb_free(&e);
+}
+
 int session_err(struct session *s, const char *fmt, ...)
 {
 	struct strbuf b;
@@ -147,8 +189,7 @@ int session_err(struct session *s, const char *fmt, ...)
 		sb_printf(&b, " (see 'help %s')", s->cmd);
 	add_sources(s, &b);
 	sb_add(&b, "\n");
-	if (s->sink.err)
-		s->sink.err(s->sink.ctx, sb_str(&b));
+	send_err(s, &b);
 	sb_free(&b);
 	return -1;
 }
@@ -166,8 +207,7 @@ void session_warn(struct session *s, const char *fmt, ...)
 	va_end(ap);
 	add_sources(s, &b);
 	sb_add(&b, "\n");
-	if (s->sink.err)
-		s->sink.err(s->sink.ctx, sb_str(&b));
+	send_err(s, &b);
 	sb_free(&b);
 }
 

@@ -35,7 +35,10 @@
 #include "help.h"
 #include "param.h"
 #include "preset.h"
+#include "reader.h"
+#include "save.h"
 #include "statefile.h"
+#include "strbuf.h"
 
 #define HISTORY_MAX 1000
 #define QUIT_QUESTION "The design has unsaved changes. Quit anyway? [y/N] "
@@ -284,9 +287,13 @@ static int history_regular(const char *path)
 	return stat(path, &st) != 0 || S_ISREG(st.st_mode);
 }
 
-static void history_load(void)
+/* The lines of the history file, through the checked reader; a line it
+ * refuses (too long) is skipped with its one-line error. */
+static void history_load(struct session *s)
 {
-	int rc;
+	struct reader r;
+	char *line;
+	int got;
 
 	using_history();
 	stifle_history(HISTORY_MAX);
@@ -295,26 +302,46 @@ static void history_load(void)
 		hist_path[0] = '\0';
 		return;
 	}
-	if ((rc = read_history(hist_path)) != 0 && rc != ENOENT)
-		fprintf(stderr, "hardpoint: cannot read the history file %s: %s\n", hist_path, strerror(rc));
+	if (reader_open(&r, s, hist_path, READER_MAY_BE_ABSENT | READER_PROGRAM_DATA) <= 0)
+		return;
+	while ((got = reader_line(&r, &line)) != 0)
+		if (got > 0)
+			add_history(line);
+		else if (!reader_more(&r))
+			break;
+	reader_close(&r);
 }
 
-/* Append this session's lines (other sessions may have appended theirs
- * meanwhile), then cut the file to the last HISTORY_MAX lines. */
-static void history_save(void)
+/* The file's lines (other sessions may have added theirs meanwhile), then
+ * this session's, cut to the last HISTORY_MAX, replace the file at once
+ * (a new one private, mode 0600). */
+static void history_save(struct session *s)
 {
-	int n = hist_added < history_length ? hist_added : history_length, rc;
+	int n = hist_added < history_length ? hist_added : history_length;
+	struct strbuf b;
+	const char *why, *keep;
+	char *old = NULL;
+	size_t len, lines = 0;
 
 	if (!hist_path[0] || n == 0)
 		return;
-	if (access(hist_path, F_OK) == 0)
-		rc = append_history(n, hist_path);
-	else
-		rc = write_history(hist_path);
-	if (rc == 0)
-		rc = history_truncate_file(hist_path, HISTORY_MAX);
-	if (rc != 0)
-		fprintf(stderr, "hardpoint: cannot save the history to %s: %s\n", hist_path, strerror(rc));
+	if (reader_slurp(s, hist_path, READER_MAY_BE_ABSENT | READER_PROGRAM_DATA, &old, &len) < 0)
+		return;
+	sb_init(&b);
+	sb_add(&b, old ? old : "");
+	free(old);
+	for (int i = history_length - n; i < history_length; i++) {
+		HIST_ENTRY *e = history_get(history_base + i);
+		sb_printf(&b, "%s\n", e ? e->line : "");
+	}
+	for (const char *p = sb_str(&b); *p; p++)
+		lines += *p == '\n';
+	keep = sb_str(&b);
+	for (; lines > HISTORY_MAX; lines--)
+		keep = strchr(keep, '\n') + 1;
+	if (save_atomic_mode(hist_path, keep, strlen(keep), 0600, &why) != 0)
+		fprintf(stderr, "hardpoint: cannot save the history to %s: %s\n", hist_path, why);
+	sb_free(&b);
 }
 
 /* Remember a line unless it is blank or repeats the one before. */
@@ -542,17 +569,17 @@ static void repl_setup(struct session *s)
 	rl_completer_word_break_characters = " \t\n;";
 	rl_completer_quote_characters = "\"'";
 	rl_filename_quote_characters = " \t;#\"'";
-	history_load();
+	history_load(s);
 	signals_install(s);
 	s->interactive = 1;
 	s->sink = (struct sink){ .out = out_stdout, .err = err_stderr, .confirm = confirm,
 	                         .progress = progress };
 }
 
-static void repl_teardown(void)
+static void repl_teardown(struct session *s)
 {
 	signals_restore();
-	history_save();
+	history_save(s);
 	clear_history();
 	fflush(stdout);
 }
@@ -590,6 +617,6 @@ int repl_run(struct session *s, int quiet)
 	}
 	if (got_sighup)
 		recover_hung_up(s);
-	repl_teardown();
+	repl_teardown(s);
 	return 0;
 }
