@@ -51,7 +51,7 @@ libnumeric_a_SOURCES = \
 libcmd_a_CPPFLAGS = -D_GNU_SOURCE $(CMD_INC)
 libcmd_a_CFLAGS = $(AM_CFLAGS)
 libcmd_a_SOURCES = \
-	src/cmd/cmd-analysis.c src/cmd/cmd-args.c src/cmd/cmd-check.c src/cmd/cmd-check.h \
+	src/cmd/append.c src/cmd/append.h src/cmd/cmd-analysis.c src/cmd/cmd-args.c src/cmd/cmd-check.c src/cmd/cmd-check.h \
 	src/cmd/cmd-cost.c src/cmd/cmd-design.c src/cmd/cmd-dynamics.c src/cmd/cmd-file.c \
 	src/cmd/cmd-metric.c src/cmd/cmd-optim.c src/cmd/cmd-plot-req.c src/cmd/cmd-plot-req.h \
 	src/cmd/cmd-plot.c src/cmd/cmd-points.c src/cmd/cmd-session.c src/cmd/cmd-show.c \
@@ -153,7 +153,7 @@ LDADD = $(LIB_LAYERS)
 noinst_HEADERS = tests/unit/tap.h tests/unit/preset-load.h
 tests_unit_test_trust_SOURCES = tests/unit/test-trust.c bench/trust-tasks.h bench/trust-tasks.c
 tests_unit_test_trust_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/bench
-SHELL_TESTS = tests/check-bad.sh tests/check-golden.sh tests/check.sh tests/compare.sh \
+SHELL_TESTS = tests/append.sh tests/check-bad.sh tests/check-golden.sh tests/check.sh tests/compare.sh \
 	tests/constrain.sh tests/csv.sh tests/cycles.sh tests/design-data.sh \
 	tests/dynamics.sh tests/files.sh tests/fuzz.sh tests/install.sh tests/listing.sh \
 	tests/loop.sh tests/man.sh tests/one-reader.sh tests/plot.sh tests/readers.sh tests/readme.sh tests/reliability.sh \

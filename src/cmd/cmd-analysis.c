@@ -12,7 +12,7 @@
 #include "engine.h"
 #include "save.h"
 #include "points-csv.h"
-#include "reader.h"
+#include "append.h"
 
 
 int cmd_solve(struct session *s, int argc, char **argv)
@@ -165,6 +165,8 @@ static int export_points(struct session *s, int argc, char **argv)
 	points_csv(&s->d.g, &b);
 	if (strcmp(argv[2], "-") == 0)
 		session_data(s, sb_str(&b));
+	else if (session_check_path(s, argv[2]) < 0)
+		rc = -1;
 	else if (save_atomic(argv[2], sb_str(&b), b.n, &why) != 0)
 		rc = session_err(s, "cannot write '%s': %s", argv[2], why);
 	sb_free(&b);
@@ -245,40 +247,6 @@ static int append_stdout(struct session *s, const char *text)
 	return 0;
 }
 
-/* Append to FILE: the header if it is new or empty, else the rows after
- * its header, which must be this one. */
-static int append_file(struct session *s, const char *path, const char *text, size_t len)
-{
-	size_t hl, ol, fl;
-	int rc;
-	const char *why, *rows = csv_rows(text, &hl);
-	char *old;
-	struct strbuf b;
-
-	if (reader_slurp(s, path, READER_MAY_BE_ABSENT, &old, &ol) < 0)
-		return -1;
-	if (!old || ol == 0) {
-		free(old);
-		rc = save_atomic(path, text, len, &why);
-		return rc ? session_err(s, "cannot write '%s': %s", path, why) : 0;
-	}
-	fl = strcspn(old, "\n");
-	if (fl != hl || strncmp(old, text, hl) != 0) {
-		free(old);
-		return session_err(s, "'%s' has other columns (its first line is not this table's header); "
-		                   "not appended", path);
-	}
-	sb_init(&b);
-	sb_add(&b, old);
-	if (old[ol - 1] != '\n')
-		sb_add(&b, "\n");
-	sb_add(&b, rows);
-	free(old);
-	rc = save_atomic(path, sb_str(&b), b.n, &why);
-	sb_free(&b);
-	return rc ? session_err(s, "cannot write '%s': %s", path, why) : 0;
-}
-
 int cmd_export(struct session *s, int argc, char **argv)
 {
 	struct strbuf b;
@@ -300,7 +268,7 @@ int cmd_export(struct session *s, int argc, char **argv)
 	else if (session_check_path(s, argv[2]) < 0)
 		rc = -1;
 	else if (append)
-		rc = append_file(s, argv[2], sb_str(&b), b.n);
+		rc = csv_append(s, argv[2], sb_str(&b));
 	else if (save_atomic(argv[2], sb_str(&b), b.n, &why) != 0)
 		rc = session_err(s, "cannot write '%s': %s", argv[2], why);
 	sb_free(&b);

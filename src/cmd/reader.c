@@ -19,7 +19,7 @@ static void start(struct reader *r, struct session *s, FILE *f, const char *name
 	r->s = s;
 	r->f = f;
 	r->own = own;
-	r->stop = r->failed = 0;
+	r->stop = r->failed = r->crlf = 0;
 	r->left = s->limits.read_bytes;
 	r->loc = (struct script_loc){ name, 0, s->loc };
 	r->saved = s->loc;
@@ -50,7 +50,7 @@ static FILE *open_checked(struct session *s, const char *path, int flags, int *a
 	} else if (!S_ISREG(st.st_mode)) {
 		session_err(s, "cannot read '%s': %s", path,
 		            S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file");
-	} else if (st.st_size > s->limits.read_bytes) {
+	} else if (st.st_size > s->limits.read_bytes && !(flags & READER_ANY_SIZE)) {
 		session_err(s, "cannot read '%s': larger than %lld bytes", path, s->limits.read_bytes);
 	} else if (fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK) < 0 || !(f = fdopen(fd, "r"))) {
 		session_err(s, "cannot read '%s': %s", path, strerror(errno));
@@ -150,8 +150,8 @@ int reader_line(struct reader *r, char **line)
 	r->loc.line++;
 	if (session_interrupted(r->s)) /* at the line that is not run */
 		return fail(r, 1, "interrupted");
-	if (n > 0 && n <= READER_MAX_LINE + 1 && r->buf[n - 1] == '\r')
-		n--; /* CR LF */
+	r->crlf = n > 0 && n <= READER_MAX_LINE + 1 && r->buf[n - 1] == '\r';
+	n -= (size_t)r->crlf;
 	if (n > READER_MAX_LINE) {
 		char why[64];
 		snprintf(why, sizeof why, "line longer than %d bytes", READER_MAX_LINE);
@@ -172,6 +172,28 @@ int reader_more(const struct reader *r)
 long reader_lineno(const struct reader *r)
 {
 	return r->loc.line;
+}
+
+int reader_ends_line(struct reader *r)
+{
+	int c;
+
+	r->stop = 1;
+	if (fseeko(r->f, 0, SEEK_END) != 0)
+		return read_error(r);
+	if (ftello(r->f) == 0)
+		return 1;
+	if (fseeko(r->f, -1, SEEK_END) != 0 || (c = getc(r->f)) == EOF)
+		return read_error(r);
+	return c == '\n';
+}
+
+int reader_is_file(const struct reader *r, int fd)
+{
+	struct stat a, b;
+
+	return fstat(fileno(r->f), &a) == 0 && fstat(fd, &b) == 0 && a.st_dev == b.st_dev &&
+	       a.st_ino == b.st_ino;
 }
 
 int reader_close(struct reader *r)

@@ -49,6 +49,9 @@ enum reader_flags {
 	READER_PROGRAM_DATA = 2,  /* a file of the program's (help topics, the
 	                           * history), not named by the user: no
 	                           * session_check_path */
+	READER_ANY_SIZE = 4,      /* no size check at the open: for a reader of
+	                           * the first lines of a file that may be
+	                           * large (export ... append reads the header) */
 };
 
 struct reader {
@@ -57,6 +60,7 @@ struct reader {
 	int own;                  /* f was opened here: reader_close closes it */
 	int stop;                 /* a fatal error was reported: no more lines */
 	int failed;               /* an error was reported */
+	int crlf;                 /* the line reader_line gave last ended in CR LF */
 	long long left;           /* bytes it may still give */
 	struct script_loc loc;    /* the file and the line last read */
 	struct script_loc *saved; /* s->loc before reader_open */
@@ -84,6 +88,12 @@ int reader_line(struct reader *r, char **line);
 int reader_more(const struct reader *r);
 /* The number of the line reader_line gave last (from 1). */
 long reader_lineno(const struct reader *r);
+
+/* For a file: 1 if it is empty or its last byte is a newline, 0 if not,
+ * -1 after an error (the reading position is lost: read no more lines). */
+int reader_ends_line(struct reader *r);
+/* 1 if the file r reads is the file open on descriptor fd. */
+int reader_is_file(const struct reader *r, int fd);
 
 /* Close it and give s->loc back.  -1 if a read error was not yet
  * reported (it is, now), else 0. */
