@@ -26,7 +26,7 @@ libengine_a_SOURCES = \
 	src/engine/arb.c src/engine/arb.h src/engine/arm-solve.c src/engine/arm.c src/engine/arm.h \
 	src/engine/axle.c src/engine/axle.h src/engine/charac.c src/engine/charac.h \
 	src/engine/column.c src/engine/column.h src/engine/cost.c src/engine/cost.h \
-	src/engine/design.c src/engine/design.h src/engine/engine.h src/engine/equiv.c \
+	src/engine/design.c src/engine/design.h src/engine/distance.c src/engine/distance.h src/engine/engine.h src/engine/equiv.c \
 	src/engine/equiv.h src/engine/evaluate.c src/engine/evaluate.h src/engine/geom.c \
 	src/engine/geom.h src/engine/kind-list.h src/engine/kind-macpherson.c \
 	src/engine/kind-wishbone.c src/engine/kind.c src/engine/kind.h src/engine/lookup.c \
@@ -144,7 +144,7 @@ EXTRA_DIST = bootstrap presets/embed.sh README.md HACKING NEWS LICENSE .ci/run d
 # test calls, so an engine test links the engine alone); the shell suites
 # drive the program.  A new unit test is a file and a word in check_PROGRAMS.
 check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost \
-	tests/unit/test-design-data tests/unit/test-dynamics tests/unit/test-equiv \
+	tests/unit/test-design-data tests/unit/test-distance tests/unit/test-dynamics tests/unit/test-equiv \
 	tests/unit/test-help tests/unit/test-metric tests/unit/test-optim \
 	tests/unit/test-ratio tests/unit/test-reader tests/unit/test-roundtrip tests/unit/test-sanity \
 	tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \

@@ -42,5 +42,6 @@
 #include "study.h"
 #include "column.h"
 #include "sanity.h"
+#include "distance.h"
 
 #endif
