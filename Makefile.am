@@ -28,7 +28,7 @@ libengine_a_SOURCES = \
 	src/engine/column.c src/engine/column.h src/engine/cost.c src/engine/cost.h \
 	src/engine/design.c src/engine/design.h src/engine/distance.c src/engine/distance.h src/engine/engine.h src/engine/equiv.c \
 	src/engine/equiv.h src/engine/evaluate.c src/engine/evaluate.h src/engine/geom.c \
-	src/engine/geom.h src/engine/kind-list.h src/engine/kind-macpherson.c \
+	src/engine/geom.h src/engine/joint.c src/engine/joint.h src/engine/kind-list.h src/engine/kind-macpherson.c \
 	src/engine/kind-wishbone.c src/engine/kind.c src/engine/kind.h src/engine/lookup.c \
 	src/engine/lookup.h src/engine/metric.c src/engine/metric.h src/engine/mount.c \
 	src/engine/mount.h src/engine/problem.c src/engine/problem.h src/engine/rig.h \
@@ -62,7 +62,7 @@ libcmd_a_SOURCES = \
 	src/cmd/dyn-run.c src/cmd/dyn-run.h src/cmd/dyn-state.c src/cmd/dyn-state.h src/cmd/handlers.h src/cmd/help.c src/cmd/help.h \
 	src/cmd/loop.c src/cmd/loop.h src/cmd/number.c src/cmd/number.h src/cmd/param-accessory.c \
 	src/cmd/optim-explain.c src/cmd/optim-explain.h \
-	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c \
+	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c src/cmd/param-pack.c \
 	src/cmd/param-registry.c src/cmd/param.c src/cmd/param.h src/cmd/plot-figure.c \
 	src/cmd/plot-figure.h src/cmd/plot-send.c src/cmd/plot-send.h src/cmd/plot.c \
 	src/cmd/plot.h src/cmd/points-csv.h src/cmd/preset.c src/cmd/preset.h \
@@ -145,7 +145,7 @@ EXTRA_DIST = bootstrap presets/embed.sh README.md HACKING NEWS LICENSE .ci/run d
 # drive the program.  A new unit test is a file and a word in check_PROGRAMS.
 check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost \
 	tests/unit/test-design-data tests/unit/test-distance tests/unit/test-dynamics tests/unit/test-equiv \
-	tests/unit/test-help tests/unit/test-metric tests/unit/test-optim \
+	tests/unit/test-help tests/unit/test-joint tests/unit/test-metric tests/unit/test-optim \
 	tests/unit/test-ratio tests/unit/test-reader tests/unit/test-roundtrip tests/unit/test-sanity \
 	tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
 	tests/unit/test-trust tests/unit/test-vehicle

@@ -7,7 +7,8 @@
 #include "param.h"
 
 extern const struct param_group geometry_params, vehicle_params, sweep_params, steering_params,
-	cost_params, dynamics_params, equiv_params, arb_params, spring_params;
+	cost_params, dynamics_params, equiv_params, arb_params, spring_params, joint_params,
+	stop_params;
 
 static const struct param_group *const groups[] = {
 	&geometry_params,
@@ -19,6 +20,8 @@ static const struct param_group *const groups[] = {
 	&equiv_params,
 	&arb_params,
 	&spring_params,
+	&joint_params,
+	&stop_params,
 };
 
 const struct param_group *const *param_groups(size_t *n)

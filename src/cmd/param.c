@@ -150,11 +150,35 @@ static const char *set_choice(const struct param *p, int *out, const char *text)
 	return why;
 }
 
+/* A direction: three numbers, not all 0, or auto. */
+#define AXIS_MAX 1e6
+static const char *set_axis(vec3 *out, int argc, char **argv)
+{
+	double v[3];
+	const char *why;
+
+	if (argc == 1 && strcasecmp(argv[0], "auto") == 0) {
+		*out = v3(0, 0, 0);
+		return NULL;
+	}
+	if (argc != 3)
+		return "expected a direction DX DY DZ, or auto";
+	for (int i = 0; i < 3; i++)
+		if ((why = number(argv[i], -AXIS_MAX, AXIS_MAX, &v[i])))
+			return why;
+	if (v[0] == 0 && v[1] == 0 && v[2] == 0)
+		return "the direction 0 0 0 has no direction (auto: along the link)";
+	*out = v3(v[0], v[1], v[2]);
+	return NULL;
+}
+
 const char *param_set(const struct param *p, struct design *d, int argc, char **argv)
 {
 	void *f = field(p, d);
 	int want = p->kind == P_RANGE ? 3 : p->kind == P_BOUNDS ? 4 : 1;
 
+	if (p->kind == P_AXIS)
+		return set_axis(f, argc, argv);
 	if (argc != want)
 		return p->kind == P_RANGE ? "expected three numbers: FROM TO STEP"
 		     : p->kind == P_BOUNDS ? "expected four increasing numbers" : "expected one value";
@@ -167,6 +191,14 @@ const char *param_set(const struct param *p, struct design *d, int argc, char **
 			return NULL;
 		}
 		return number(argv[0], p->lo, p->hi, f);
+	case P_LIMIT:
+		if (strcasecmp(argv[0], "none") == 0) {
+			*(double *)f = NAN;
+			return NULL;
+		}
+		return number(argv[0], p->lo, p->hi, f);
+	case P_AXIS:
+		break;
 	case P_RANGE:
 		return set_range(p, f, argv);
 	case P_BOUNDS:
@@ -206,6 +238,20 @@ void param_format(const struct param *p, const struct design *d, struct strbuf *
 		name = choice_name(p->words, *(const int *)f);
 		sb_add(b, name ? name : "?");
 		break;
+	case P_LIMIT:
+		if (isnan(*(const double *)f))
+			sb_add(b, "none");
+		else
+			sb_num(b, *(const double *)f);
+		break;
+	case P_AXIS: {
+		const vec3 *v = f;
+		if (v->x == 0 && v->y == 0 && v->z == 0)
+			sb_add(b, "auto");
+		else
+			format_numbers((const double[]){ v->x, v->y, v->z }, 3, b);
+		break;
+	}
 	case P_INT: sb_printf(b, "%d", *(const int *)f); break;
 	case P_BOUNDS: format_numbers(f, 4, b); break;
 	case P_RANGE: format_numbers((const double[]){ r->from, r->to, r->step }, 3, b); break;

@@ -24,6 +24,8 @@ enum param_kind {
 	P_BOUNDS,   /* double[4], increasing, within lo..hi */
 	P_INT,      /* an int within lo..hi */
 	P_CHOICE,   /* an int-sized field holding a value of words[] */
+	P_LIMIT,    /* a double within lo..hi, or "none" (stored as NaN) */
+	P_AXIS,     /* a vec3 direction DX DY DZ (each within +-1e6), or "auto" (stored as 0 0 0) */
 };
 
 struct param {
@@ -56,7 +58,7 @@ const struct param *param_get(size_t i);
  * NULL) keeps the lookup, for "ambiguous" and its candidates. */
 const struct param *param_find(const char *name, struct lookup *l);
 
-/* Set from words (1; 3 for a range; 4 for bounds).  Returns NULL, or a static
+/* Set from words (1; 3 for a range or an axis given as numbers; 4 for bounds).  Returns NULL, or a static
  * one-line reason why the value is not accepted (the design is then
  * unchanged). */
 const char *param_set(const struct param *p, struct design *d, int argc, char **argv);

@@ -37,10 +37,11 @@ void report_value(struct strbuf *b, int id, double v, int width)
 void report_charac(struct session *s, const struct charac *c)
 {
 	struct strbuf b;
+	char why[160];
 
 	sb_init(&b);
 	sb_printf(&b, "pose at travel %.3f mm, rack %.3f mm: %s\n", c->v[CH_TRAVEL],
-	          c->v[CH_RACK], c->status == SOLVE_OK ? "ok" : solve_reason(c->status));
+	          c->v[CH_RACK], c->status == SOLVE_OK ? "ok" : charac_reason(c, why, sizeof why));
 	for (int i = CH_CAMBER; i < CH_COUNT && c->status == SOLVE_OK; i++) {
 		const struct charac_info *in = charac_info(i);
 		if (isnan(c->v[i]))
@@ -92,6 +93,49 @@ static void table_header(struct strbuf *b, const int *cols, int n)
 	sb_add(b, "\n");
 }
 
+/* What ends the usable range at row i: its status, and why. */
+static void range_end(struct strbuf *b, const char *side, const struct charac *c, int col)
+{
+	char why[160];
+
+	sb_printf(b, "; %s ", side);
+	sb_num(b, c->v[col]);
+	sb_printf(b, ": %s (%s)", solve_code(c->status), charac_reason(c, why, sizeof why));
+}
+
+/* A travel or rack sweep with failed poses: the run of solved poses
+ * around the one nearest 0, and what ends it on each side. */
+static void usable_range(struct strbuf *b, const struct table *t)
+{
+	int col = t->nrack == 1 ? CH_TRAVEL : CH_RACK;
+	size_t n = t->n, at = n, lo, hi;
+	const struct charac *r = t->row;
+
+	if ((t->nrack != 1 && t->ntravel != 1) || n < 2)
+		return;
+	for (size_t i = 0; i < n; i++)
+		if (r[i].status == SOLVE_OK && (at == n || fabs(r[i].v[col]) < fabs(r[at].v[col])))
+			at = i;
+	if (at == n) {
+		sb_add(b, "no pose of the sweep can be solved\n");
+		return;
+	}
+	for (lo = at; lo > 0 && r[lo - 1].status == SOLVE_OK; lo--)
+		;
+	for (hi = at; hi + 1 < n && r[hi + 1].status == SOLVE_OK; hi++)
+		;
+	sb_printf(b, "usable %s ", col == CH_TRAVEL ? "travel" : "rack");
+	sb_num(b, fmin(r[lo].v[col], r[hi].v[col]));
+	sb_add(b, " to ");
+	sb_num(b, fmax(r[lo].v[col], r[hi].v[col]));
+	sb_add(b, " mm");
+	if (lo > 0)
+		range_end(b, "at", &r[lo - 1], col);
+	if (hi + 1 < n)
+		range_end(b, "at", &r[hi + 1], col);
+	sb_add(b, "\n");
+}
+
 void report_table(struct session *s, const struct table *t)
 {
 	struct strbuf b;
@@ -105,9 +149,11 @@ void report_table(struct session *s, const struct table *t)
 			report_value(&b, cols[j], c->v[cols[j]], 9);
 		sb_printf(&b, "  %s\n", solve_code(c->status));
 	}
-	if (table_failures(t))
+	if (table_failures(t)) {
 		sb_printf(&b, "%zu of %zu poses could not be solved (see the status column)\n",
 		          table_failures(t), t->n);
+		usable_range(&b, t);
+	}
 	session_out(s, "%s", sb_str(&b));
 	sb_free(&b);
 }

@@ -105,6 +105,23 @@ void arb_wheel(const struct rig *r, const struct chain *c, struct arb_wheel *w)
 		lever_terms(&lv, L, dL, w);
 }
 
+int arb_link_at(const struct rig *r, const struct chain *c, vec3 *L, vec3 *L0, mat3 *lever)
+{
+	const struct geom *g = &r->g;
+	struct lever lv;
+	double abc[3], co, si;
+
+	if (!lever_setup(g, r->fwd, &lv))
+		return 0;
+	*L = mount_place(r, c, g->arb_carrier, g->pt[PT_L]);
+	lever_coeffs(&lv, *L, abc);
+	if (!solve_cos_sin(abc[0], abc[1], abc[2], lv.sig, &co, &si))
+		return 0;
+	*L0 = v3_add(v3_add(v3_add(lv.K, lv.par), v3_scale(lv.perp, co)), v3_scale(lv.b, si));
+	*lever = m3_rot_cs(lv.a, co, si);
+	return 1;
+}
+
 void arb_at_design(const struct rig *r, const struct arb_wheel *w, struct arb_roll *out)
 {
 	arb_roll_terms(r, w, w, 0, fabs(r->T0.y - r->veh.centre_y), out);

@@ -40,6 +40,12 @@ struct arb_wheel {
 };
 void arb_wheel(const struct rig *r, const struct chain *c, struct arb_wheel *out);
 
+/* The drop link at chain c by the exact model: its ends L (on its
+ * carrier) and L0 (on the lever), and the lever's turn from design.
+ * 0 when L, L0 and K do not define it or the link cannot reach the
+ * lever there. */
+int arb_link_at(const struct rig *r, const struct chain *c, vec3 *L, vec3 *L0, mat3 *lever);
+
 /* The bar over a body roll (roll.h): the left and the right wheel's
  * bar at roll phi (deg), half the
  * contact-patch distance half_w (mm, eq. 3-27), for the bar of rig r (the

@@ -6,6 +6,7 @@
  * true when the wheel is steered.  No I/O. */
 #include "charac.h"
 
+#include "joint.h"
 #include "kind.h"
 #include "lookup.h"
 #include "spring.h"
@@ -280,6 +281,8 @@ void charac_compute(const struct rig *r, const struct pose *p, struct charac *ou
 	v[CH_TRAVEL] = p->travel;
 	v[CH_RACK] = p->rack;
 	out->status = p->status;
+	out->hit = p->status == SOLVE_STROKE || p->status == SOLVE_JOINT
+	           ? p->hit : (struct limit_hit){ -1, NAN, NAN };
 	if (p->status != SOLVE_OK)
 		return;
 	hs = sqrt(p->c.spin.x * p->c.spin.x + p->c.spin.y * p->c.spin.y);
@@ -292,6 +295,14 @@ void charac_compute(const struct rig *r, const struct pose *p, struct charac *ou
 	accessory_terms(r, &p->c, v);
 	if (p->rack == 0)
 		charac_pair(r, out, NULL, out);
+}
+
+const char *charac_reason(const struct charac *c, char *buf, size_t size)
+{
+	if ((c->status != SOLVE_STROKE && c->status != SOLVE_JOINT) || c->hit.id < 0)
+		return solve_reason(c->status);
+	limit_text(&c->hit, buf, size);
+	return buf;
 }
 
 enum solve_status charac_solve(const struct rig *r, double travel, double rack,

@@ -26,6 +26,7 @@ enum charac_id {
 struct charac {
 	double v[CH_COUNT];       /* NaN where not applicable or not solved */
 	enum solve_status status;
+	struct limit_hit hit;     /* SOLVE_STROKE, SOLVE_JOINT: the limit (joint.h) */
 	/* front-view roll-centre lines of this wheel (velocity.h): from the
 	 * velocity state, and by the arm planes (wishbone; du = dv = 0 else) */
 	struct vline rc, rc_arm;
@@ -92,6 +93,11 @@ void charac_pair(const struct rig *r, struct charac *c, const struct charac *oth
 
 /* The anti-roll bar of c's wheel (arb_dz .. arb_link), for arb.h. */
 void charac_arb(const struct charac *c, struct arb_wheel *w);
+
+/* Why pose c failed, one line: for a limit (SOLVE_STROKE, SOLVE_JOINT)
+ * the limit and the value past it (joint.h, limit_text) in buf, else the
+ * status's reason (solve_reason).  "solved" for a solved pose. */
+const char *charac_reason(const struct charac *c, char *buf, size_t size);
 
 /* Solve one pose with every characteristic: charac_compute, and for rack
  * not 0 the pose at the opposite rack for the roll centre.  warm may be

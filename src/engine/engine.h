@@ -33,6 +33,7 @@
 #include "mount.h"
 #include "arb.h"
 #include "spring.h"
+#include "joint.h"
 #include "design.h"
 #include "cost.h"
 #include "problem.h"

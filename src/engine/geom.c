@@ -48,6 +48,9 @@ void geom_init(struct geom *g)
 	g->frame.fwd = -1;
 	g->frame.out = +1;
 	g->frame.side = SIDE_RIGHT;
+	for (int j = 0; j < JT_COUNT; j++)
+		g->lim.joint_max[j] = NAN;
+	g->lim.strut_min = g->lim.strut_max = g->lim.spring_min = g->lim.spring_max = NAN;
 }
 
 void geom_set_point(struct geom *g, int pt, vec3 p)
@@ -70,6 +73,8 @@ void geom_mirror(const struct geom *src, double centre_y, struct geom *dst)
 	*dst = *src;
 	for (int i = 0; i < PT_COUNT; i++)
 		dst->pt[i].y = 2.0 * centre_y - src->pt[i].y;
+	for (int j = 0; j < JT_COUNT; j++) /* directions mirror too */
+		dst->lim.stud[j].y = -src->lim.stud[j].y;
 	dst->frame.out = -src->frame.out;
 	dst->frame.side = src->frame.side == SIDE_LEFT ? SIDE_RIGHT : SIDE_LEFT;
 }

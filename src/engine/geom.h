@@ -37,6 +37,45 @@ enum geom_side { SIDE_LEFT, SIDE_RIGHT };
  * upright and the strut's lower tube, one body). */
 enum geom_carrier { CARRIER_ARM, CARRIER_UPRIGHT };
 
+/* The ball joints whose working angles are reported and limited, one
+ * row each: the enum value, the lower-case name of its settings
+ * (limit-NAME, stud-NAME), its name (the point it sits at), where its
+ * stud points by default (1: along the steering axis, as the studs of the
+ * upright's joints stand, so that steering turns them about themselves;
+ * 0: along the link it carries), and what it joins.  The enum below, the
+ * table of joint.c and the settings of param-pack.c are made from it;
+ * nothing else lists joints.  X(id, lc, name, point, axis, summary). */
+#define GEOM_JOINTS(X) \
+	X(JT_A, a, "A", PT_A, 1, "lower ball joint: the upright on the lower arm") \
+	X(JT_B, b, "B", PT_B, 1, "tie-rod outer joint: the tie rod on the upright") \
+	X(JT_B0, b0, "B0", PT_B0, 0, "tie-rod inner joint: the tie rod on the rack") \
+	X(JT_C, c, "C", PT_C, 1, "upper ball joint (double wishbone): the upright on the upper arm") \
+	X(JT_C0, c0, "C0", PT_C0, 0, "strut top mount (MacPherson): the strut on the body") \
+	X(JT_L, l, "L", PT_L, 0, "anti-roll bar drop link, lower joint: the link on its carrier") \
+	X(JT_L0, l0, "L0", PT_L0, 0, "anti-roll bar drop link, upper joint: the link on the bar's lever") \
+	X(JT_S, s, "S", PT_S, 0, "spring/damper lower mount: the damper on its carrier") \
+	X(JT_S0, s0, "S0", PT_S0, 0, "spring/damper upper mount: the damper on the body")
+#define GEOM_JOINT_ENUM(id, lc, name, pt, axis, summary) id,
+enum joint_id { GEOM_JOINTS(GEOM_JOINT_ENUM) JT_COUNT };
+
+/* The limits of the parts a pose moves (joint.h): each ball joint's
+ * working angle about its stud's axis, and the strut's and the
+ * spring/damper's shortest and longest length (their bump and rebound
+ * stops).  NaN: no limit.  A zero stud axis is the default, the link's
+ * direction at design. */
+struct geom_limits {
+	double joint_max[JT_COUNT];   /* deg */
+	vec3 stud[JT_COUNT];          /* direction in the hard-point frame at design */
+	double strut_min, strut_max;  /* mm, C to C0 (MacPherson) */
+	double spring_min, spring_max; /* mm, S to S0 */
+};
+
+/* The wheel's size beyond its radius (packaging, pack.h): 0 means the
+ * default derived from the radius (wheel_size in pack.h). */
+struct geom_wheel {
+	double tyre_width, rim_diameter, rim_width; /* mm */
+};
+
 struct geom_frame {
 	int fwd;  /* +1: forward is +x, -1: forward is -x */
 	int out;  /* +1: outward (for the modelled wheel) is +y, -1: -y */
@@ -53,6 +92,8 @@ struct geom {
 	enum geom_carrier arb_carrier;    /* carries L (anti-roll bar, arb.h) */
 	enum geom_carrier spring_carrier; /* carries S (spring/damper, spring.h) */
 	double arb_lever;        /* l_effective of eq. 3-28, mm; 0 = from L0 and K */
+	struct geom_limits lim;  /* joint angles and strokes (joint.h) */
+	struct geom_wheel wheel; /* tyre and rim (pack.h) */
 };
 
 /* Name <-> index of hard points.  geom_point_find returns -1 if unknown;

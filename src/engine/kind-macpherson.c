@@ -156,5 +156,6 @@ const struct kind kind_macpherson = {
 	.rows = mac_rows,
 	.strut_rate = mac_strut_rate,
 	.residual = mac_residual,
+	.joints = (1u << JT_A) | (1u << JT_B) | (1u << JT_B0) | (1u << JT_C0),
 	.equiv = mac_equiv,
 };

@@ -97,6 +97,12 @@ static double dw_residual(const struct rig *r, const struct chain *c)
 	return dmax(e1, dmax(e2, e3));
 }
 
+static void dw_upper_axis(const struct rig *r, vec3 *o, vec3 *n)
+{
+	*o = r->u.dw.Cc;
+	*n = r->u.dw.n;
+}
+
 static void dw_upper_plane(const struct rig *r, const struct chain *c, vec3 *n, vec3 *q)
 {
 	const struct rig_dw *w = &r->u.dw;
@@ -193,6 +199,8 @@ const struct kind kind_wishbone = {
 	ARM_FAMILY,
 	.top_on_upright = 1,
 	.upper_plane = dw_upper_plane,
+	.joints = (1u << JT_A) | (1u << JT_B) | (1u << JT_B0) | (1u << JT_C),
+	.upper_axis = dw_upper_axis,
 	/* lower arm, upper arm, upright, tie rod, rack; two revolute, rack
 	 * prismatic, B0 universal, A, B, C spherical (thesis section 3.5) */
 	.bodies = 5, .revolute = 2, .prismatic = 1, .universal = 1, .spherical = 3,

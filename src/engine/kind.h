@@ -52,6 +52,13 @@ struct kind {
 	 * velocity.c.  NULL if the kind has no such link. */
 	void (*upper_plane)(const struct rig *r, const struct chain *c, vec3 *n, vec3 *q);
 
+	/* The ball joints it has (bit per enum joint_id, joint.h), besides
+	 * the accessories'; and its upper arm's pivot axis (a point and the
+	 * unit direction; NULL: no upper arm), which the upper ball joint's
+	 * angle turns about. */
+	unsigned joints;
+	void (*upper_axis)(const struct rig *r, vec3 *o, vec3 *n);
+
 	/* Place this kind's own points in dst (which has the shared ones) so
 	 * that its design has the velocity state and steering axis of x
 	 * (equiv.h).  NULL, or a static reason. */

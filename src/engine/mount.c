@@ -1,6 +1,20 @@
 /* mount.c - points carried by the lower arm or the upright (mount.h). */
 #include "mount.h"
 
+mat3 mount_turn(const struct rig *r, const struct chain *c, enum geom_carrier on)
+{
+	return on == CARRIER_ARM ? m3_rot_cs(r->uDE, c->ct, c->st) : c->M;
+}
+
+vec3 mount_place(const struct rig *r, const struct chain *c, enum geom_carrier on, vec3 x0)
+{
+	vec3 o = on == CARRIER_ARM ? r->g.pt[PT_D] : c->A, o0 = on == CARRIER_ARM ? o : r->g.pt[PT_A];
+
+	if (on == CARRIER_ARM && c->theta == 0)
+		return x0;
+	return v3_add(o, m3_apply(mount_turn(r, c, on), v3_sub(x0, o0)));
+}
+
 int mount_point(const struct rig *r, const struct chain *c, enum geom_carrier on, vec3 x0,
                 vec3 *x, vec3 *v)
 {

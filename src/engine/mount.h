@@ -19,4 +19,9 @@
 int mount_point(const struct rig *r, const struct chain *c, enum geom_carrier on, vec3 x0,
                 vec3 *x, vec3 *v);
 
+/* Where x0 carried by body `on` is at chain c, and the body's turn from
+ * design (the lower arm's about D-E, or the upright's). */
+vec3 mount_place(const struct rig *r, const struct chain *c, enum geom_carrier on, vec3 x0);
+mat3 mount_turn(const struct rig *r, const struct chain *c, enum geom_carrier on);
+
 #endif

@@ -21,6 +21,8 @@ enum solve_status {
 	SOLVE_SINGULAR,    /* the mechanism is at a singular (dead) position */
 	SOLVE_NO_CONVERGE, /* the root-find did not converge */
 	SOLVE_CHECK,       /* the solved pose failed its own constraint check */
+	SOLVE_STROKE,      /* solved, but a strut or spring/damper is past a length limit */
+	SOLVE_JOINT,       /* solved, but a ball joint is past its working-angle limit */
 	SOLVE_NSTATUS
 };
 
@@ -57,6 +59,17 @@ struct rig_dw {
 	int sig;
 };
 
+/* The joints and limits a rig checks at every pose (joint.c): the stud
+ * axes and their angles from the links at design, the lower arm's foot
+ * of A on D-E, and whether any limit is set at all. */
+struct rig_joints {
+	unsigned defined;          /* bit per joint_id the design has */
+	vec3 s0[JT_COUNT];         /* unit stud axis at design */
+	double beta0[JT_COUNT];    /* its angle from the link at design, rad */
+	vec3 footA;                /* A's foot on the axis D-E */
+	int limited;               /* some limit is set: check every pose */
+};
+
 struct rig {
 	struct geom g;
 	struct vehicle veh;         /* the car: centre plane, CG, brakes (vehicle.h) */
@@ -71,11 +84,17 @@ struct rig {
 	vec3 fwd, out;              /* vehicle directions in the hard-point frame */
 	double camber_s0, toe_s0;   /* geom_camber_of and geom_toe_of spin0 */
 	double reach;               /* farthest the upright's points and patch are from A */
+	struct rig_joints jt;       /* joint angles and limits (joint.h) */
 	union { struct rig_mac mac; struct rig_dw dw; } u;
 };
 
+/* Which limit a pose is past (joint.h, enum limit_id), for SOLVE_STROKE
+ * and SOLVE_JOINT: its id, the value and the limit. */
+struct limit_hit { int id; double value, limit; };
+
 struct pose {
 	enum solve_status status;
+	struct limit_hit hit;      /* SOLVE_STROKE, SOLVE_JOINT: which limit */
 	double travel, rack;
 	struct chain c;
 };

@@ -3,6 +3,7 @@
  * kind's own solver (its registry entry, kind.h).  No I/O. */
 #include "solve.h"
 
+#include "joint.h"
 #include "kind.h"
 
 #include <string.h>
@@ -20,6 +21,8 @@ static const struct { const char *code, *reason; } status_text[SOLVE_NSTATUS] = 
 	[SOLVE_SINGULAR] = { "singular", "the mechanism is at a dead (singular) position" },
 	[SOLVE_NO_CONVERGE] = { "no-converge", "the travel root-find did not converge" },
 	[SOLVE_CHECK] = { "check", "the solved pose failed its own constraint check" },
+	[SOLVE_STROKE] = { "stroke", "the strut or the spring/damper is past its length limit (a bump or rebound stop)" },
+	[SOLVE_JOINT] = { "joint-angle", "a ball joint is past its working-angle limit" },
 };
 
 const char *solve_reason(enum solve_status s)
@@ -55,7 +58,8 @@ enum solve_status solve_setup(struct rig *r, const struct geom *g, const struct 
 	}
 	r->camber_s0 = geom_camber_of(r->spin0);
 	r->toe_s0 = geom_toe_of(r->fwd, r->out, r->spin0);
-	*why = NULL;
+	if ((*why = joint_prepare(r)) != NULL)
+		return SOLVE_BAD_GEOM;
 	return SOLVE_OK;
 }
 
@@ -67,5 +71,8 @@ enum solve_status solve_pose(const struct rig *r, double travel, double rack,
 	if (!isfinite(travel) || !isfinite(rack) || fabs(travel) > MAX_INPUT ||
 	    fabs(rack) > MAX_INPUT)
 		return out->status = SOLVE_BAD_INPUT;
-	return out->status = r->kind->solve(r, travel, rack, warm, out);
+	out->status = r->kind->solve(r, travel, rack, warm, out);
+	if (out->status == SOLVE_OK && r->jt.limited)
+		out->status = limit_check(r, &out->c, &out->hit);
+	return out->status;
 }

@@ -23,7 +23,9 @@ enum solve_status solve_setup(struct rig *r, const struct geom *g, const struct 
 /* Solve one pose by the kind's solve.  travel: mm of contact-patch rise
  * relative to the body; rack: mm of B0 along +y of the hard-point frame.
  * warm may be NULL.  On failure out->status says why and no field of
- * out->c is meaningful. */
+ * out->c is meaningful, but for SOLVE_STROKE and SOLVE_JOINT: the pose
+ * is solved and past the limit out->hit names (joint.h); the warm start
+ * carries on from it. */
 enum solve_status solve_pose(const struct rig *r, double travel, double rack,
                              struct solve_warm *warm, struct pose *out);
 

@@ -460,8 +460,10 @@ static void add_param_values(const char *name)
 {
 	const struct param *p = param_find(name, NULL);
 
-	if (p && p->kind == P_TRACK)
+	if (p && (p->kind == P_TRACK || p->kind == P_AXIS))
 		cand_add("auto");
+	if (p && p->kind == P_LIMIT)
+		cand_add("none");
 	if (p && p->kind == P_CHOICE)
 		for (const struct choice *c = p->words; c->name; c++)
 			if (choice_name(p->words, c->value) == c->name) /* not the aliases */
