@@ -155,7 +155,7 @@ tests_unit_test_trust_SOURCES = tests/unit/test-trust.c bench/trust-tasks.h benc
 tests_unit_test_trust_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/bench
 SHELL_TESTS = tests/append.sh tests/check-bad.sh tests/check-golden.sh tests/check.sh tests/compare.sh \
 	tests/constrain.sh tests/csv.sh tests/cycles.sh tests/design-data.sh \
-	tests/dynamics.sh tests/files.sh tests/fuzz.sh tests/install.sh tests/listing.sh \
+	tests/dynamics.sh tests/edges.sh tests/files.sh tests/fuzz.sh tests/install.sh tests/listing.sh \
 	tests/loop.sh tests/man.sh tests/one-reader.sh tests/plot.sh tests/readers.sh tests/readme.sh tests/reliability.sh \
 	tests/repl.sh tests/signals.sh tests/study.sh tests/topology.sh tests/tui.sh \
 	tests/verify.sh

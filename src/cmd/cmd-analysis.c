@@ -228,6 +228,20 @@ static const char *csv_rows(const char *text, size_t *hlen)
 	return text + *hlen + (text[*hlen] == '\n');
 }
 
+/* Write CSV text whole to standard output, its header the one appends
+ * continue (export csv - then export csv - append: the header once). */
+static void whole_stdout(struct session *s, const char *text)
+{
+	size_t hl;
+
+	csv_rows(text, &hl);
+	free(s->data_header);
+	s->data_header = xmalloc(hl + 1);
+	memcpy(s->data_header, text, hl);
+	s->data_header[hl] = '\0';
+	session_data(s, text);
+}
+
 /* Append to standard output: the header only the first time. */
 static int append_stdout(struct session *s, const char *text)
 {
@@ -235,10 +249,7 @@ static int append_stdout(struct session *s, const char *text)
 	const char *rows = csv_rows(text, &hl);
 
 	if (!s->data_header) {
-		s->data_header = xmalloc(hl + 1);
-		memcpy(s->data_header, text, hl);
-		s->data_header[hl] = '\0';
-		session_data(s, text);
+		whole_stdout(s, text);
 	} else if (strlen(s->data_header) == hl && strncmp(s->data_header, text, hl) == 0) {
 		session_data(s, rows);
 	} else {
@@ -264,7 +275,7 @@ int cmd_export(struct session *s, int argc, char **argv)
 	sb_init(&b);
 	export_text(s, &b);
 	if (strcmp(argv[2], "-") == 0)
-		rc = append ? append_stdout(s, sb_str(&b)) : (session_data(s, sb_str(&b)), 0);
+		rc = append ? append_stdout(s, sb_str(&b)) : (whole_stdout(s, sb_str(&b)), 0);
 	else if (session_check_path(s, argv[2]) < 0)
 		rc = -1;
 	else if (append)

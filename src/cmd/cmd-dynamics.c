@@ -232,6 +232,10 @@ static void print_time(struct session *s, const struct dyn_run *r)
 	sb_init(&b);
 	sb_printf(&b, "dynamics, %s: %s; %zu samples (every %zu shown; export csv for all)\n",
 	          model_name(r->hydraulic), r->label, r->n, stride);
+	if (!isnan(r->tau))
+		sb_printf(&b, "window %.4g s (dyn-time auto): the input's own time, then %.3g times the slowest "
+		          "mode's time constant %.4g s, its decay to %g %%\n", r->t_end, log(1 / COLUMN_SETTLE), r->tau,
+		          100 * COLUMN_SETTLE);
 	sb_printf(&b, "%8s %8s %8s %8s %8s %8s %8s %8s %7s %7s  status\n", "t", "wheel", "pinion", "valve",
 	          "rack", "torque", "assist", "tyres", "left", "right");
 	sb_printf(&b, "%8s %8s %8s %8s %8s %8s %8s %8s %7s %7s\n", "s", "deg", "deg", "deg", "mm", "N m",

@@ -362,7 +362,8 @@ static int steer_curve(struct session *s, const struct request *q, const struct 
 			continue;
 		pts[2 * k] = p.d_in;
 		pts[2 * k + 1] = q->y == Y_ERROR ? p.error : p.d_out;
-		k++;
+		if (!isnan(pts[2 * k + 1])) /* an undefined error (straight, toe) is left out */
+			k++;
 	}
 	qsort(pts, k, 2 * sizeof *pts, by_inner);
 	curve_title(q, sj, q->y, a, title, sizeof title);

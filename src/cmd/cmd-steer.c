@@ -79,8 +79,10 @@ static int steer_table(struct session *s, const struct steer_rig *sr, struct ran
 	if (n > s->limits.rows)
 		return session_err(s, "%zu rows is more than this session's limit of %zu", n, s->limits.rows);
 	rows = steer_reserve(s, n);
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < n; i++) {
 		steer_solve(sr, travel, sweep_at(&r, i), w, &rows[i]);
+		steer_ratio(sr, &rows[i]);
+	}
 	report_steer_table(s, rows, n, 0);
 	return 0;
 }
@@ -93,8 +95,10 @@ static int find_lock(struct session *s, const struct steer_rig *sr, struct lock 
 		return session_err(s, "turn-radius is too small for this track, wheelbase and rear-cg");
 	for (int i = 0; i < 2; i++) {
 		k->st[i] = steer_rack_for_inner(sr, 0, i == 0 ? 1 : -1, k->d_in, &k->rack[i]);
-		if (k->st[i] == SOLVE_OK)
+		if (k->st[i] == SOLVE_OK) {
 			steer_solve(sr, 0, k->rack[i], NULL, &k->pose[i]);
+			steer_ratio(sr, &k->pose[i]);
+		}
 	}
 	return 0;
 }
@@ -114,7 +118,8 @@ static void print_lock_turn(struct session *s, const struct steer_rig *sr, const
 	            " Ackermann %.1f %% (angle) / %.1f %% (cot)\n", i ? "right" : "left", k->rack[i],
 	            p->d_in, p->d_out, p->target_out, p->error, p->ack_angle, p->ack_cot);
 	session_out(s, "               turning circle %.2f m (outer front wheel path, 2 l / sin d_out),"
-	            " steering wheel %+.1f deg, overall ratio %.2f\n", circle / 1000, p->sw, p->ratio);
+	            " steering wheel %+.1f deg, overall ratio %.2f (secant %.2f)\n", circle / 1000, p->sw, p->ratio,
+	            p->ratio_secant);
 }
 
 /* Steering-wheel turns lock to lock, one line (both locks must be reached). */
@@ -176,8 +181,10 @@ static int steer_bump(struct session *s, const struct steer_rig *sr, struct rang
 	if (n > s->limits.rows)
 		return session_err(s, "%zu rows is more than this session's limit of %zu", n, s->limits.rows);
 	rows = steer_reserve(s, n);
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < n; i++) {
 		steer_solve(sr, sweep_at(&r, i), k.rack[0], w, &rows[i]);
+		steer_ratio(sr, &rows[i]);
+	}
 	session_out(s, "left turn at full lock (rack %+.3f mm): road-wheel angles over wheel travel;"
 	            " at travel 0: inner %.3f, outer %.3f deg\n", k.rack[0], k.pose[0].d_in, k.pose[0].d_out);
 	report_steer_table(s, rows, n, 1);
@@ -252,6 +259,7 @@ int cmd_steer(struct session *s, int argc, char **argv)
 	steer_table(s, &sr, r, travel);
 	session_out(s, "target %s, track %.1f mm, wheelbase %.1f mm; ack = Ackermann %% by angle difference, ack_cot = by cotangents\n",
 	            steer_target_name(sr.spec.target), sr.w, sr.l);
-	session_out(s, "wheel = steering-wheel angle (rack / pinion radius), ratio = wheel / mean road-wheel angle\n");
+	session_out(s, "wheel = steering-wheel angle (rack / pinion radius), ratio = d wheel / d mean road-wheel angle "
+	            "(SAE J670)\n");
 	return table_turns(s, &sr);
 }

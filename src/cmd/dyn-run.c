@@ -59,16 +59,39 @@ static int on_sample(void *ctx, const struct column_out *o)
 	return p->s->interrupted;
 }
 
+/* The window: a rerun's, dyn-time, or (dyn-time auto) column_window of
+ * the slowest mode's time constant.  -1 after an error. */
+static int window(struct session *s, const struct column_model *m, struct dyn_run *r)
+{
+	double re[COLUMN_MAX_STATES], im[COLUMN_MAX_STATES];
+
+	r->tau = NAN;
+	if (r->t_end > 0)
+		return 0;
+	if (s->d.column.time > 0) {
+		r->t_end = s->d.column.time;
+		return 0;
+	}
+	if (column_modes(m, re, im) < 0 || isnan(r->tau = column_slowest_tau(re, m->n)))
+		return session_err(s, "dyn-time auto: no mode of the model decays; set dyn-time SECONDS");
+	r->t_end = fmin(3600, fmax(0.001, column_window(&r->in, r->tau)));
+	return 0;
+}
+
 static int run_time(struct session *s, const struct column_model *m, struct dyn_run *r)
 {
 	const struct column_spec *c = &s->d.column;
 	struct steer_rig sr;
-	struct sampler p = { s, r, &sr, { { 0 }, { 0 } }, c->time, now() };
+	struct sampler p = { s, r, &sr, { { 0 }, { 0 } }, 0, now() };
 	const char *why = NULL;
-	double count = floor(c->time * c->rate + 1e-9) + 1;
+	double count;
 	int stopped;
 	long k;
 
+	if (window(s, m, r) < 0)
+		return -1;
+	p.t_end = r->t_end;
+	count = floor(r->t_end * c->rate + 1e-9) + 1;
 	if (count > DYN_MAX_SAMPLES)
 		return session_err(s, "dyn-time x dyn-rate gives %.0f samples; at most %d", count, DYN_MAX_SAMPLES);
 	if (steer_setup(&sr, &s->d.g, &s->d.veh, &s->d.steer, &why) != SOLVE_OK)
@@ -76,7 +99,7 @@ static int run_time(struct session *s, const struct column_model *m, struct dyn_
 	r->cap = (size_t)count;
 	r->rows = xrealloc(r->rows, r->cap * sizeof *r->rows);
 	r->n = 0;
-	k = column_simulate(m, &r->in, c->time, c->rate, on_sample, &p, &stopped, &why);
+	k = column_simulate(m, &r->in, r->t_end, c->rate, on_sample, &p, &stopped, &why);
 	if (s->sink.progress)
 		s->sink.progress(s->sink.ctx, NULL);
 	if (k < 0)
@@ -150,6 +173,7 @@ int dyn_rerun(struct session *s, struct dyn_run *dst, const struct dyn_run *src,
 	dst->nfreq = src->nfreq;
 	dst->hydraulic = hydraulic;
 	memcpy(dst->label, src->label, sizeof dst->label);
+	dst->t_end = src->t_end;  /* one window for both models */
 	return dyn_execute(s, dst);
 }
 

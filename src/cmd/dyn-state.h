@@ -33,6 +33,8 @@ struct dyn_run {
 	double from, to;          /* bode: Hz */
 	long nfreq;
 	char label[120];          /* "step 90 deg" ..., for titles */
+	double t_end;             /* the simulated window, s (set: a rerun's, kept) */
+	double tau;               /* dyn-time auto: the slowest mode's time constant; else NaN */
 	struct dyn_row *rows;
 	size_t n, cap;
 	struct dyn_freq *freq;

@@ -24,7 +24,7 @@ static const struct param dynamics[] = {
 	{ "dyn-fluid-density", P_NUMBER, "kg/m^3", 100, 5000, C(rho), "hydraulic fluid density rho", NULL },
 	{ "dyn-valve-k1", P_NUMBER, "kg/(s.deg)", 0, 1000, C(k1), "valve flow gain k1 (mass flow per valve twist)", NULL },
 	{ "dyn-valve-k2", P_NUMBER, "kg/(s.MPa)", 1e-06, 1000, C(k2), "valve flow-pressure coefficient k2", NULL },
-	{ "dyn-time", P_NUMBER, "s", 0.001, 3600, C(time), "dynamics: simulated time", NULL },
+	{ "dyn-time", P_TRACK, "s", 0.001, 3600, C(time), "dynamics: simulated time, or auto (the slowest mode's decay)", NULL },
 	{ "dyn-rate", P_NUMBER, "Hz", 1, 100000, C(rate), "dynamics: output samples per second", NULL },
 };
 PARAM_GROUP(dynamics_params, "dynamics", dynamics);

@@ -110,9 +110,9 @@ void report_roll(struct session *s, const struct steer_rig *sr, const struct rol
 	}
 	if (bad)
 		sb_printf(&b, "%zu of %zu roll angles could not be solved (see the status column)\n", bad, n);
-	if (roll_coefficients(sr, cam, st) == SOLVE_OK)
-		sb_printf(&b, "at 0 deg: roll camber %.4f (left) %.4f (right), roll steer %.4f (left) "
-		          "%.4f (right) deg/deg\n", cam[WHEEL_LEFT], cam[WHEEL_RIGHT],
+	if (n > 0 && roll_coefficients(sr, rows[0].rack, cam, st) == SOLVE_OK)
+		sb_printf(&b, "at 0 deg, rack %g mm: roll camber %.4f (left) %.4f (right), roll steer %.4f (left) "
+		          "%.4f (right) deg/deg\n", rows[0].rack, cam[WHEEL_LEFT], cam[WHEEL_RIGHT],
 		          st[WHEEL_LEFT], st[WHEEL_RIGHT]);
 	arb_table(&b, &sr->axle.wheel[sr->axle.mod], rows, n);
 	session_out(s, "%s", sb_str(&b));

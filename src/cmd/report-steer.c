@@ -45,7 +45,7 @@ void report_steer_csv(const struct steer_pose *rows, size_t n, struct strbuf *b)
 	sb_add(b, "travel_mm,rack_mm,left_steer_deg,right_steer_deg,inner,inner_deg,outer_deg,"
 	          "target_outer_deg,steer_error_deg,ackermann_angle_pct,ackermann_cot_pct,"
 	          "left_toe_deg,right_toe_deg,left_track_mm,right_track_mm,"
-	          "left_camber_deg,right_camber_deg,steering_wheel_deg,overall_ratio,status\n");
+	          "left_camber_deg,right_camber_deg,steering_wheel_deg,overall_ratio,overall_ratio_secant,status\n");
 	for (size_t i = 0; i < n; i++) {
 		const struct steer_pose *p = &rows[i];
 		const double *L = p->wheel[WHEEL_LEFT].v, *R = p->wheel[WHEEL_RIGHT].v;
@@ -68,6 +68,7 @@ void report_steer_csv(const struct steer_pose *rows, size_t n, struct strbuf *b)
 		report_csv_num(b, R[CH_CAMBER]);
 		report_csv_num(b, p->sw);
 		report_csv_num(b, p->ratio);
+		report_csv_num(b, p->ratio_secant);
 		sb_printf(b, "%s\n", solve_code(p->status));
 	}
 }

@@ -25,7 +25,7 @@ void column_spec_init(struct column_spec *c)
 	*c = (struct column_spec){
 		.hydraulic = 0, .k_sc = 5, .c_sc = 0.005, .i_sw = 0.04, .i_p = 1e-3,
 		.k_t = 50, .c_t = 0.5, .m_r = 3, .k_v = 2, .c_v = 0.001, .i_v = 5e-4,
-		.area = 800, .rho = 870, .k1 = 0.12, .k2 = 0.05, .time = 2, .rate = 1000,
+		.area = 800, .rho = 870, .k1 = 0.12, .k2 = 0.05, .time = 0, .rate = 1000,
 	};
 }
 
@@ -109,6 +109,28 @@ static double table_at(const struct column_input *in, double t, double *slope)
 	}
 	*slope = (in->v[hi] - in->v[lo]) / (in->t[hi] - in->t[lo]);
 	return in->v[lo] + *slope * (t - in->t[lo]);
+}
+
+double column_slowest_tau(const double re[], int n)
+{
+	double slow = INFINITY;
+	for (int i = 0; i < n; i++)
+		if (re[i] < 0)
+			slow = fmin(slow, -re[i]);
+	return isfinite(slow) ? 1 / slow : NAN;
+}
+
+double column_window(const struct column_input *in, double tau)
+{
+	double own = 0;
+
+	if (in->kind == INPUT_RAMP)
+		own = in->param;
+	else if (in->kind == INPUT_SINE)
+		own = in->param > 0 ? COLUMN_SINE_PERIODS / in->param : 0;
+	else if (in->kind == INPUT_TABLE && in->n > 0)
+		own = in->t[in->n - 1];
+	return own + tau * log(1 / COLUMN_SETTLE);
 }
 
 void column_input_at(const struct column_input *in, double t, double u[3])

@@ -29,7 +29,7 @@ struct column_spec {
 	double rho;         /* fluid density, kg/m^3 */
 	double k1;          /* valve flow gain, kg/(s deg) of valve twist */
 	double k2;          /* valve flow-pressure coefficient, kg/(s MPa) */
-	double time;        /* simulated time, s */
+	double time;        /* simulated time, s; 0: auto (column_window) */
 	double rate;        /* output samples per second, Hz */
 };
 
@@ -67,6 +67,18 @@ struct column_input {
 	const double *t, *v;  /* table: n increasing times (s) and angles (deg) */
 	size_t n;
 };
+
+/* The time constant of the slowest decaying mode of eigenvalues with
+ * real parts re[0..n), 1 / min(-re) over re < 0, s; NaN if none decays. */
+double column_slowest_tau(const double re[], int n);
+
+/* The default simulated window for input in: the input's own time (a
+ * ramp's rise, COLUMN_SINE_PERIODS periods of a sine, a table's last
+ * time; a step's 0) and then the time the slowest mode (time constant
+ * tau) takes to decay to COLUMN_SETTLE of its start, tau ln(1 / SETTLE). */
+#define COLUMN_SETTLE 1e-3
+#define COLUMN_SINE_PERIODS 3
+double column_window(const struct column_input *in, double tau);
 
 /* The input at time t >= 0: angle (rad), rate (rad/s), acceleration
  * (rad/s^2).  Step: amp from t = 0 on (its impulse at 0 is in the model's

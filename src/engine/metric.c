@@ -136,7 +136,7 @@ static void roll_metrics(struct ctx *x)
 	double camber[2], steer[2];
 	int w = x->sr->axle.mod;
 
-	if (roll_coefficients(x->sr, camber, steer) != SOLVE_OK)
+	if (roll_coefficients(x->sr, 0, camber, steer) != SOLVE_OK)
 		return; /* the design pose failed: design_pose has said why */
 	x->out[MT_ROLL_CAMBER] = roll_side_sign(w) * camber[w];
 	x->out[MT_ROLL_STEER] = roll_side_sign(w) * steer[w];

@@ -63,15 +63,15 @@ enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack
 }
 
 /* d(camber to the ground)/d roll = (W/2) RAD dcamber/dtravel (+-) +- 1;
- * d toe/d roll = (W/2) RAD dtoe/dtravel (+-), at roll 0. */
-enum solve_status roll_coefficients(const struct steer_rig *s, double camber[2], double steer[2])
+ * d toe/d roll = (W/2) RAD dtoe/dtravel (+-), at roll 0 and the rack. */
+enum solve_status roll_coefficients(const struct steer_rig *s, double rack, double camber[2], double steer[2])
 {
 	double half = 0.5 * roll_width(s) * RAD;
 
 	for (int i = 0; i < 2; i++) {
 		const struct rig *r = &s->axle.wheel[i];
 		struct pose p;
-		if (solve_pose(r, 0, 0, NULL, &p) != SOLVE_OK) {
+		if (solve_pose(r, 0, rack, NULL, &p) != SOLVE_OK) {
 			camber[0] = camber[1] = steer[0] = steer[1] = NAN;
 			return p.status;
 		}

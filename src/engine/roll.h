@@ -37,8 +37,8 @@ enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack
 double roll_side_sign(int wheel);
 
 /* Roll-camber (camber to the ground) and roll-steer (toe) coefficients of
- * each wheel at zero roll, deg/deg, exact (velocity.h).  Returns the
- * status of the design pose. */
-enum solve_status roll_coefficients(const struct steer_rig *s, double camber[2], double steer[2]);
+ * each wheel at zero roll and rack mm, deg/deg, exact (velocity.h).
+ * Returns the status of the pose at zero travel and that rack. */
+enum solve_status roll_coefficients(const struct steer_rig *s, double rack, double camber[2], double steer[2]);
 
 #endif

@@ -55,17 +55,24 @@ double steer_target_outer(const struct steer_spec *spec, double w, double l, dou
 	return (1 - t) * anti + t * ack;
 }
 
+/* Whether d_in is far enough from straight ahead for a percentage:
+ * Ackermann's angle difference there at least ACK_MIN_DIFF. */
+static int ack_defined(double w, double l, double d_in)
+{
+	return d_in > 1e-6 && d_in - outer_cot(d_in, w / l) >= ACK_MIN_DIFF;
+}
+
 double steer_ack_angle(double w, double l, double d_in, double d_out)
 {
 	double ack = outer_cot(d_in, w / l);
-	if (!(d_in > 1e-6))
+	if (!ack_defined(w, l, d_in))
 		return NAN;
 	return 100.0 * (d_in - d_out) / (d_in - ack);
 }
 
 double steer_ack_cot(double w, double l, double d_in, double d_out)
 {
-	if (!(d_in > 1e-6) || !(d_out > 1e-9))
+	if (!ack_defined(w, l, d_in) || !(d_out > 1e-9))
 		return NAN;
 	return 100.0 * (1.0 / tan(d_out * RAD) - 1.0 / tan(d_in * RAD)) * l / w;
 }
@@ -113,10 +120,13 @@ static void classify(const struct steer_rig *s, struct steer_pose *p)
 	p->d_in = p->inner == WHEEL_LEFT ? L : p->inner == WHEEL_RIGHT ? -R : 0;
 	p->d_out = p->inner == WHEEL_LEFT ? R : p->inner == WHEEL_RIGHT ? -L : 0;
 	p->target_out = steer_target_outer(&s->spec, s->w, s->l, p->d_in);
-	p->error = p->d_out - p->target_out;
+	/* straight ahead with the wheels not parallel (toe at this travel)
+	 * neither is inner: the error is not defined (plot leaves it out) */
+	p->error = p->inner < 0 && fabs(L - R) > 1e-9 ? NAN : p->d_out - p->target_out;
 	p->ack_angle = steer_ack_angle(s->w, s->l, p->d_in, p->d_out);
 	p->ack_cot = steer_ack_cot(s->w, s->l, p->d_in, p->d_out);
-	p->ratio = steer_overall_ratio(p->sw, L, R);
+	p->ratio_secant = steer_overall_ratio(p->sw, L, R);
+	p->ratio = NAN;
 }
 
 double steer_wheel_angle(const struct steer_rig *s, double rack)
@@ -130,6 +140,29 @@ double steer_overall_ratio(double sw, double left_steer, double right_steer)
 {
 	double mean = 0.5 * (left_steer + right_steer);
 	return fabs(mean) > 1e-9 ? sw / mean : NAN;
+}
+
+/* The mean road-wheel steer angle at (travel, rack), NaN on failure. */
+static double mean_steer(const struct steer_rig *s, double travel, double rack)
+{
+	struct charac c[2];
+	if (axle_solve(&s->axle, travel, travel, rack, NULL, c) != SOLVE_OK)
+		return NAN;
+	return 0.5 * (c[WHEEL_LEFT].v[CH_STEER] + c[WHEEL_RIGHT].v[CH_STEER]);
+}
+
+double steer_ratio(const struct steer_rig *s, struct steer_pose *p)
+{
+	double h = STEER_RATIO_H, a, b;
+
+	p->ratio = NAN;
+	if (p->status != SOLVE_OK)
+		return p->ratio;
+	a = mean_steer(s, p->travel, p->rack - h);
+	b = mean_steer(s, p->travel, p->rack + h);
+	if (!isnan(a) && !isnan(b) && fabs(b - a) > 1e-12)
+		p->ratio = (steer_wheel_angle(s, p->rack + h) - steer_wheel_angle(s, p->rack - h)) / (b - a);
+	return p->ratio;
 }
 
 double steer_turns(const struct steer_rig *s, double rack_a, double rack_b)
@@ -150,7 +183,7 @@ enum solve_status steer_solve(const struct steer_rig *s, double travel, double r
 	if (out->status != SOLVE_OK) {
 		out->inner = -1;
 		out->d_in = out->d_out = out->target_out = out->error = NAN;
-		out->ack_angle = out->ack_cot = out->ratio = NAN;
+		out->ack_angle = out->ack_cot = out->ratio = out->ratio_secant = NAN;
 		return out->status;
 	}
 	classify(s, out);

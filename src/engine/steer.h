@@ -38,7 +38,11 @@ struct steer_pose {
 	double error;               /* steering error d_out - target_out */
 	double ack_angle, ack_cot;  /* Ackermann percentages (see steer.c) */
 	double sw;                  /* steering-wheel angle, deg, + turning left */
-	double ratio;               /* overall ratio sw / mean road-wheel angle; NaN straight */
+	/* The overall steering ratio as SAE J670 defines it, the rate
+	 * d sw / d (mean road-wheel angle): NaN until steer_ratio fills it
+	 * (two more poses); and the secant sw / mean road-wheel angle, NaN
+	 * straight ahead. */
+	double ratio, ratio_secant;
 };
 
 /* Prepare both wheels of g on vehicle v.  Returns SOLVE_OK or the
@@ -58,7 +62,12 @@ double steer_target_outer(const struct steer_spec *spec, double w, double l, dou
 
 /* Ackermann percentages of a pair of angles: by angle difference,
  * 100 (di - do) / (di - do_ackermann(di)), and by cotangents,
- * 100 (cot do - cot di) l / w.  NaN when not defined (di = 0). */
+ * 100 (cot do - cot di) l / w.  NaN when not defined: near straight
+ * ahead, where Ackermann's own difference di - do_ackermann(di) (about
+ * di^2 w / l) is under ACK_MIN_DIFF deg, so that a toe of a tenth of a
+ * degree (wheel travel's bump steer) would be 100 % (di under 2.9 deg on
+ * the Peugeot 405; a percentage of -59425 at 0.24 deg said nothing). */
+#define ACK_MIN_DIFF 0.1
 double steer_ack_angle(double w, double l, double d_in, double d_out);
 double steer_ack_cot(double w, double l, double d_in, double d_out);
 
@@ -83,9 +92,18 @@ const char *steer_full_lock(const struct steer_rig *s, int dir, double *rack);
  * s_R = r_p theta_p). */
 double steer_wheel_angle(const struct steer_rig *s, double rack);
 
-/* The overall steering ratio: steering-wheel angle over the mean of the two
+/* The secant steering ratio: steering-wheel angle over the mean of the two
  * road-wheel steer angles (both + turning left).  NaN when the mean is 0. */
 double steer_overall_ratio(double sw, double left_steer, double right_steer);
+
+/* The overall steering ratio (SAE J670): d sw / d (mean road-wheel angle)
+ * at p's travel and rack, by central differences of STEER_RATIO_H mm of
+ * rack (the steering wheel turns with the rack, so it is the pinion's
+ * gain over the mean wheel's steer rate), into p->ratio; NaN where either
+ * side cannot be solved, the mean does not change or there is no pinion
+ * radius.  Returns p->ratio. */
+#define STEER_RATIO_H 0.01
+double steer_ratio(const struct steer_rig *s, struct steer_pose *p);
 
 /* Steering-wheel turns between two rack travels (mm). */
 double steer_turns(const struct steer_rig *s, double rack_a, double rack_b);

@@ -15,6 +15,21 @@
 
 #define DEG (180.0 / M_PI)
 
+/* (1 / r_p) over d(mean road-wheel angle)/d(rack) at rack q by the
+ * five-point stencil of step 0.1 mm: an independent form of the rate. */
+static double rate_5pt(const struct steer_rig *sr, double q, double r)
+{
+	const double h = 0.1, k[4] = { 1, -8, 8, -1 }, at[4] = { -2, -1, 1, 2 };
+	double slope = 0;
+	for (int j = 0; j < 4; j++) {
+		struct steer_pose p;
+		steer_solve(sr, 0, q + at[j] * h, NULL, &p);
+		slope += k[j] * 0.5 * (p.wheel[WHEEL_LEFT].v[CH_STEER] + p.wheel[WHEEL_RIGHT].v[CH_STEER]);
+	}
+	slope /= 12 * h;
+	return sr->left_dir * DEG / r / slope;
+}
+
 static void test_lock(const char *name, double r)
 {
 	struct design d;
@@ -43,9 +58,13 @@ static void test_lock(const char *name, double r)
 		                                             : "steering wheel at left lock = +|rack| / r_p");
 		tap_ok(dir * p[i].sw > 0, "%s, r_p %g: %s turn turns the wheel %+.2f deg", name, r,
 		       i ? "right" : "left", p[i].sw);
-		tap_near(p[i].ratio, p[i].sw / (0.5 * (p[i].wheel[WHEEL_LEFT].v[CH_STEER] +
-		                                        p[i].wheel[WHEEL_RIGHT].v[CH_STEER])),
-		         1e-12 * fabs(p[i].ratio), "overall ratio = wheel / mean road-wheel angle");
+		tap_near(p[i].ratio_secant, p[i].sw / (0.5 * (p[i].wheel[WHEEL_LEFT].v[CH_STEER] +
+		                                               p[i].wheel[WHEEL_RIGHT].v[CH_STEER])),
+		         1e-12 * fabs(p[i].ratio_secant), "secant ratio = wheel / mean road-wheel angle");
+		tap_ok(isnan(p[i].ratio), "the rate is not computed by steer_solve");
+		hand = rate_5pt(&sr, rack[i], r);
+		tap_near(steer_ratio(&sr, &p[i]), hand, 1e-6 * fabs(hand),
+		         "overall ratio (SAE J670) = (1 / r_p) / d mean angle / d rack, five-point");
 	}
 	tap_near(steer_turns(&sr, rack[0], rack[1]), (p[0].sw - p[1].sw) / 360, 1e-12,
 	         "turns lock to lock = wheel angle between the locks / 360");
@@ -71,9 +90,11 @@ static void test_centre(const char *name, double r)
 	steer_solve(&sr, 0, 0, NULL, &c);
 	slope = (a.wheel[0].v[CH_STEER] + a.wheel[1].v[CH_STEER] - b.wheel[0].v[CH_STEER] -
 	         b.wheel[1].v[CH_STEER]) / (4 * h); /* deg of mean angle per mm */
-	tap_near(fabs(a.ratio), DEG / r / fabs(slope), 1e-5 * fabs(a.ratio),
-	         "ratio at the centre = (1 / r_p) / central difference of the mean angle");
-	tap_ok(isnan(c.ratio) && c.sw == 0, "straight ahead: wheel 0, ratio not defined");
+	tap_near(fabs(a.ratio_secant), DEG / r / fabs(slope), 1e-5 * fabs(a.ratio_secant),
+	         "secant ratio near the centre = (1 / r_p) / central difference of the mean angle");
+	tap_ok(isnan(c.ratio_secant) && c.sw == 0, "straight ahead: wheel 0, secant ratio not defined");
+	tap_near(fabs(steer_ratio(&sr, &c)), DEG / r / fabs(slope), 1e-6 * DEG / r / fabs(slope),
+	         "straight ahead the rate is defined: (1 / r_p) / d mean angle / d rack");
 }
 
 int main(void)

@@ -401,7 +401,7 @@ static void test_roll_coefficients(void)
 		struct pose q;
 		struct charac c;
 		double cam[2], st[2], h = 1e-3, e = 0;
-		if (!roll_rig(preset_name(k), &sr) || roll_coefficients(&sr, cam, st) != SOLVE_OK ||
+		if (!roll_rig(preset_name(k), &sr) || roll_coefficients(&sr, 0, cam, st) != SOLVE_OK ||
 		    roll_solve(&sr, h, 0, NULL, &p) != SOLVE_OK || roll_solve(&sr, -h, 0, NULL, &m) != SOLVE_OK ||
 		    roll_solve(&sr, 0, 0, NULL, &z) != SOLVE_OK) {
 			tap_ok(0, "%s: roll poses solve", preset_name(k));
