@@ -65,7 +65,7 @@ libcmd_a_SOURCES = \
 	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c src/cmd/param-pack.c \
 	src/cmd/param-registry.c src/cmd/param.c src/cmd/param.h src/cmd/plot-figure.c \
 	src/cmd/plot-figure.h src/cmd/plot-send.c src/cmd/plot-send.h src/cmd/plot.c \
-	src/cmd/plot.h src/cmd/points-csv.h src/cmd/preset.c src/cmd/preset.h \
+	src/cmd/plot.h src/cmd/points-csv.h src/cmd/preset.c src/cmd/preset.h src/cmd/recover.c src/cmd/recover.h \
 	src/cmd/report-roll.c src/cmd/report-steer.c src/cmd/report.c src/cmd/report.h \
 	src/cmd/save.c src/cmd/save.h src/cmd/script.c src/cmd/script.h src/cmd/serial.c \
 	src/cmd/serial.h src/cmd/session.c src/cmd/session.h src/cmd/statefile.c \

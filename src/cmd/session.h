@@ -98,6 +98,8 @@ struct session {
 	int keep_going;           /* batch: go on after an error */
 	int quit;                 /* set by quit; the front end leaves */
 	volatile int interrupted; /* set by SIGINT; long commands poll it */
+	int hung_up;              /* the signal that took the terminal (SIGHUP,
+	                           * SIGTERM; recover.h), 0 if none */
 	int depth;                /* source nesting */
 	const char *design_file;  /* the file building the design (load, compare
 	                           * FILE ...): only CMD_DATA commands run; NULL

@@ -1,7 +1,8 @@
-/* statefile.c - the history and recovery files' places (statefile.h). */
+/* statefile.c - the state directory (statefile.h). */
 #include "statefile.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <pwd.h>
 #include <stdio.h>
@@ -10,11 +11,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "save.h"
-#include "serial.h"
-#include "strbuf.h"
-
-static const char *home_dir(void)
+const char *state_home(void)
 {
 	const char *home = getenv("HOME");
 	struct passwd *pw;
@@ -25,11 +22,9 @@ static const char *home_dir(void)
 	return pw && pw->pw_dir && *pw->pw_dir ? pw->pw_dir : NULL;
 }
 
-/* mkdir -p with mode 0700; 0 if path is then a writable directory. */
+/* mkdir -p with mode 0700 for what it makes; 0, or -1 with errno. */
 static int make_dirs(char *path)
 {
-	struct stat st;
-
 	for (char *p = path + 1; *p; p++) {
 		if (*p != '/')
 			continue;
@@ -40,64 +35,62 @@ static int make_dirs(char *path)
 		}
 		*p = '/';
 	}
-	if (mkdir(path, 0700) != 0 && errno != EEXIST)
+	return mkdir(path, 0700) != 0 && errno != EEXIST ? -1 : 0;
+}
+
+int state_dir(char *buf, size_t size, const char **why)
+{
+	const char *xdg = getenv("XDG_STATE_HOME"), *home = state_home();
+	int n;
+
+	if (xdg && xdg[0] == '/')  /* the XDG spec: relative values are ignored */
+		n = snprintf(buf, size, "%s/hardpoint", xdg);
+	else if (home)
+		n = snprintf(buf, size, "%s/.local/state/hardpoint", home);
+	else
+		return *why = "no home directory", -1;
+	if (n < 0 || (size_t)n >= size)
+		return *why = "its name is too long", -1;
+	if (make_dirs(buf) != 0)
+		return *why = strerror(errno), -1;
+	return 0;
+}
+
+int state_dir_open(const char *dir, const char **why)
+{
+	struct stat st;
+	int fd = open(dir, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+
+	if (fd < 0) {
+		*why = errno == ELOOP || errno == ENOTDIR ? "not a directory (a symlink is not followed)"
+		                                          : strerror(errno);
 		return -1;
-	return stat(path, &st) == 0 && S_ISDIR(st.st_mode) && access(path, W_OK | X_OK) == 0 ? 0 : -1;
+	}
+	if (fstat(fd, &st) != 0)
+		*why = strerror(errno);
+	else if (st.st_uid != geteuid())
+		*why = "another user owns it";
+	else if (st.st_mode & (S_IWGRP | S_IWOTH))
+		*why = "others may write in it";
+	else if ((st.st_mode & (S_IWUSR | S_IXUSR)) != (S_IWUSR | S_IXUSR))
+		*why = "it is not writable";
+	else
+		return fd;
+	close(fd);
+	return -1;
 }
 
 int state_file(const char *name, const char *fallback, char *buf, size_t size)
 {
-	const char *xdg = getenv("XDG_STATE_HOME"), *home = home_dir();
 	char dir[PATH_MAX];
-	int n;
+	const char *why, *home = state_home();
+	int fd;
 
-	if (xdg && xdg[0] == '/')  /* the XDG spec: relative values are ignored */
-		n = snprintf(dir, sizeof dir, "%s/hardpoint", xdg);
-	else if (home)
-		n = snprintf(dir, sizeof dir, "%s/.local/state/hardpoint", home);
-	else
-		return -1;
-	if (n < (int)sizeof dir - 8 && make_dirs(dir) == 0)
+	if (state_dir(dir, sizeof dir, &why) == 0 && (fd = state_dir_open(dir, &why)) >= 0) {
+		close(fd);
 		return snprintf(buf, size, "%s/%s", dir, name) < (int)size ? 0 : -1;
+	}
 	if (!home)
 		return -1;
 	return snprintf(buf, size, "%s/%s", home, fallback) < (int)size ? 0 : -1;
-}
-
-int recover_path(char *buf, size_t size)
-{
-	const char *env = getenv("HARDPOINT_RECOVERY");
-
-	if (env && *env)
-		return snprintf(buf, size, "%s", env) < (int)size ? 0 : -1;
-	return state_file("recovered.hp", ".hardpoint-recovered.hp", buf, size);
-}
-
-int recover_save(struct session *s, char *buf, size_t size)
-{
-	struct strbuf b;
-	const char *why;
-	int rc;
-
-	if (!session_dirty(s))
-		return 0;
-	if (recover_path(buf, size) != 0)
-		return -1;
-	sb_init(&b);
-	sb_add(&b, "# hardpoint design (unsaved work of a session that hung up)\n");
-	design_write(&s->d, &b);
-	rc = save_atomic(buf, sb_str(&b), b.n, &why);
-	sb_free(&b);
-	return rc == 0 ? 1 : -1;
-}
-
-void recover_hung_up(struct session *s)
-{
-	char path[PATH_MAX];
-	int r = recover_save(s, path, sizeof path);
-
-	if (r > 0)
-		fprintf(stderr, "hardpoint: hung up; the unsaved design is in %s\n", path);
-	else if (r < 0)
-		fprintf(stderr, "hardpoint: hung up; could not keep the unsaved design\n");
 }

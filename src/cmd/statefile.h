@@ -1,27 +1,26 @@
-/* statefile.h - files hardpoint keeps between sessions: the command
- * history and the work a hung-up session left.
+/* statefile.h - where hardpoint keeps files between sessions: the
+ * command history and the work hung-up sessions left (recover.h).
  *
- * state_file gives $XDG_STATE_HOME/hardpoint/NAME (XDG_STATE_HOME
- * defaults to ~/.local/state; the directory is created, mode 0700), or
- * ~/FALLBACK when that directory cannot be made.  The recovery file is
- * $HARDPOINT_RECOVERY, else state_file("recovered.hp"). */
+ * The state directory is $XDG_STATE_HOME/hardpoint (XDG_STATE_HOME
+ * defaults to ~/.local/state), created mode 0700.  It is used only when
+ * it is safe: a directory, not a symlink, owned by the user and writable
+ * by no one else; another user who could write in it could plant a
+ * symlink where hardpoint writes, or read the designs. */
 #ifndef HP_STATEFILE_H
 #define HP_STATEFILE_H
 
 #include <stddef.h>
 
-#include "session.h"
-
-/* 0, or -1 if there is nowhere to put it. */
+/* The state directory in buf: 0; -1 if there is none (no home) or it
+ * cannot be made, with *why. */
+int state_dir(char *buf, size_t size, const char **why);
+/* dir opened (O_DIRECTORY | O_NOFOLLOW) and checked safe, as above: the
+ * descriptor, or -1 with *why (static text). */
+int state_dir_open(const char *dir, const char **why);
+/* The user's home directory, or NULL. */
+const char *state_home(void);
+/* state_dir()/NAME when the state directory is safe, else ~/FALLBACK:
+ * 0, or -1 if there is nowhere to put it. */
 int state_file(const char *name, const char *fallback, char *buf, size_t size);
-int recover_path(char *buf, size_t size);
-
-/* After a hang-up: the live design, if it has unsaved changes, goes to
- * the recovery file (path in buf).  1 saved, 0 nothing unsaved, -1 failed. */
-int recover_save(struct session *s, char *buf, size_t size);
-/* The terminal is gone (SIGHUP, SIGTERM): recover_save, then one line on
- * standard error (it may outlive the terminal) saying where the design
- * is, or that it could not be kept.  Both front ends call it. */
-void recover_hung_up(struct session *s);
 
 #endif

@@ -10,7 +10,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cmd.h"
@@ -20,7 +19,8 @@
 #include "repl.h"
 #include "script.h"
 #include "session.h"
-#include "statefile.h"
+#include "recover.h"
+#include "strbuf.h"
 #include "tui.h"
 
 enum { EXIT_CMD = 1, EXIT_USAGE = 2 };
@@ -172,16 +172,24 @@ static int parse_args(int argc, char **argv, struct opts *o)
 	return 0;
 }
 
-/* A session that hung up left its unsaved work: say where, at each
- * interactive start while the file is there. */
-static void recovery_notice(void)
+/* Sessions that hung up left their unsaved work: say how many and where,
+ * at each interactive start while the files are there.  Under --tui the
+ * view shows it (printed before, the view would wipe it at once). */
+static void recovery_notice(struct strbuf *b, int tui)
 {
-	char path[4096];
-	struct stat st;
+	if (recover_notice(b) == 0 && b->n == 0)
+		return;
+	if (!tui)
+		fprintf(stderr, "hardpoint: %s\n", sb_str(b));
+}
 
-	if (recover_path(path, sizeof path) == 0 && stat(path, &st) == 0 && S_ISREG(st.st_mode))
-		fprintf(stderr, "hardpoint: a session that hung up left its unsaved design in %s"
-		        " ('load %s' to get it back; remove the file when done)\n", path, path);
+/* The end of a session that hung up: by the signal, as without a handler
+ * (status 129 for SIGHUP in the shell), once the terminal is given back. */
+static int end_by_signal(int sig)
+{
+	signal(sig, SIG_DFL);
+	raise(sig);
+	return 128 + sig;
 }
 
 static int load_default(struct session *s)
@@ -226,7 +234,8 @@ int main(int argc, char **argv)
 {
 	struct session s;
 	struct opts o = { 0 };
-	int rc;
+	struct strbuf notice;
+	int rc, sig;
 
 	guard_descriptors();
 	rc = parse_args(argc, argv, &o);
@@ -245,8 +254,9 @@ int main(int argc, char **argv)
 	s.fe.tui = tui_run;
 	if (load_default(&s) != 0)
 		return EXIT_CMD;
+	sb_init(&notice);
 	if (isatty(STDIN_FILENO) && (!o.njobs || o.tui))
-		recovery_notice();
+		recovery_notice(&notice, o.tui);
 	if (o.njobs)
 		rc = run_jobs(&s, &o);
 	else if (isatty(STDIN_FILENO) && !o.tui)
@@ -254,10 +264,12 @@ int main(int argc, char **argv)
 	else if (!o.tui)
 		rc = script_run_stream(&s, stdin, "<stdin>") ? EXIT_CMD : 0;
 	if (o.tui && rc == 0 && !s.quit)
-		rc = tui_main(&s) ? EXIT_CMD : 0;
+		rc = tui_main(&s, notice.n ? sb_str(&notice) : NULL) ? EXIT_CMD : 0;
+	sb_free(&notice);
 	rc = finish_stdout(rc);
 	out_session = NULL;
+	sig = s.hung_up;
 	session_free(&s);
 	free(o.jobs);
-	return rc;
+	return sig ? end_by_signal(sig) : rc;
 }

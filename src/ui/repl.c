@@ -37,6 +37,7 @@
 #include "preset.h"
 #include "reader.h"
 #include "save.h"
+#include "recover.h"
 #include "statefile.h"
 #include "strbuf.h"
 
@@ -62,7 +63,7 @@ static void on_signal(int sig)
 	if (live)
 		live->interrupted = 1;
 	if (sig == SIGHUP || sig == SIGTERM) {
-		got_sighup = 1;
+		got_sighup = sig;
 		return;
 	}
 	got_sigint = 1;
@@ -323,9 +324,14 @@ static void history_save(struct session *s)
 	char *old = NULL;
 	size_t len, lines = 0;
 
+	int intr = s->interrupted, rc;
+
 	if (!hist_path[0] || n == 0)
 		return;
-	if (reader_slurp(s, hist_path, READER_MAY_BE_ABSENT | READER_PROGRAM_DATA, &old, &len) < 0)
+	s->interrupted = 0; /* a Ctrl-C or a hang-up that ended the session does not stop this */
+	rc = reader_slurp(s, hist_path, READER_MAY_BE_ABSENT | READER_PROGRAM_DATA, &old, &len);
+	s->interrupted = intr;
+	if (rc < 0)
 		return;
 	sb_init(&b);
 	sb_add(&b, old ? old : "");
@@ -618,7 +624,7 @@ int repl_run(struct session *s, int quiet)
 		fflush(stdout);
 	}
 	if (got_sighup)
-		recover_hung_up(s);
+		recover_hung_up(s, got_sighup);
 	repl_teardown(s);
 	return 0;
 }

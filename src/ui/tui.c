@@ -17,7 +17,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "statefile.h"
+#include "recover.h"
 #include "tui-int.h"
 #include "engine.h"
 
@@ -51,7 +51,7 @@ void tui_free(struct tui *t)
 /* ---- entering and leaving ---- */
 
 static struct session *volatile sig_session;
-static volatile sig_atomic_t sig_hup, sig_quit;
+static volatile sig_atomic_t sig_hup, sig_quit; /* sig_hup: the signal */
 static struct termios tty_saved;   /* the terminal as the view found it */
 static volatile sig_atomic_t tty_known;
 
@@ -70,7 +70,7 @@ static void on_signal(int sig)
 		return;
 	}
 	if (sig == SIGHUP || sig == SIGTERM)
-		sig_hup = 1;
+		sig_hup = sig;
 	if (sig_session)
 		sig_session->interrupted = 1;
 }
@@ -180,12 +180,12 @@ static void leave(struct tui *t, const struct outside *o)
  * (stderr may survive the terminal), and end the program. */
 static void hung_up(struct session *s)
 {
-	recover_hung_up(s);
+	recover_hung_up(s, sig_hup);
 	s->quit = 1;
 	sig_hup = 0;
 }
 
-static int run(struct session *s, int standalone)
+static int run(struct session *s, int standalone, const char *notice)
 {
 	static int open_now;
 	struct tui t;
@@ -206,6 +206,8 @@ static int run(struct session *s, int standalone)
 		return session_err(s, "cannot open the full-screen view: %s", why);
 	}
 	open_now = 1;
+	if (notice)
+		tui_message(&t, 0, "%s", notice);
 	loop(&t);
 	screen_close();
 	leave(&t, &o);
@@ -217,5 +219,5 @@ static int run(struct session *s, int standalone)
 	return 0;
 }
 
-int tui_run(struct session *s) { return run(s, 0); }
-int tui_main(struct session *s) { return run(s, 1); }
+int tui_run(struct session *s) { return run(s, 0, NULL); }
+int tui_main(struct session *s, const char *notice) { return run(s, 1, notice); }

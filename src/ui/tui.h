@@ -16,7 +16,8 @@
 int tui_run(struct session *s);
 
 /* The view as the whole program (hardpoint --tui): q leaves the program
- * and asks first when the design is unsaved.  Returns as tui_run. */
-int tui_main(struct session *s);
+ * and asks first when the design is unsaved; notice, if not NULL, is its
+ * first message (the recovery files waiting).  Returns as tui_run. */
+int tui_main(struct session *s, const char *notice);
 
 #endif
