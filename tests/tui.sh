@@ -332,7 +332,34 @@ if [ -n "${GNUPLOT:-}" ] && [ -x "$GNUPLOT" ]; then
 else
 	skip "gnuplot not found: the gnuplot panel at 80x24"
 fi
+# the status line keeps whole fields: with the step at 10 mm it is one
+# column wider than 60, and the frame time went to "m" (metres?)
+keys ']'
+wait_for '^ A\.z = .* \| step 10 mm'
+tail -1 "$tmp/screen" | grep -Eq '^ [A-Z0-9]+\.[xyz] = [-0-9.]+ mm( \| step [0-9.]+ mm)?( \| curve [a-z_]+)?( \| frame [0-9.]+ ms)? +\? keys +q (quit|leave) *$'
+ok $? "80x24: the status line cuts whole fields, never a unit ($(tail -1 "$tmp/screen" | tr -s ' '))"
+keys '['
+# f frees by a few steps, and says so; : free lists the bounds
+keys Down
+wait_for '^ B\.z = '
+keys f
+wait_for 'B\.z free within \+-5 mm \(5 steps of 1 mm\)'
+ok $? "f frees B.z by +-5 steps of 1 mm and says so"
+bz=$(awk '$1 == "point" && $2 == "B" { print $5 }' "$srcdir/presets/peugeot405.hp")
+keys :
+type_line 'free'
+wait_for 'B\.z +'"$(re "$(printf %.3f "$bz")")"'  in \['
+grep -q "B\.z .* in \[$(re "$(awk -v z="$bz" 'BEGIN { print z - 5 }')"), $(re "$(awk -v z="$bz" 'BEGIN { print z + 5 }')")\]" "$tmp/screen"
+ok $? "free lists B.z within [$bz - 5, $bz + 5], not +-100"
+keys f
+keys Up
 tm resize-window -t hp -x 120 -y 40
+# --- 120x40: the info panel uses the width: the results beside the design
+wait_for '^ Hard points.*Statics at design.*Ackermann'
+ok $? "120x40: Ackermann and the cost stand beside the statics"
+want=$("$HARDPOINT" -c 'sweep travel' | awk '$NF == "ok" { v = $7 + 0; if (k++ == 0 || v < lo) lo = v; if (k == 1 || v > hi) hi = v } END { printf "%.3f .. %.3f", lo, hi }')
+grep -Eq "caster +$(re "$want") deg" "$tmp/screen"
+ok $? "120x40: more ranges over travel: caster $want, as sweep travel's column"
 keys q
 alt_off
 shell_back

@@ -85,6 +85,7 @@ struct tui {
 /* The nudge steps, mm. */
 extern const double tui_steps[];
 #define TUI_NSTEPS 3
+#define TUI_FREE_STEPS 5 /* f frees a coordinate by +- this many steps (help/tui.txt) */
 
 /* ---- tui.c ---- */
 void tui_init(struct tui *t, struct session *s, int standalone);

@@ -174,6 +174,7 @@ static unsigned next_target(struct tui *t)
 static unsigned toggle_free(struct tui *t)
 {
 	char line[64];
+	unsigned f;
 	int fr;
 
 	if (!tui_have_command("free") || !tui_have_command("fix")) {
@@ -183,9 +184,20 @@ static unsigned toggle_free(struct tui *t)
 	if (!selected_defined(t))
 		return TUI_DRAW;
 	fr = tui_point_free(t->s, t->row, t->col);
-	snprintf(line, sizeof line, "%s %s.%c", fr ? "fix" : "free", geom_point_name(t->row),
-	         axis_name[t->col]);
-	return tui_command(t, line);
+	if (fr) {
+		snprintf(line, sizeof line, "fix %s.%c", geom_point_name(t->row), axis_name[t->col]);
+		return tui_command(t, line);
+	}
+	/* a range of a few steps, not free's default of 100 mm: the optimizer
+	 * should move the point as far as the user is nudging it */
+	snprintf(line, sizeof line, "free %s.%c +-%g", geom_point_name(t->row), axis_name[t->col],
+	         TUI_FREE_STEPS * tui_steps[t->step]);
+	f = tui_command(t, line);
+	if (tui_point_free(t->s, t->row, t->col) && t->nerr == 0)
+		tui_message(t, 0, "%s.%c free within +-%g mm (%d steps of %g mm); f fixes it; :free for another range",
+		            geom_point_name(t->row), axis_name[t->col], TUI_FREE_STEPS * tui_steps[t->step],
+		            TUI_FREE_STEPS, tui_steps[t->step]);
+	return f;
 }
 
 static unsigned weight(struct tui *t)
@@ -319,7 +331,7 @@ static const struct tui_key keys[] = {
 	{ 'x', "x", "remove the selected optional point (F or G)", remove_point },
 	{ 't', "t", "switch topology: kept or equivalent, both shown", toggle_type },
 	{ 'a', "a", "next steering target (ackermann anti parallel perfect)", next_target },
-	{ 'f', "f", "toggle the selected coordinate free / fixed for the optimizer", toggle_free },
+	{ 'f', "f", "free the selected coordinate by +-5 steps (optimizer), or fix it", toggle_free },
 	{ 'w', "w", "set a cost weight (the weight command)", weight },
 	{ 'o', "o", "run the optimizer (Ctrl-C stops it)", optimize },
 	{ 'u', "u", "undo the last change", undo },

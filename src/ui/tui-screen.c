@@ -319,7 +319,7 @@ static void draw_points(const struct tui *t)
  * breakdown as far as there is room) when the full form would not fit,
  * as at 80x24.  Every line of both
  * forms fits the panel of an 80-column screen (36 columns). */
-struct lines { int y, x, w, end, compact; };
+struct lines { int y, x, w, end, compact, why_shown; };
 
 static void line(struct lines *l, attr_t a, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
@@ -376,7 +376,7 @@ static void statics(struct lines *l, const struct tui *t)
 	int ok = m->rig_ok && c->status == SOLVE_OK;
 	char v[4][32];
 
-	if (!m->rig_ok)
+	if (!m->rig_ok && !l->why_shown)
 		line(l, at.err, "%s", m->why);
 	line(l, at.head, "Statics at design%s%s", ok || !m->rig_ok ? "" : ": ",
 	     ok || !m->rig_ok ? "" : solve_reason(c->status));
@@ -559,14 +559,71 @@ static void sensitivities(struct lines *l, const struct tui *t)
 	}
 }
 
+/* A wide screen's design column: the statics, more of them, and more
+ * characteristics' ranges over travel. */
+static void design_column(struct lines *l, const struct tui *t)
+{
+	const struct tui_model *m = &t->m;
+	const struct charac *c = &m->at_design;
+	int ok = m->rig_ok && c->status == SOLVE_OK;
+
+	statics(l, t);
+	value_line(l, "anti-lift", ok ? c->v[CH_ANTI_LIFT] : NAN, "%");
+	value_line(l, "RC lat", ok ? c->v[CH_RC_LATERAL] : NAN, "mm");
+	sweep_ranges(l, t);
+	range_line(l, m, CH_CASTER);
+	range_line(l, m, CH_KPI);
+	range_line(l, m, CH_RC_HEIGHT);
+}
+
+/* Rows of the wide form's columns. */
+static int design_rows(const struct tui *t)
+{
+	return !t->m.rig_ok + 6 + 2 + 4 + 2 * (t->m.nfail > 0) + 3;
+}
+
+static int result_rows(const struct tui *t)
+{
+	const struct tui_model *m = &t->m;
+	return 2 + (m->cost.ok ? 4 + (m->cost.failed > 0) : 3) + (m->nwarn ? 1 + (int)m->nwarn : 0);
+}
+
+/* At 120 columns and more the info panel is two columns of the 80-column
+ * panel's width: the design's figures, and the results (Ackermann, cost,
+ * warnings) beside them. */
+#define INFO_COLUMN 38
+static void draw_info_wide(const struct tui *t, const struct tui_rect *r)
+{
+	int half = r->w / 2;
+	int y = r->y + !t->m.rig_ok; /* why the design cannot be solved: across both */
+	struct lines a = { y, r->x + 2, half - 2, r->y + r->h, 0, 1 };
+	struct lines b = { y, r->x + half + 2, r->w - half - 2, r->y + r->h, 0, 1 };
+
+	if (!t->m.rig_ok)
+		put(r->y, r->x + 2, r->w - 2, at.err, "%s", t->m.why);
+	a.compact = design_rows(t) > r->h;
+	b.compact = result_rows(t) > r->h;
+	design_column(&a, t);
+	if (b.compact)
+		warnings(&b, t);
+	ackermann(&b, t);
+	cost(&b, t);
+	if (!b.compact)
+		warnings(&b, t);
+}
+
 static void draw_info(const struct tui *t)
 {
 	const struct tui_rect *r = &t->lay.info;
-	struct lines l = { r->y, r->x + 2, r->w - 2, r->y + r->h, full_rows(t) > r->h };
+	struct lines l = { r->y, r->x + 2, r->w - 2, r->y + r->h, full_rows(t) > r->h, 0 };
 
 	use(at.dim);
 	mvvline(r->y, r->x, ACS_VLINE, r->h);
 	use(A_NORMAL);
+	if (!t->sens && r->w >= 2 * INFO_COLUMN) {
+		draw_info_wide(t, r);
+		return;
+	}
 	if (t->sens) {
 		sensitivities(&l, t);
 		return;
@@ -678,10 +735,19 @@ static void draw_status(const struct tui *t)
 
 	num(v, sizeof v, geom_has(g, t->row) ? (t->col == 0 ? g->pt[t->row].x : t->col == 1 ?
 	    g->pt[t->row].y : g->pt[t->row].z) : NAN, 3);
+	char f[4][64], text[256] = "";
+	int room = r->w - 20;
+
 	fill(r->y, 0, r->w, at.title);
-	put(r->y, 0, r->w, at.title, " %s.%c = %s mm | step %g mm | curve %s | frame %.2f ms",
-	    geom_point_name(t->row), "xyz"[t->col], v, tui_steps[t->step],
-	    charac_info(tui_curve_id(t->curve))->name, t->frame_ms);
+	/* whole fields while they fit beside the keys: a number never loses
+	 * its unit ("ms" cut to "m" read as metres) */
+	snprintf(f[0], sizeof f[0], " %s.%c = %s mm", geom_point_name(t->row), "xyz"[t->col], v);
+	snprintf(f[1], sizeof f[1], " | step %g mm", tui_steps[t->step]);
+	snprintf(f[2], sizeof f[2], " | curve %s", charac_info(tui_curve_id(t->curve))->name);
+	snprintf(f[3], sizeof f[3], " | frame %.2f ms", t->frame_ms);
+	for (int i = 0; i < 4 && (int)(strlen(text) + strlen(f[i])) <= room; i++)
+		strcat(text, f[i]);
+	put(r->y, 0, r->w, at.title, "%s", text);
 	put(r->y, r->w - 20, 20, at.title, "%20s", t->standalone ? "? keys  q quit " : "? keys  q leave ");
 }
 
