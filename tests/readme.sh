@@ -7,7 +7,9 @@
 # sh and by bash in a scratch directory whose PATH holds only stubs
 # (apt-get, make, and sudo or not) and whose ./bootstrap, ./configure and
 # ./hardpoint are stubs: every step of the chain must run, apt-get must be
-# called through sudo exactly when there is one.  Needs srcdir.
+# called through sudo exactly when there is one.  The first session (the
+# README's hardpoint block) runs as a command file and leaves a PNG and a
+# design that loads back.  Needs srcdir (and HARDPOINT for the session).
 . "${srcdir:-.}/tests/tap.sh"
 : "${srcdir:=.}"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/readme-test.XXXXXX") || exit 1
@@ -70,5 +72,33 @@ case $first in
 esac
 grep -q 'sh .ci/readme-command 1' "$srcdir/.ci/run" && grep -q 'sh .ci/readme-command 2' "$srcdir/.ci/run"
 ok $? ".ci/run runs both README commands through .ci/readme-command"
+
+# The first session: one block near the top, about ten commands, that runs
+# as written (without gnuplot, less its plot lines) and leaves its files.
+first_session() { awk '/^```hardpoint$/ { inb = 1; next } /^```/ && inb { exit } inb' "$srcdir/README.md"; }
+lines=$(first_session | grep -c .)
+top=$(awk '/^```hardpoint$/ { print NR; exit }' "$srcdir/README.md")
+what=$(awk '/^## What it is/ { print NR; exit }' "$srcdir/README.md")
+[ "$lines" -ge 5 ] && [ "$lines" -le 12 ] && [ -n "$top" ] && [ "$top" -lt "$what" ]
+ok $? "the README's first session is $lines lines, before 'What it is'"
+if [ -n "${HARDPOINT:-}" ]; then
+	mkdir -p "$tmp/first"
+	if [ -n "${GNUPLOT:-}" ] && [ -x "$GNUPLOT" ]; then first_session; else first_session | grep -v '^term \|^plot '; fi >"$tmp/first/first.hp"
+	(cd "$tmp/first" && "$HARDPOINT" -f first.hp >out 2>err)
+	ok $? "the first session runs as a command file (hardpoint -f)"
+	[ ! -s "$tmp/first/err" ] && [ -s "$tmp/first/my405.hp" ] &&
+		(cd "$tmp/first" && "$HARDPOINT" -c 'load my405.hp; save again.hp' && cmp -s my405.hp again.hp)
+	ok $? "nothing on stderr, and the design it saves loads back, byte for byte"
+	if [ -n "${GNUPLOT:-}" ] && [ -x "$GNUPLOT" ]; then
+		head -c 8 "$tmp/first/camber.png" | od -An -c | grep -q 'P   N   G'
+		ok $? "its plot is a PNG file"
+	else
+		skip "gnuplot not found: the first session's PNG"
+	fi
+	awk '$1 == "toe-range" { v[++k] = $2 } END { exit !(k == 2 && v[2] < v[1]) }' "$tmp/first/out"
+	ok $? "lowering B lowers the bump steer it shows"
+else
+	skip "HARDPOINT not set: the first session"
+fi
 echo "1..$n"
 [ "$failed" -eq 0 ]
