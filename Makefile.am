@@ -54,12 +54,14 @@ libcmd_a_SOURCES = \
 	src/cmd/append.c src/cmd/append.h src/cmd/cmd-analysis.c src/cmd/cmd-args.c src/cmd/cmd-check.c src/cmd/cmd-check.h \
 	src/cmd/cmd-cost.c src/cmd/cmd-design.c src/cmd/cmd-dynamics.c src/cmd/cmd-file.c \
 	src/cmd/cmd-metric.c src/cmd/cmd-optim.c src/cmd/cmd-plot-req.c src/cmd/cmd-plot-req.h \
-	src/cmd/cmd-plot.c src/cmd/cmd-points.c src/cmd/cmd-session.c src/cmd/cmd-show.c \
+	src/cmd/cmd-import.c src/cmd/cmd-plot.c src/cmd/cmd-session.c src/cmd/cmd-show.c \
 	src/cmd/cmd-steer.c src/cmd/cmd-study.c src/cmd/cmd-study.h src/cmd/cmd-table.c \
 	src/cmd/cmd-topo-optim.c src/cmd/cmd-topo.c src/cmd/cmd-topo.h src/cmd/cmd-tui.c \
 	src/cmd/cmd.c src/cmd/cmd.h src/cmd/compare.c src/cmd/compare.h src/cmd/cost-cmd.h \
 	src/cmd/cost-report.c src/cmd/design-name.c src/cmd/design-name.h src/cmd/dyn-plot.c src/cmd/dyn-plot.h \
 	src/cmd/dyn-run.c src/cmd/dyn-run.h src/cmd/dyn-state.c src/cmd/dyn-state.h src/cmd/handlers.h src/cmd/help.c src/cmd/help.h \
+	src/cmd/import.h src/cmd/import-adams.c src/cmd/import-lsa.c src/cmd/import-optimumk.c \
+	src/cmd/import-table.c src/cmd/import-util.c \
 	src/cmd/loop.c src/cmd/loop.h src/cmd/number.c src/cmd/number.h src/cmd/param-accessory.c \
 	src/cmd/optim-explain.c src/cmd/optim-explain.h \
 	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c src/cmd/param-pack.c \
@@ -155,12 +157,12 @@ tests_unit_test_trust_SOURCES = tests/unit/test-trust.c bench/trust-tasks.h benc
 tests_unit_test_trust_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/bench
 SHELL_TESTS = tests/append.sh tests/check-bad.sh tests/check-golden.sh tests/check.sh tests/compare.sh \
 	tests/constrain.sh tests/csv.sh tests/cycles.sh tests/design-data.sh \
-	tests/dynamics.sh tests/edges.sh tests/files.sh tests/fuzz.sh tests/install.sh tests/listing.sh \
+	tests/dynamics.sh tests/edges.sh tests/files.sh tests/fuzz.sh tests/import.sh tests/install.sh tests/listing.sh \
 	tests/loop.sh tests/man.sh tests/one-reader.sh tests/plot.sh tests/readers.sh tests/readme.sh tests/reliability.sh \
 	tests/repl.sh tests/signals.sh tests/study.sh tests/topology.sh tests/tui.sh \
 	tests/verify.sh
 TESTS = $(check_PROGRAMS) $(SHELL_TESTS)
-EXTRA_DIST += $(SHELL_TESTS) tests/tap.sh tests/numdiff.awk tests/one-reader.awk tests/golden tests/bad \
+EXTRA_DIST += $(SHELL_TESTS) tests/tap.sh tests/numdiff.awk tests/one-reader.awk tests/golden tests/bad tests/import \
 	tests/fuzz .ci/readme-command tests/valgrind.sh docs/fuzzing.md
 
 # --- suites: fast and slow ---

@@ -87,7 +87,7 @@ printf '# from CAD\r\nName, X, Y, Z\r\n\r\nA, 503.46, 687.25, 200\r\n' >cad.csv
 ok $? "import accepts comments, CR LF, spaces and any case in the header"
 for case in 'name,x,y,z|A,1,2,3|Q,1,2,3|3|unknown point' 'name,x,y,z|A,1,2|2|expected 4 fields' \
 	'name,x,y,z|A,1,2,nan|2|out of range' 'name,x,y,z|A,1,2,3|B,1,2,3|A,4,5,6|4|given twice' \
-	'x,y,z,name|A,1,2,3|1|header' 'name,x,y,z|1|no points' 'name,x,y,z|C,1,2,3|A,1,e,3|3|expected a number'; do
+	'name,x,y,w|A,1,2,3|1|header' 'name,x,y,z|1|no points' 'name,x,y,z|C,1,2,3|A,1,e,3|3|expected a number'; do
 	printf '%s\n' "$case" | awk -F'|' '{ for (i = 1; i < NF - 1; i++) print $i }' >bad.csv
 	line=$(printf '%s\n' "$case" | awk -F'|' '{ print $(NF - 1) }')
 	want=$(printf '%s\n' "$case" | awk -F'|' '{ print $NF }')

@@ -11,7 +11,7 @@
 #include "report.h"
 #include "engine.h"
 #include "save.h"
-#include "points-csv.h"
+#include "import.h"
 #include "append.h"
 
 
@@ -149,30 +149,6 @@ int cmd_sweep(struct session *s, int argc, char **argv)
 	return 0;
 }
 
-enum { EXPORT_CSV, EXPORT_POINTS };
-static const struct choice export_kinds[] = { { "csv", EXPORT_CSV }, { "points", EXPORT_POINTS }, { NULL, 0 } };
-
-/* export points FILE|-: the hard points as CSV (cmd-points.c). */
-static int export_points(struct session *s, int argc, char **argv)
-{
-	struct strbuf b;
-	const char *why;
-	int rc = 0;
-
-	if (argc > 3)
-		return session_err(s, "usage: export points FILE|- (no append)");
-	sb_init(&b);
-	points_csv(&s->d.g, &b);
-	if (strcmp(argv[2], "-") == 0)
-		session_data(s, sb_str(&b));
-	else if (session_check_path(s, argv[2]) < 0)
-		rc = -1;
-	else if (save_atomic(argv[2], sb_str(&b), b.n, &why) != 0)
-		rc = session_err(s, "cannot write '%s': %s", argv[2], why);
-	sb_free(&b);
-	return rc;
-}
-
 /* One CSV field: quoted when it holds a comma, a quote or a space. */
 static void csv_field(struct strbuf *b, const char *v)
 {
@@ -264,10 +240,12 @@ int cmd_export(struct session *s, int argc, char **argv)
 	const char *why;
 	int kind, rc = 0, append = argc > 3;
 
-	if (arg_choice(s, "format", export_kinds, argv[1], &kind) < 0)
+	if ((kind = imp_export_kind(s, argv[1])) < 0)
 		return -1;
-	if (kind == EXPORT_POINTS)
-		return export_points(s, argc, argv);
+	if (kind != IMP_EXPORT_CSV)
+		return cmd_export_format(s, argc, argv);
+	if (argc > 4)
+		return session_err(s, "usage: export csv FILE|- [append]");
 	if (append && strcmp(argv[3], "append") != 0)
 		return session_err(s, "expected 'append' after the file name, got '%.40s'", argv[3]);
 	if (s->last == LAST_NONE)

@@ -8,8 +8,7 @@
 
 static const char *const show_words[] = { "points", "params", "statics", "pose", "sweep", "steering", "optimize", "all", NULL };
 static const char *const sweep_words[] = { "travel", "rack", "grid", "roll", NULL };
-static const char *const export_words[] = { "csv", "points", NULL };
-static const char *const import_words[] = { "points", NULL };
+static const char *const export_words[] = { "csv", "points", "adams", "lsa", "optimumk", NULL };
 static const char *const target_words[] = { "ackermann", "anti", "parallel", "perfect", NULL };
 /* weight and plot also complete the characteristics of their flag (.charac). */
 static const char *const weight_words[] = { "steer", "all", NULL };
@@ -48,12 +47,14 @@ static const struct cmd table[] = {
 	{ .name = "sweep", .usage = "sweep travel|rack|grid|roll [FROM TO STEP] [rack R|travel Z]",
 	  .min_args = 1, .max_args = 7, .summary = "sweep wheel travel, rack travel, both, or body roll and tabulate",
 	  .flags = CMD_DATA, .run = cmd_sweep, .complete = CMPL_WORDS, .words = sweep_words },
-	{ .name = "export", .usage = "export csv FILE|- [append] | export points FILE|-", .min_args = 2, .max_args = 3,
-	  .summary = "write the last table, or the hard points, as CSV to a file or standard output",
+	{ .name = "export", .usage = "export csv FILE|- [append] | export points|adams|lsa|optimumk FILE|- [units U]",
+	  .min_args = 2, .max_args = 4,
+	  .summary = "write the last table as CSV, or the hard points in hardpoint's or another tool's format",
 	  .run = cmd_export, .complete = CMPL_WORDS, .words = export_words },
-	{ .name = "import", .usage = "import points FILE", .min_args = 2, .max_args = 2,
-	  .summary = "set hard points from a CSV file name,x,y,z (all rows checked first)",
-	  .flags = CMD_CHANGES, .run = cmd_import, .complete = CMPL_WORDS, .words = import_words },
+	{ .name = "import", .usage = "import FILE [format adams|lsa|optimumk|points] [units U] [side left|right] [map NAME=POINT...]",
+	  .min_args = 1, .max_args = -1,
+	  .summary = "hard points from an Adams/Car, Lotus, OptimumK file or a table (format by the content)",
+	  .flags = CMD_CHANGES, .run = cmd_import, .complete = CMPL_FILE },
 	{ .name = "target", .usage = "target [ackermann|anti|parallel|perfect [LO HI]]",
 	  .min_args = 0, .max_args = 3, .summary = "show or set the steering target (perfect: blend bounds, deg)",
 	  .flags = CMD_CHANGES | CMD_DATA, .run = cmd_target, .complete = CMPL_WORDS, .words = target_words },

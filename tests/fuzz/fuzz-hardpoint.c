@@ -9,8 +9,10 @@
  * The first byte of an input picks the mode: a byte 0 mod 4 runs the rest
  * as a command file on the default design (as -k -f would, going on after
  * errors); an odd byte loads the rest as a design file (as `load` does); a
- * byte 2 mod 4 imports the rest as a CSV hard-point file into the default
- * design (as `import points FILE` does).
+ * byte 2 mod 4 imports the rest as a hard-point file into the default
+ * design (as `import FILE` does): by its content, or, by the byte's upper
+ * bits, as an Adams/Car subsystem, a Lotus table, an OptimumK CSV or a
+ * plain table, and then exports it in that format and imports it again.
  * Either way the design it ends with must save into a text that loads back
  * to the same text (save -> load -> save byte-identical): if not, abort()
  * so the fuzzer records the input.
@@ -192,16 +194,29 @@ static void check_round_trip(const struct design *d)
 	have_verified = 1;
 }
 
-/* The input as a CSV hard-point file, imported as `import points` does. */
-static void import_points(struct session *s, const uint8_t *data, size_t size)
+/* The input as a hard-point file, imported as `import` does: by its
+ * content, or as the format the mode byte's upper bits name; an import
+ * that worked is exported in that format and imported again. */
+static void import_points(struct session *s, uint8_t mode, const uint8_t *data, size_t size)
 {
+	static const char *const how[] = {
+		"import points.csv", "import points.csv format adams", "import points.csv format lsa",
+		"import points.csv format optimumk", "import points.csv format points",
+	};
+	static const char *const back[] = {
+		"export points again.csv; import again.csv", "export adams again.sub; import again.sub",
+		"export lsa again.shk; import again.shk", "export optimumk again.csv; import again.csv",
+		"export points again.csv; import again.csv",
+	};
+	unsigned k = (unsigned)(mode >> 2) % (sizeof how / sizeof how[0]);
 	FILE *f = fopen("points.csv", "wb");
 
 	if (!f)
 		abort();
 	if (fwrite(data, 1, size, f) != size || fclose(f) != 0)
 		abort();
-	cmd_run_line(s, "import points points.csv");
+	if (cmd_run_line(s, how[k]) == 0)
+		cmd_run_line(s, back[k]);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -219,7 +234,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		s.d = s.base = start;
 	}
 	if ((data[0] & 3) == 2) {
-		import_points(&s, data + 1, size - 1);
+		import_points(&s, data[0], data + 1, size - 1);
 	} else if (size > 1 && (f = fmemopen((void *)(data + 1), size - 1, "r")) != NULL) {
 		script_run_stream(&s, f, "fuzz");
 		fclose(f);
