@@ -32,6 +32,7 @@ libengine_a_SOURCES = \
 	src/engine/kind-wishbone.c src/engine/kind.c src/engine/kind.h src/engine/lookup.c \
 	src/engine/lookup.h src/engine/metric.c src/engine/metric.h src/engine/mount.c \
 	src/engine/mount.h src/engine/problem.c src/engine/problem.h src/engine/rig.h \
+	src/engine/ride.c src/engine/ride.h \
 	src/engine/rng.c src/engine/rng.h src/engine/roll.c src/engine/roll.h src/engine/sanity.c \
 	src/engine/sanity.h src/engine/solve.c src/engine/solve.h src/engine/spring.c \
 	src/engine/spring.h src/engine/steer.c src/engine/steer.h src/engine/study.c \
@@ -149,7 +150,7 @@ check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost
 	tests/unit/test-design-data tests/unit/test-distance tests/unit/test-dynamics tests/unit/test-equiv \
 	tests/unit/test-help tests/unit/test-joint tests/unit/test-metric tests/unit/test-optim \
 	tests/unit/test-ratio tests/unit/test-reader tests/unit/test-roundtrip tests/unit/test-sanity \
-	tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
+	tests/unit/test-ride tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
 	tests/unit/test-trust tests/unit/test-vehicle
 LDADD = $(LIB_LAYERS)
 noinst_HEADERS = tests/unit/tap.h tests/unit/preset-load.h

@@ -28,6 +28,7 @@
 #include "axle.h"
 #include "steer.h"
 #include "roll.h"
+#include "ride.h"
 #include "equiv.h"
 #include "topo.h"
 #include "mount.h"
