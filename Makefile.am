@@ -148,7 +148,7 @@ EXTRA_DIST = bootstrap presets/embed.sh README.md HACKING NEWS LICENSE .ci/run d
 # drive the program.  A new unit test is a file and a word in check_PROGRAMS.
 check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost \
 	tests/unit/test-design-data tests/unit/test-distance tests/unit/test-dynamics tests/unit/test-equiv \
-	tests/unit/test-help tests/unit/test-joint tests/unit/test-metric tests/unit/test-optim \
+	tests/unit/test-help tests/unit/test-joint tests/unit/test-mask tests/unit/test-metric tests/unit/test-optim \
 	tests/unit/test-ratio tests/unit/test-reader tests/unit/test-roundtrip tests/unit/test-sanity \
 	tests/unit/test-ride tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
 	tests/unit/test-trust tests/unit/test-vehicle

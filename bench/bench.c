@@ -35,7 +35,7 @@ static double poses_per_second(const struct rig *r, const struct sweep_spec *sp,
 		double t0 = now(), dt;
 		int reps = 0;
 		do {
-			sweep_run(r, sp, &t, &why);
+			sweep_run(r, sp, CM_ALL, &t, &why);
 			reps++;
 			dt = now() - t0;
 		} while (dt < 0.3);

@@ -27,7 +27,7 @@ int cmd_solve(struct session *s, int argc, char **argv)
 		return -1;
 	if (!(r = session_rig(s)))
 		return -1;
-	charac_solve(r, travel, rack, NULL, &p, &c);
+	charac_solve(r, travel, rack, CM_ALL, NULL, &p, &c);
 	report_charac(s, &c);
 	if (p.status == SOLVE_OK)
 		report_points(s, r, &p);
@@ -111,7 +111,7 @@ static int sweep_roll(struct session *s, int argc, char **argv)
 		return session_err(s, "the design cannot be solved: %s", why ? why : "?");
 	rows = xmalloc(n * sizeof *rows);
 	for (size_t i = 0; i < n; i++)
-		roll_solve(&sr, sweep_at(&rg, i), rack, w, &rows[i]);
+		roll_solve(&sr, sweep_at(&rg, i), rack, CM_ALL, w, &rows[i]);
 	report_roll(s, &sr, rows, n);
 	free(s->roll_rows);
 	s->roll_rows = rows;  /* for export csv */
@@ -135,7 +135,7 @@ int cmd_sweep(struct session *s, int argc, char **argv)
 	if ((sp.kind == SWEEP_RACK ? 1 : sweep_count(&sp.travel)) *
 	    (sp.kind == SWEEP_TRAVEL ? 1 : sweep_count(&sp.rack)) > s->limits.rows)
 		return session_err(s, "more poses than this session's limit of %zu", s->limits.rows);
-	if (sweep_run(r, &sp, &s->table, &why) < 0)
+	if (sweep_run(r, &sp, CM_ALL, &s->table, &why) < 0) /* export csv writes every column */
 		return session_err(s, "%s", why);
 	s->have_table = 1;
 	s->last = LAST_SWEEP;

@@ -172,7 +172,7 @@ static int reference_pose(struct session *s, const struct request *q, const stru
 			*ref = t->row[i];
 			return 0;
 		}
-	if (charac_solve(rig, travel, rack, NULL, &p, ref) != SOLVE_OK)
+	if (charac_solve(rig, travel, rack, t->mask, NULL, &p, ref) != SOLVE_OK)
 		return session_err(s, "'relative': %s cannot be solved at travel %g mm, rack %g mm (%s)",
 		                   sj->name, travel, rack, solve_reason(p.status));
 	return 0;
@@ -197,7 +197,7 @@ static int charac_curves(struct session *s, const struct request *q, const struc
 	sp.travel = q->x == X_TRAVEL ? r : fixed;
 	sp.rack = q->x == X_TRAVEL ? fixed : r;
 	table_init(&t);
-	if (sweep_run(&rig, &sp, &t, &why) < 0) {
+	if (sweep_run(&rig, &sp, charac_mask_ids(ys, MAX_Y) | charac_mask_of(x_axes[q->x].id), &t, &why) < 0) {
 		table_free(&t);
 		return session_err(s, "%s", why);
 	}
@@ -239,14 +239,14 @@ static double roll_value(const struct roll_pose *p, int y, int w)
 /* For 'relative': the pose at 0 deg, the sweep's own row when it has one
  * (so the curve is exactly 0 there), else solved. */
 static enum solve_status roll_reference(const struct steer_rig *sr, const struct roll_pose *rows,
-                                        size_t n, double rack, struct roll_pose *ref)
+                                        size_t n, double rack, charac_mask want, struct roll_pose *ref)
 {
 	for (size_t i = 0; i < n; i++)
 		if (rows[i].roll == 0 && rows[i].status == SOLVE_OK) {
 			*ref = rows[i];
 			return SOLVE_OK;
 		}
-	return roll_solve(sr, 0, rack, NULL, ref);
+	return roll_solve(sr, 0, rack, want, NULL, ref);
 }
 
 /* The curves of one design at rack q->at[a]: each quantity of each wheel
@@ -264,14 +264,15 @@ static int roll_curves(struct session *s, const struct request *q, const struct 
 	struct roll_pose *rows, ref = { .status = SOLVE_OK };
 	struct steer_rig sr;
 	const char *why = NULL;
+	charac_mask want = charac_mask_ids(ys, MAX_Y);
 	int rc = 0;
 
 	if (steer_setup(&sr, &sj->d.g, &sj->d.veh, &sj->d.steer, &why) != SOLVE_OK)
 		return session_err(s, "%s cannot be solved: %s", sj->name, why ? why : "?");
 	rows = xmalloc(n * sizeof *rows);
 	for (size_t i = 0; i < n; i++)
-		failed += roll_solve(&sr, sweep_at(&r, i), q->at[a], warm, &rows[i]) != SOLVE_OK;
-	if (q->relative && roll_reference(&sr, rows, n, q->at[a], &ref) != SOLVE_OK)
+		failed += roll_solve(&sr, sweep_at(&r, i), q->at[a], want, warm, &rows[i]) != SOLVE_OK;
+	if (q->relative && roll_reference(&sr, rows, n, q->at[a], want, &ref) != SOLVE_OK)
 		rc = session_err(s, "'relative': %s cannot be solved at roll 0 deg, rack %g mm (%s)",
 		                 sj->name, q->at[a], solve_reason(ref.status));
 	for (int yi = 0; rc == 0 && yi < MAX_Y && ys[yi] >= 0; yi++)
@@ -358,7 +359,7 @@ static int steer_curve(struct session *s, const struct request *q, const struct 
 	pts = xmalloc(2 * n * sizeof *pts);
 	for (size_t i = 0; i < n; i++) {
 		struct steer_pose p;
-		if (steer_solve(&sr, q->at[a], sweep_at(&r, i), w, &p) != SOLVE_OK)
+		if (steer_solve(&sr, q->at[a], sweep_at(&r, i), CM(CG_WHEEL), w, &p) != SOLVE_OK)
 			continue;
 		pts[2 * k] = p.d_in;
 		pts[2 * k + 1] = q->y == Y_ERROR ? p.error : p.d_out;

@@ -58,6 +58,9 @@ static int steer_rig(struct session *s, struct steer_rig *sr)
 	return 0;
 }
 
+/* The steering tables' characteristics: angles, toe, track, camber. */
+#define STEER_TABLE_MASK CM(CG_WHEEL)
+
 static struct steer_pose *steer_reserve(struct session *s, size_t n)
 {
 	if (n > s->steer_cap) {
@@ -80,7 +83,7 @@ static int steer_table(struct session *s, const struct steer_rig *sr, struct ran
 		return session_err(s, "%zu rows is more than this session's limit of %zu", n, s->limits.rows);
 	rows = steer_reserve(s, n);
 	for (size_t i = 0; i < n; i++) {
-		steer_solve(sr, travel, sweep_at(&r, i), w, &rows[i]);
+		steer_solve(sr, travel, sweep_at(&r, i), STEER_TABLE_MASK, w, &rows[i]);
 		steer_ratio(sr, &rows[i]);
 	}
 	report_steer_table(s, rows, n, 0);
@@ -96,7 +99,7 @@ static int find_lock(struct session *s, const struct steer_rig *sr, struct lock 
 	for (int i = 0; i < 2; i++) {
 		k->st[i] = steer_rack_for_inner(sr, 0, i == 0 ? 1 : -1, k->d_in, &k->rack[i]);
 		if (k->st[i] == SOLVE_OK) {
-			steer_solve(sr, 0, k->rack[i], NULL, &k->pose[i]);
+			steer_solve(sr, 0, k->rack[i], STEER_TABLE_MASK, NULL, &k->pose[i]);
 			steer_ratio(sr, &k->pose[i]);
 		}
 	}
@@ -182,7 +185,7 @@ static int steer_bump(struct session *s, const struct steer_rig *sr, struct rang
 		return session_err(s, "%zu rows is more than this session's limit of %zu", n, s->limits.rows);
 	rows = steer_reserve(s, n);
 	for (size_t i = 0; i < n; i++) {
-		steer_solve(sr, sweep_at(&r, i), k.rack[0], w, &rows[i]);
+		steer_solve(sr, sweep_at(&r, i), k.rack[0], STEER_TABLE_MASK, w, &rows[i]);
 		steer_ratio(sr, &rows[i]);
 	}
 	session_out(s, "left turn at full lock (rack %+.3f mm): road-wheel angles over wheel travel;"

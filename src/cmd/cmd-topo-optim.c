@@ -99,6 +99,7 @@ static void curves(struct session *s, const struct outcome *x)
 {
 	struct design a = x->r.best;
 	double v[2][2] = { { NAN, NAN }, { NAN, NAN } };
+	static const int ids[2] = { CH_CAMBER, CH_TOE };
 	struct rig r;
 
 	if (x->why || solve_setup(&r, &a.g, &a.veh, NULL) != SOLVE_OK)
@@ -106,10 +107,10 @@ static void curves(struct session *s, const struct outcome *x)
 	for (double t = a.travel.from; t <= a.travel.to + 1e-9; t += a.travel.step) {
 		struct pose p;
 		struct charac c;
-		if (charac_solve(&r, t, 0, NULL, &p, &c) != SOLVE_OK)
+		if (charac_solve(&r, t, 0, charac_mask_ids(ids, 2), NULL, &p, &c) != SOLVE_OK)
 			continue;
 		for (int k = 0; k < 2; k++) {
-			double y = c.v[k ? CH_TOE : CH_CAMBER];
+			double y = c.v[ids[k]];
 			v[k][0] = isnan(v[k][0]) || y < v[k][0] ? y : v[k][0];
 			v[k][1] = isnan(v[k][1]) || y > v[k][1] ? y : v[k][1];
 		}

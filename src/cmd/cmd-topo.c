@@ -35,7 +35,7 @@ static void at_travel(const struct rig *r, double t, double out[2])
 	struct charac c;
 
 	out[0] = out[1] = NAN;
-	if (charac_solve(r, t, 0, NULL, &p, &c) == SOLVE_OK)
+	if (charac_solve(r, t, 0, charac_mask_ids(far_ids, 2), NULL, &p, &c) == SOLVE_OK)
 		for (int k = 0; k < 2; k++)
 			out[k] = c.v[far_ids[k]];
 }
@@ -47,7 +47,8 @@ static void measure(const struct geom *g, const struct vehicle *v, struct figure
 	struct charac c;
 
 	f->ok = 0;
-	if (solve_setup(&r, g, v, NULL) != SOLVE_OK || charac_solve(&r, 0, 0, NULL, &p, &c) != SOLVE_OK)
+	if (solve_setup(&r, g, v, NULL) != SOLVE_OK ||
+	    charac_solve(&r, 0, 0, charac_mask_flag(CF_EQUIV), NULL, &p, &c) != SOLVE_OK)
 		return;
 	memcpy(f->v, c.v, sizeof f->v);
 	f->gain = vel_camber_rate(&p.c);

@@ -69,7 +69,7 @@ static void left_lock(const struct design *d, double *v)
 		v[i] = NAN;
 	if (steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL) != SOLVE_OK ||
 	    steer_full_lock(&sr, 1, &rack) != NULL ||
-	    steer_solve(&sr, 0, rack, NULL, &p) != SOLVE_OK)
+	    steer_solve(&sr, 0, rack, CM(CG_WHEEL), NULL, &p) != SOLVE_OK)
 		return;
 	for (size_t i = 0; i < LOCK_N; i++)
 		memcpy(&v[i], (const char *)&p + lock_rows[i].off, sizeof v[i]);
@@ -104,14 +104,14 @@ static int measure(const struct design *d, const struct design *ref, struct side
 	if (solve_setup(&r, &d->g, &d->veh, why) != SOLVE_OK)
 		return -1;
 	solve_pose(&r, 0, 0, NULL, &p);
-	charac_compute(&r, &p, &c);
+	charac_compute(&r, &p, charac_mask_flag(CF_CMP_DESIGN), &c);
 	for (int j = 0; j < CH_COUNT; j++)
 		out->statics[j] = charac_info(j)->flags & CF_CMP_DESIGN ? c.v[j] : NAN;
 	out->tie_rod = r.l_tie;
 	table_init(&t);
-	if (sweep_run(&r, &tr, &t, why) == 0) {
+	if (sweep_run(&r, &tr, charac_mask_flag(CF_CMP_TRAVEL), &t, why) == 0) {
 		minmax(&t, CF_CMP_TRAVEL, out->tmin, out->tmax, &out->tfail);
-		if (sweep_run(&r, &rk, &t, why) == 0) {
+		if (sweep_run(&r, &rk, charac_mask_flag(CF_CMP_RACK), &t, why) == 0) {
 			minmax(&t, CF_CMP_RACK, out->rmin, out->rmax, &out->rfail);
 			rc = 0;
 		}

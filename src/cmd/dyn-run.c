@@ -49,7 +49,7 @@ static int on_sample(void *ctx, const struct column_out *o)
 	struct steer_pose pose;
 
 	w->o = *o;
-	w->status = (int)steer_solve(p->sr, 0, p->sr->left_dir * o->rack, p->w, &pose);
+	w->status = (int)steer_solve(p->sr, 0, p->sr->left_dir * o->rack, charac_mask_of(CH_STEER), p->w, &pose);
 	w->left = w->status == SOLVE_OK ? pose.wheel[WHEEL_LEFT].v[CH_STEER] : NAN;
 	w->right = w->status == SOLVE_OK ? pose.wheel[WHEEL_RIGHT].v[CH_STEER] : NAN;
 	w->d_in = pose.d_in;

@@ -245,7 +245,7 @@ int report_statics(struct session *s)
 	if (!r)
 		return -1;
 	solve_pose(r, 0, 0, NULL, &p);
-	charac_compute(r, &p, &c);
+	charac_compute(r, &p, CM_ALL, &c); /* every characteristic, and the accessories' */
 	session_out(s, "statics at design (%s, %s wheel; forward %s, outward %s):\n",
 	            kind_name(r->g.kind), r->g.frame.side == SIDE_LEFT ? "left" : "right",
 	            r->g.frame.fwd > 0 ? "+x" : "-x", r->g.frame.out > 0 ? "+y" : "-y");

@@ -22,14 +22,15 @@ enum solve_status axle_setup(struct axle *a, const struct geom *g, const struct 
 }
 
 enum solve_status axle_solve(const struct axle *a, double travel_left, double travel_right,
-                             double rack, struct solve_warm *warm, struct charac out[2])
+                             double rack, charac_mask want, struct solve_warm *warm,
+                             struct charac out[2])
 {
-	return axle_solve_poses(a, travel_left, travel_right, rack, warm, out, NULL);
+	return axle_solve_poses(a, travel_left, travel_right, rack, want, warm, out, NULL);
 }
 
 enum solve_status axle_solve_poses(const struct axle *a, double travel_left, double travel_right,
-                                   double rack, struct solve_warm *warm, struct charac out[2],
-                                   struct pose pose[2])
+                                   double rack, charac_mask want, struct solve_warm *warm,
+                                   struct charac out[2], struct pose pose[2])
 {
 	const double travel[2] = { [WHEEL_LEFT] = travel_left, [WHEEL_RIGHT] = travel_right };
 	enum solve_status st = SOLVE_OK;
@@ -37,7 +38,7 @@ enum solve_status axle_solve_poses(const struct axle *a, double travel_left, dou
 	for (int i = 0; i < 2; i++) {
 		struct pose mine, *p = pose ? &pose[i] : &mine;
 		solve_pose(&a->wheel[i], travel[i], rack, warm ? &warm[i] : NULL, p);
-		charac_compute(&a->wheel[i], p, &out[i]);
+		charac_compute(&a->wheel[i], p, want, &out[i]);
 		if (p->status != SOLVE_OK && st == SOLVE_OK)
 			st = p->status;
 	}

@@ -26,17 +26,19 @@ enum solve_status axle_setup(struct axle *a, const struct geom *g, const struct 
                              const char **why);
 
 /* Both wheels, the left at travel_left and the right at travel_right (mm,
- * + bump), at one rack travel (mm).  warm: NULL or an array of 2.  out[i]
- * gets wheel i's characteristics, the roll centre from both.  Returns OK
- * or the first wheel's failure. */
+ * + bump), at one rack travel (mm), with the characteristic groups of
+ * want (charac.h).  warm: NULL or an array of 2.  out[i] gets wheel i's
+ * characteristics, the roll centre (CG_PAIR) from both.  Returns OK or
+ * the first wheel's failure. */
 enum solve_status axle_solve(const struct axle *a, double travel_left, double travel_right,
-                             double rack, struct solve_warm *warm, struct charac out[2]);
+                             double rack, charac_mask want, struct solve_warm *warm,
+                             struct charac out[2]);
 
 /* The same, also giving each wheel's solved pose (pose: NULL or an array
  * of 2, its contact patch and chain). */
 enum solve_status axle_solve_poses(const struct axle *a, double travel_left, double travel_right,
-                                   double rack, struct solve_warm *warm, struct charac out[2],
-                                   struct pose pose[2]);
+                                   double rack, charac_mask want, struct solve_warm *warm,
+                                   struct charac out[2], struct pose pose[2]);
 
 /* The wheel travels of a body roll of phi degrees (ISO 8855: + rolls the
  * body about the forward axis, left side up): each wheel moves by

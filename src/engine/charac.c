@@ -18,83 +18,83 @@
 
 static const struct charac_info info[CH_COUNT] = {
 	[CH_TRAVEL] = { "travel", "mm", "travel_mm", "wheel travel: contact patch rise relative to the body, + bump",
-		CF_TABLE },
+		CG_POSE, CF_TABLE },
 	[CH_RACK] = { "rack", "mm", "rack_mm", "rack travel: B0 displacement along +y of the hard-point frame",
-		CF_TABLE },
+		CG_POSE, CF_TABLE },
 	[CH_CAMBER] = { "camber", "deg", "camber_deg", "camber angle, + top of the wheel outward",
-		CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CMP_ALL | CF_EQUIV },
+		CG_WHEEL, CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CMP_ALL | CF_EQUIV },
 	[CH_TOE] = { "toe", "deg", "toe_deg", "toe angle, + toe-in (front of the wheel towards the centreline)",
-		CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CMP_DESIGN | CF_CMP_TRAVEL | CF_EQUIV },
+		CG_WHEEL, CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CMP_DESIGN | CF_CMP_TRAVEL | CF_EQUIV },
 	[CH_STEER] = { "steer", "deg", "steer_deg", "road-wheel steer angle from design, + turning left",
-		CF_TABLE | CF_TUI | CF_PLOT | CF_CMP_RACK },
+		CG_WHEEL, CF_TABLE | CF_TUI | CF_PLOT | CF_CMP_RACK },
 	[CH_TRACK] = { "track", "mm", "track_mm", "half-track change: contact patch movement, + outward",
-		CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CMP_TRAVEL },
+		CG_WHEEL, CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CMP_TRAVEL },
 	[CH_CASTER] = { "caster", "deg", "caster_deg", "caster angle (side view), + top of the steering axis rearward",
-		CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
+		CG_AXIS, CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
 	[CH_KPI] = { "kpi", "deg", "kpi_deg", "kingpin inclination (front view), + top of the steering axis inward",
-		CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
+		CG_AXIS, CF_TABLE | CF_TUI | CF_PLOT | CF_COST | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
 	[CH_SCRUB] = { "scrub", "mm", "scrub_mm", "scrub radius, + steering axis meets the ground inboard of the contact patch",
-		CF_TABLE | CF_TUI | CF_PLOT | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
+		CG_AXIS, CF_TABLE | CF_TUI | CF_PLOT | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
 	[CH_TRAIL] = { "trail", "mm", "trail_mm", "mechanical trail, + steering axis meets the ground ahead of the contact patch",
-		CF_TABLE | CF_TUI | CF_PLOT | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
+		CG_AXIS, CF_TABLE | CF_TUI | CF_PLOT | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
 	[CH_WC_X] = { "wc_x", "mm", "wc_x_mm", "wheel-centre displacement along x of the hard-point frame",
-		CF_TUI | CF_PLOT },
+		CG_WHEEL, CF_TUI | CF_PLOT },
 	[CH_WC_Y] = { "wc_y", "mm", "wc_y_mm", "wheel-centre displacement along y of the hard-point frame",
-		CF_TUI | CF_PLOT },
+		CG_WHEEL, CF_TUI | CF_PLOT },
 	[CH_WC_Z] = { "wc_z", "mm", "wc_z_mm", "wheel-centre displacement along z (up)",
-		CF_TUI | CF_PLOT },
+		CG_WHEEL, CF_TUI | CF_PLOT },
 	[CH_STRUT] = { "strut", "mm", "strut_mm", "strut length C to C0 along the strut axis (MacPherson)",
-		CF_TABLE | CF_TUI | CF_PLOT | CF_CMP_DESIGN, "a MacPherson strut" },
+		CG_WHEEL, CF_TABLE | CF_TUI | CF_PLOT | CF_CMP_DESIGN, "a MacPherson strut" },
 	[CH_STRUT_RATIO] = { "strut_ratio", "", "strut_ratio", "strut motion ratio d(strut length)/d(travel) (MacPherson)",
-		CF_TUI | CF_PLOT | CF_CMP_DESIGN | CF_CMP_TRAVEL, "a MacPherson strut" },
+		CG_WHEEL, CF_TUI | CF_PLOT | CF_CMP_DESIGN | CF_CMP_TRAVEL, "a MacPherson strut" },
 	[CH_WHEELBASE] = { "wheelbase", "mm", "wheelbase_mm", "wheelbase change: wheel-centre movement, + forward",
-		CF_TUI | CF_PLOT | CF_CMP_TRAVEL },
+		CG_WHEEL, CF_TUI | CF_PLOT | CF_CMP_TRAVEL },
 	[CH_THETA] = { "arm", "deg", "arm_deg", "lower-arm rotation about D-E from design",
-		CF_TUI | CF_PLOT },
+		CG_WHEEL, CF_TUI | CF_PLOT },
 	[CH_FVIC_Y] = { "fvic_y", "mm", "fvic_y_mm", "front-view instant centre: y in the hard-point frame (infinite for parallel links)",
-		CF_PLOT | CF_EQUIV },
+		CG_VELOCITY, CF_PLOT | CF_EQUIV },
 	[CH_FVIC_Z] = { "fvic_z", "mm", "fvic_z_mm", "front-view instant centre: z in the hard-point frame",
-		CF_PLOT | CF_EQUIV },
+		CG_VELOCITY, CF_PLOT | CF_EQUIV },
 	[CH_FVSA] = { "fvsa", "mm", "fvsa_mm", "front-view swing-arm length: contact patch to the FVIC",
-		CF_TUI | CF_PLOT },
+		CG_VELOCITY, CF_TUI | CF_PLOT },
 	[CH_SVIC_X] = { "svic_x", "mm", "svic_x_mm", "side-view instant centre: x in the hard-point frame (infinite for parallel links)",
-		CF_PLOT | CF_EQUIV },
+		CG_VELOCITY, CF_PLOT | CF_EQUIV },
 	[CH_SVIC_Z] = { "svic_z", "mm", "svic_z_mm", "side-view instant centre: z in the hard-point frame",
-		CF_PLOT | CF_EQUIV },
+		CG_VELOCITY, CF_PLOT | CF_EQUIV },
 	[CH_SVSA] = { "svsa", "mm", "svsa_mm", "side-view swing-arm length: contact patch to the SVIC",
-		CF_TUI | CF_PLOT },
+		CG_VELOCITY, CF_TUI | CF_PLOT },
 	[CH_RC_HEIGHT] = { "rc_height", "mm", "rc_height_mm", "roll centre above the ground, both wheels at this travel and rack",
-		CF_TUI | CF_PLOT | CF_COST | CF_CONSTRAIN | CF_EQUIV },
+		CG_PAIR, CF_TUI | CF_PLOT | CF_COST | CF_CONSTRAIN | CF_EQUIV },
 	[CH_RC_LATERAL] = { "rc_lateral", "mm", "rc_lateral_mm", "roll centre offset from the vehicle centre plane, + left",
-		CF_PLOT },
+		CG_PAIR, CF_PLOT },
 	[CH_ANTI_DIVE] = { "anti_dive", "%", "anti_dive_pct", "anti-dive under braking, + resists dive (cg-height, brake-front, brakes)",
-		CF_TUI | CF_PLOT | CF_CONSTRAIN | CF_EQUIV },
+		CG_VELOCITY, CF_TUI | CF_PLOT | CF_CONSTRAIN | CF_EQUIV },
 	[CH_ANTI_LIFT] = { "anti_lift", "%", "anti_lift_pct", "anti-lift under drive, + resists lift (front-driven on)",
-		CF_TUI | CF_PLOT | CF_CONSTRAIN, "front-driven on (help roll-centre)" },
+		CG_VELOCITY, CF_TUI | CF_PLOT | CF_CONSTRAIN, "front-driven on (help roll-centre)" },
 	[CH_ARM_FVIC_Y] = { "arm_fvic_y", "mm", "arm_fvic_y_mm", "FVIC by the arm planes (wishbone, classical): y",
-		CF_PLOT, "a double wishbone" },
+		CG_VELOCITY, CF_PLOT, "a double wishbone" },
 	[CH_ARM_FVIC_Z] = { "arm_fvic_z", "mm", "arm_fvic_z_mm", "FVIC by the arm planes (wishbone, classical): z",
-		CF_PLOT, "a double wishbone" },
+		CG_VELOCITY, CF_PLOT, "a double wishbone" },
 	[CH_ARM_RC_HEIGHT] = { "arm_rc", "mm", "arm_rc_height_mm", "roll-centre height by the arm planes (wishbone, classical)",
-		CF_PLOT, "a double wishbone" },
+		CG_PAIR, CF_PLOT, "a double wishbone" },
 	[CH_ARB_DZ] = { "arb_dz", "mm", "arb_dz_mm", "anti-roll bar attachment L: vertical movement relative to the body (help arb)",
-		CF_PLOT, "the anti-roll bar's point L (help arb)" },
+		CG_ACCESSORY, CF_PLOT, "the anti-roll bar's point L (help arb)" },
 	[CH_ARB_DZ_RATIO] = { "arb_dz_ratio", "", "arb_dz_ratio", "d(arb_dz)/d(travel), exact: the attachment's vertical motion ratio",
-		CF_PLOT | CF_CONSTRAIN, "the anti-roll bar's point L (help arb)" },
+		CG_ACCESSORY, CF_PLOT | CF_CONSTRAIN, "the anti-roll bar's point L (help arb)" },
 	[CH_ARB_TWIST_EQ] = { "arb_twist_eq", "deg", "arb_twist_eq_deg", "bar twist by eq. 3-28, asin(arb_dz / arb-lever), this wheel alone moving",
-		CF_PLOT, "the anti-roll bar's L, and L0 and K or arb-lever (help arb)" },
+		CG_ACCESSORY, CF_PLOT, "the anti-roll bar's L, and L0 and K or arb-lever (help arb)" },
 	[CH_ARB_TWIST] = { "arb_twist", "deg", "arb_twist_deg", "bar twist by the drop link L-L0 and the lever about K, this wheel alone moving",
-		CF_PLOT, "the anti-roll bar's L, L0 and K (help arb)" },
+		CG_ACCESSORY, CF_PLOT, "the anti-roll bar's L, L0 and K (help arb)" },
 	[CH_ARB_TWIST_RATE] = { "arb_dtwist", "deg/mm", "arb_dtwist_deg_per_mm", "d(arb_twist)/d(travel), exact",
-		CF_PLOT | CF_CONSTRAIN, "the anti-roll bar's L, L0 and K (help arb)" },
+		CG_ACCESSORY, CF_PLOT | CF_CONSTRAIN, "the anti-roll bar's L, L0 and K (help arb)" },
 	[CH_ARB_LINK] = { "arb_link", "deg", "arb_link_deg", "drop link L-L0: lean from the vertical",
-		CF_PLOT, "the anti-roll bar's L, L0 and K (help arb)" },
+		CG_ACCESSORY, CF_PLOT, "the anti-roll bar's L, L0 and K (help arb)" },
 	[CH_SPRING] = { "spring", "mm", "spring_mm", "spring/damper length S to S0 (help spring)",
-		CF_PLOT, "the spring's points S and S0 (help spring)" },
+		CG_ACCESSORY, CF_PLOT, "the spring's points S and S0 (help spring)" },
 	[CH_SPRING_RATIO] = { "spring_ratio", "", "spring_ratio", "spring/damper motion ratio d(spring length)/d(travel), exact",
-		CF_PLOT | CF_CONSTRAIN, "the spring's points S and S0 (help spring)" },
+		CG_ACCESSORY, CF_PLOT | CF_CONSTRAIN, "the spring's points S and S0 (help spring)" },
 	[CH_WHEEL_RATE] = { "wheel_rate", "N/mm", "wheel_rate_n_per_mm", "the spring's rate at the wheel: spring-rate x spring_ratio^2",
-		CF_PLOT | CF_CONSTRAIN, "the spring's points S and S0 (help spring)" },
+		CG_ACCESSORY, CF_PLOT | CF_CONSTRAIN, "the spring's points S and S0 (help spring)" },
 };
 
 const struct charac_info *charac_info(int id)
@@ -149,13 +149,43 @@ const char *charac_key(const char *word, char *buf, size_t size)
 	return buf;
 }
 
+/* The wheel's attitude and place: camber and toe are the design's static
+ * values plus the change of the spin axis from its design direction: at
+ * design that change is exactly 0, so the design pose reports
+ * static-camber and static-toe themselves (atan2 of their sines and
+ * cosines would differ in the last digit).  Then the lower arm's angle
+ * and the strut. */
+static void wheel_terms(const struct rig *r, const struct pose *p, struct charac *out)
+{
+	const struct geom *g = &r->g;
+	const struct chain *c = &p->c;
+	double *v = out->v;
+	vec3 s = c->spin, dp = v3_sub(c->P, g->pt[PT_P]);
+	double hs = sqrt(s.x * s.x + s.y * s.y);
+	double dtoe = geom_toe_of(r->fwd, r->out, s) - r->toe_s0;
+
+	v[CH_CAMBER] = g->camber0 + (geom_camber_at(s.z, hs) - r->camber_s0);
+	v[CH_TOE] = g->toe0 + dtoe;
+	v[CH_STEER] = dtoe * (g->frame.side == SIDE_LEFT ? -1 : 1);
+	v[CH_TRACK] = v3_dot(v3_sub(c->T, r->T0), r->out);
+	v[CH_WC_X] = dp.x;
+	v[CH_WC_Y] = dp.y;
+	v[CH_WC_Z] = dp.z;
+	v[CH_WHEELBASE] = v3_dot(dp, r->fwd);
+	v[CH_THETA] = c->theta * DEG;
+	v[CH_STRUT] = c->strut; /* NaN for a kind without a strut */
+	v[CH_STRUT_RATIO] = c->dstrut / c->dTz;
+}
+
 /* Steering-axis angles and its ground offsets from the contact patch:
  * across the wheel's heading h (spin x z) and along l, the spin axis's
  * ground-plane direction; both units of (spin.x, spin.y)'s length hs. */
-static void axis_terms(const struct rig *r, const struct chain *c, double hs, double *v)
+static void axis_terms(const struct rig *r, const struct pose *p, struct charac *out)
 {
+	const struct chain *c = &p->c;
+	double *v = out->v;
 	vec3 k = c->k, s = c->spin, h, l, g, d;
-	double t, ih = 1.0 / hs;
+	double t, ih = 1.0 / sqrt(s.x * s.x + s.y * s.y);
 
 	v[CH_CASTER] = geom_atan2(-v3_dot(k, r->fwd), k.z) * DEG;
 	v[CH_KPI] = geom_atan2(-v3_dot(k, r->out), k.z) * DEG;
@@ -170,29 +200,10 @@ static void axis_terms(const struct rig *r, const struct chain *c, double hs, do
 	v[CH_TRAIL] = -v3_dot(d, h);
 }
 
-/* Camber and toe are the design's static values plus the change of the
- * spin axis from its design direction: at design that change is exactly
- * 0, so the design pose reports static-camber and static-toe themselves
- * (atan2 of their sines and cosines would differ in the last digit). */
-static void wheel_terms(const struct rig *r, const struct chain *c, double hs, double *v)
-{
-	const struct geom *g = &r->g;
-	vec3 s = c->spin, dp = v3_sub(c->P, g->pt[PT_P]);
-	double dtoe = geom_toe_of(r->fwd, r->out, s) - r->toe_s0;
-
-	v[CH_CAMBER] = g->camber0 + (geom_camber_at(s.z, hs) - r->camber_s0);
-	v[CH_TOE] = g->toe0 + dtoe;
-	v[CH_STEER] = dtoe * (g->frame.side == SIDE_LEFT ? -1 : 1);
-	v[CH_TRACK] = v3_dot(v3_sub(c->T, r->T0), r->out);
-	v[CH_WC_X] = dp.x;
-	v[CH_WC_Y] = dp.y;
-	v[CH_WC_Z] = dp.z;
-	v[CH_WHEELBASE] = v3_dot(dp, r->fwd);
-}
-
 /* Instant centres, anti-dive and anti-lift, and the roll-centre lines. */
-static void velocity_terms(const struct rig *r, const struct chain *c, struct charac *out)
+static void velocity_terms(const struct rig *r, const struct pose *p, struct charac *out)
 {
+	const struct chain *c = &p->c;
 	const struct geom *g = &r->g;
 	const struct vehicle *veh = &r->veh;
 	double *v = out->v;
@@ -225,8 +236,10 @@ void charac_pair(const struct rig *r, struct charac *c, const struct charac *oth
 	double left = g->frame.side == SIDE_LEFT ? g->frame.out : -g->frame.out, lat;
 	struct vline b, barm;
 
+	if (!(c->mask & CM(CG_PAIR)))
+		return;
 	c->v[CH_RC_HEIGHT] = c->v[CH_RC_LATERAL] = c->v[CH_ARM_RC_HEIGHT] = NAN;
-	if (c->status != SOLVE_OK || !o || o->status != SOLVE_OK)
+	if (c->status != SOLVE_OK || !o || o->status != SOLVE_OK || !(o->mask & CM(CG_VELOCITY)))
 		return;
 	b = other ? other->rc : vline_mirror(mirror_of->rc, r->veh.centre_y);
 	barm = other ? other->rc_arm : vline_mirror(mirror_of->rc_arm, r->veh.centre_y);
@@ -235,19 +248,82 @@ void charac_pair(const struct rig *r, struct charac *c, const struct charac *oth
 		vel_roll_centre(c->rc_arm, barm, r->veh.centre_y, left, &c->v[CH_ARM_RC_HEIGHT], &lat);
 }
 
-/* The anti-roll bar's and the spring's (arb.h, spring.h). */
-static void accessory_terms(const struct rig *r, const struct chain *c, double *v)
+/* At rack 0 the other wheel is this one's mirror image; elsewhere the
+ * caller pairs the pose (charac_pair). */
+static void pair_terms(const struct rig *r, const struct pose *p, struct charac *out)
 {
+	if (p->rack == 0)
+		charac_pair(r, out, NULL, out);
+}
+
+/* The anti-roll bar's and the spring's (arb.h, spring.h). */
+static void accessory_terms(const struct rig *r, const struct pose *p, struct charac *out)
+{
+	double *v = out->v;
 	struct arb_wheel w;
 
-	arb_wheel(r, c, &w);
+	arb_wheel(r, &p->c, &w);
 	v[CH_ARB_DZ] = w.dz;
 	v[CH_ARB_DZ_RATIO] = w.dz_ratio;
 	v[CH_ARB_TWIST_EQ] = w.twist_eq;
 	v[CH_ARB_TWIST] = w.twist;
 	v[CH_ARB_TWIST_RATE] = w.dtwist;
 	v[CH_ARB_LINK] = w.link;
-	spring_at(r, c, &v[CH_SPRING], &v[CH_SPRING_RATIO], &v[CH_WHEEL_RATE]);
+	spring_at(r, &p->c, &v[CH_SPRING], &v[CH_SPRING_RATIO], &v[CH_WHEEL_RATE]);
+}
+
+/* The groups, in the order they are computed: a group needs only groups
+ * above it (tests/unit/test-charac checks). */
+static const struct charac_group_info groups[CG_COUNT] = {
+	[CG_POSE] = { "pose", "travel and rack", 0, NULL },
+	[CG_WHEEL] = { "wheel", "camber, toe, steer, track, wheel centre, lower arm, strut", 0, wheel_terms },
+	[CG_AXIS] = { "axis", "the steering axis: caster, kpi, scrub, trail", 0, axis_terms },
+	[CG_VELOCITY] = { "velocity", "instant centres, swing arms, anti-dive, anti-lift", 0, velocity_terms },
+	[CG_PAIR] = { "pair", "the roll centre, from both wheels", CM(CG_VELOCITY), pair_terms },
+	[CG_ACCESSORY] = { "accessory", "the anti-roll bar and the spring/damper", 0, accessory_terms },
+};
+
+const struct charac_group_info *charac_group(int g)
+{
+	return g >= 0 && g < CG_COUNT ? &groups[g] : NULL;
+}
+
+charac_mask charac_mask_close(charac_mask m)
+{
+	m |= CM(CG_POSE);
+	/* needs point up the table; unrolled, the table's constants fold */
+#pragma GCC unroll 16
+	for (int g = CG_COUNT - 1; g > 0; g--)
+		if (m & CM(g))
+			m |= groups[g].needs;
+	return m & CM_ALL;
+}
+
+charac_mask charac_mask_of(int id)
+{
+	return id >= 0 && id < CH_COUNT ? charac_mask_close(CM(info[id].group)) : CM(CG_POSE);
+}
+
+charac_mask charac_mask_flag(unsigned flag)
+{
+	charac_mask m = CM(CG_POSE);
+	for (int i = 0; i < CH_COUNT; i++)
+		if ((info[i].flags & flag) == flag)
+			m |= CM(info[i].group);
+	return charac_mask_close(m);
+}
+
+charac_mask charac_mask_ids(const int *ids, int n)
+{
+	charac_mask m = CM(CG_POSE);
+	for (int i = 0; i < n; i++)
+		m |= charac_mask_of(ids[i]);
+	return m;
+}
+
+int charac_has(const struct charac *c, int id)
+{
+	return id >= 0 && id < CH_COUNT && (c->mask & CM(info[id].group)) != 0;
 }
 
 void charac_arb(const struct charac *c, struct arb_wheel *w)
@@ -271,30 +347,26 @@ static void charac_blank(double *v)
 		v[i] = NAN;
 }
 
-void charac_compute(const struct rig *r, const struct pose *p, struct charac *out)
+void charac_compute(const struct rig *r, const struct pose *p, charac_mask want, struct charac *out)
 {
-	double *v = out->v, hs;
+	charac_mask m = charac_mask_close(want | r->charac_also);
 
-	charac_blank(v);
+	charac_blank(out->v);
 	memset(&out->rc, 0, sizeof out->rc);
 	memset(&out->rc_arm, 0, sizeof out->rc_arm);
-	v[CH_TRAVEL] = p->travel;
-	v[CH_RACK] = p->rack;
+	out->v[CH_TRAVEL] = p->travel;
+	out->v[CH_RACK] = p->rack;
 	out->status = p->status;
 	out->hit = p->status == SOLVE_STROKE || p->status == SOLVE_JOINT
 	           ? p->hit : (struct limit_hit){ -1, NAN, NAN };
+	out->mask = m;
 	if (p->status != SOLVE_OK)
 		return;
-	hs = sqrt(p->c.spin.x * p->c.spin.x + p->c.spin.y * p->c.spin.y);
-	wheel_terms(r, &p->c, hs, v);
-	axis_terms(r, &p->c, hs, v);
-	v[CH_THETA] = p->c.theta * DEG;
-	v[CH_STRUT] = p->c.strut; /* NaN for a kind without a strut */
-	v[CH_STRUT_RATIO] = p->c.dstrut / p->c.dTz;
-	velocity_terms(r, &p->c, out);
-	accessory_terms(r, &p->c, v);
-	if (p->rack == 0)
-		charac_pair(r, out, NULL, out);
+	/* unrolled, each compute is a direct call the compiler may inline */
+#pragma GCC unroll 16
+	for (int g = CG_POSE + 1; g < CG_COUNT; g++)
+		if (m & CM(g))
+			groups[g].compute(r, p, out);
 }
 
 const char *charac_reason(const struct charac *c, char *buf, size_t size)
@@ -305,16 +377,16 @@ const char *charac_reason(const struct charac *c, char *buf, size_t size)
 	return buf;
 }
 
-enum solve_status charac_solve(const struct rig *r, double travel, double rack,
+enum solve_status charac_solve(const struct rig *r, double travel, double rack, charac_mask want,
                                struct solve_warm *warm, struct pose *p, struct charac *out)
 {
 	solve_pose(r, travel, rack, warm, p);
-	charac_compute(r, p, out);
-	if (p->status == SOLVE_OK && rack != 0) {
+	charac_compute(r, p, want, out);
+	if (p->status == SOLVE_OK && rack != 0 && (out->mask & CM(CG_PAIR))) {
 		struct pose q;
 		struct charac o;
 		solve_pose(r, travel, -rack, NULL, &q);
-		charac_compute(r, &q, &o);
+		charac_compute(r, &q, CM(CG_VELOCITY), &o);
 		charac_pair(r, out, NULL, &o);
 	}
 	return p->status;

@@ -1,8 +1,10 @@
 /* charac.h - the characteristics of a solved pose, and their descriptors.
  *
- * One table names every characteristic with its unit and definition; the
- * CSV header, `show pose`, plots and the cost all read it.  Signs follow
- * ISO 8855 / DIN 70000 (DESIGN.md section 5).  No I/O. */
+ * One table names every characteristic with its unit, definition and
+ * group; the CSV header, `show pose`, plots and the cost all read it.  A
+ * pose computes the groups its consumer asks for (a charac_mask), and
+ * leaves every other value NaN.  Signs follow ISO 8855 / DIN 70000
+ * (DESIGN.md section 5).  No I/O. */
 #ifndef HP_CHARAC_H
 #define HP_CHARAC_H
 
@@ -23,10 +25,31 @@ enum charac_id {
 	CH_SPRING, CH_SPRING_RATIO, CH_WHEEL_RATE, CH_COUNT
 };
 
+/* The groups of characteristics, computed together and on request: each
+ * characteristic belongs to one (charac_info's group), and each group is
+ * a row of the group table (charac_group) with what it needs and its
+ * compute function.  DESIGN.md, "Adding a group of characteristics". */
+enum charac_group {
+	CG_POSE,      /* travel and rack: every pose has them */
+	CG_WHEEL,     /* camber, toe, steer, track, wheel centre, arm, strut */
+	CG_AXIS,      /* the steering axis: caster, kpi, scrub, trail */
+	CG_VELOCITY,  /* instant centres, swing arms, anti-dive, anti-lift */
+	CG_PAIR,      /* the roll centre: this wheel's line with the other's */
+	CG_ACCESSORY, /* the anti-roll bar and the spring/damper */
+	CG_COUNT
+};
+
+/* A set of groups: bit g is group g. */
+typedef unsigned charac_mask;
+#define CM(g) ((charac_mask)1 << (g))
+#define CM_ALL ((charac_mask)((1u << CG_COUNT) - 1))
+_Static_assert(CG_COUNT <= 16, "a charac_mask holds every group");
+
 struct charac {
-	double v[CH_COUNT];       /* NaN where not applicable or not solved */
+	double v[CH_COUNT];       /* NaN where not applicable, not solved or not asked */
 	enum solve_status status;
 	struct limit_hit hit;     /* SOLVE_STROKE, SOLVE_JOINT: the limit (joint.h) */
+	charac_mask mask;         /* the groups computed (asked, with what they need) */
 	/* front-view roll-centre lines of this wheel (velocity.h): from the
 	 * velocity state, and by the arm planes (wishbone; du = dv = 0 else) */
 	struct vline rc, rc_arm;
@@ -56,6 +79,7 @@ struct charac_info {
 	const char *unit;   /* "deg", "mm", "" */
 	const char *column; /* CSV column: "camber_deg" */
 	const char *summary;
+	enum charac_group group;
 	unsigned flags;     /* CF_* */
 	const char *needs;  /* what it needs besides a solved pose, for "not
 	                     * defined" messages: "a MacPherson strut"; NULL:
@@ -63,6 +87,28 @@ struct charac_info {
 };
 
 const struct charac_info *charac_info(int id);
+
+/* A row of the group table: its name, what it holds, the groups it reads
+ * (computed before it: needs has only lower bits), and how it computes
+ * its characteristics of a solved pose into out->v (NULL for CG_POSE,
+ * which charac_compute fills itself). */
+struct charac_group_info {
+	const char *name;
+	const char *summary;
+	charac_mask needs;
+	void (*compute)(const struct rig *r, const struct pose *p, struct charac *out);
+};
+const struct charac_group_info *charac_group(int g); /* NULL if out of range */
+
+/* m with every group its groups need (and CG_POSE). */
+charac_mask charac_mask_close(charac_mask m);
+/* The groups characteristic id needs; those of every characteristic whose
+ * flags include every bit of flag; those of the n ids. */
+charac_mask charac_mask_of(int id);
+charac_mask charac_mask_flag(unsigned flag);
+charac_mask charac_mask_ids(const int *ids, int n);
+/* 1 if c's groups hold characteristic id. */
+int charac_has(const struct charac *c, int id);
 /* The ids whose flags include every bit of flag, in table order, into
  * ids[CH_COUNT].  Returns how many. */
 int charac_list(unsigned flag, int ids[CH_COUNT]);
@@ -77,17 +123,20 @@ struct lookup;
 void charac_offer(struct lookup *l, unsigned flag);
 const char *charac_key(const char *word, char *buf, size_t size);
 
-/* Characteristics of pose p of rig r.  A failed pose gives its status and
- * NaN for everything but travel and rack.  The roll centre needs the
- * other wheel too: at rack 0 that is this pose's mirror image, and
- * charac_compute fills it; elsewhere it is left NaN for charac_pair. */
-void charac_compute(const struct rig *r, const struct pose *p, struct charac *out);
+/* The characteristics of the groups in want (with what they need) of
+ * pose p of rig r; every other value is NaN.  A failed pose gives its
+ * status and NaN for everything but travel and rack.  The roll centre
+ * (CG_PAIR) needs the other wheel too: at rack 0 that is this pose's
+ * mirror image, and charac_compute fills it; elsewhere it is left NaN for
+ * charac_pair. */
+void charac_compute(const struct rig *r, const struct pose *p, charac_mask want, struct charac *out);
 
 /* The roll centre (and arm-line roll centre) of c from the other wheel:
  * other is that wheel's own characteristics (solved on the mirrored rig,
  * at its own travel), or mirror_of is this wheel's at the same travel and
  * the opposite rack, whose mirror image the other wheel is.  Give one of
- * the two.  NaN if either pose failed. */
+ * the two; it needs CG_VELOCITY.  NaN if either pose failed; nothing if
+ * c was not asked for CG_PAIR. */
 void charac_pair(const struct rig *r, struct charac *c, const struct charac *other,
                  const struct charac *mirror_of);
 
@@ -99,10 +148,10 @@ void charac_arb(const struct charac *c, struct arb_wheel *w);
  * status's reason (solve_reason).  "solved" for a solved pose. */
 const char *charac_reason(const struct charac *c, char *buf, size_t size);
 
-/* Solve one pose with every characteristic: charac_compute, and for rack
- * not 0 the pose at the opposite rack for the roll centre.  warm may be
- * NULL.  Returns the pose's status. */
-enum solve_status charac_solve(const struct rig *r, double travel, double rack,
+/* Solve one pose with the groups of want: charac_compute, and for rack
+ * not 0 with CG_PAIR asked, the pose at the opposite rack for the roll
+ * centre.  warm may be NULL.  Returns the pose's status. */
+enum solve_status charac_solve(const struct rig *r, double travel, double rack, charac_mask want,
                                struct solve_warm *warm, struct pose *p, struct charac *out);
 
 #endif

@@ -96,6 +96,15 @@ void cost_spec_init(struct cost_spec *c)
 	c->form = FORM_SQUARES;
 }
 
+charac_mask cost_mask(const struct cost_spec *c)
+{
+	charac_mask m = CM(CG_WHEEL); /* the steering error's angles */
+	for (int k = 0; k < CC_COUNT; k++)
+		if (c->w[k] != 0)
+			m |= charac_mask_of(cc[k].charac);
+	return m;
+}
+
 double desired_at(const struct desired *w, double t)
 {
 	switch (w->kind) {
@@ -123,6 +132,7 @@ struct grid {
 	double sigma;  /* +1: the modelled wheel is inner for positive steer */
 	double umax[2]; /* largest inner (0) and outer (1) steer at zero travel */
 	double u[GRID_MAX]; /* signed inner-ness of each rack node */
+	charac_mask want;   /* what the poses compute (cost_mask) */
 };
 
 static int travel_interval(const struct cost_spec *c, double t)
@@ -169,14 +179,22 @@ static const char *make_grid(const struct cost_spec *c, const struct steer_rig *
 /* Reference values and steering errors at zero travel, per rack node. */
 struct refs { double v[GRID_MAX][CC_COUNT]; double err[GRID_MAX]; int ok[GRID_MAX]; };
 
+/* The groups of the statics' characteristics. */
+static charac_mask statics_mask(void)
+{
+	return charac_mask_ids(st_charac, ST_CHARACS);
+}
+
 static void zero_travel(const struct steer_rig *sr, int mod, struct grid *g, struct refs *rf,
                         struct cost_result *out)
 {
 	struct solve_warm w[2] = { { 0 }, { 0 } };
+	charac_mask want = g->want;
+
 	g->umax[0] = g->umax[1] = 0;
 	for (size_t j = 0; j < g->nr; j++) {
 		struct steer_pose p;
-		rf->ok[j] = steer_solve(sr, 0, g->r[j], w, &p) == SOLVE_OK;
+		rf->ok[j] = steer_solve(sr, 0, g->r[j], g->r[j] == 0 ? want | statics_mask() : want, w, &p) == SOLVE_OK;
 		out->poses++;
 		if (!rf->ok[j]) {
 			out->failed++;
@@ -197,8 +215,9 @@ static void zero_travel(const struct steer_rig *sr, int mod, struct grid *g, str
 }
 
 /* Per-characteristic errors of one grid node; 0 if it failed. */
-static int node_errors(const struct cost_spec *c, const struct rig *r, const struct refs *rf,
-                       double t, double rack, size_t j, struct solve_warm *w, double e[CC_COUNT])
+static int node_errors(const struct cost_spec *c, const struct rig *r, const struct grid *g,
+                       const struct refs *rf, double t, double rack, size_t j, struct solve_warm *w,
+                       double e[CC_COUNT])
 {
 	struct pose p;
 	struct charac ch;
@@ -206,19 +225,18 @@ static int node_errors(const struct cost_spec *c, const struct rig *r, const str
 	if (!rf->ok[j])
 		return 0;
 	if (c->w[CC_RC] != 0) { /* the roll centre needs the other wheel too */
-		if (charac_solve(r, t, rack, w, &p, &ch) != SOLVE_OK || !isfinite(ch.v[CH_RC_HEIGHT]))
+		if (charac_solve(r, t, rack, g->want, w, &p, &ch) != SOLVE_OK || !isfinite(ch.v[CH_RC_HEIGHT]))
 			return 0;
 	} else {
 		if (solve_pose(r, t, rack, w, &p) != SOLVE_OK)
 			return 0;
-		charac_compute(r, &p, &ch);
+		charac_compute(r, &p, g->want, &ch);
 	}
 	for (int k = 0; k < CC_COUNT; k++) {
 		double ref = k == CC_TRACK ? 0 : rf->v[j][k];
-		e[k] = (ch.v[cc[k].charac] - ref - desired_at(&c->want[k], t)) * cc[k].si;
+		/* a characteristic without weight is not computed: it weighs nothing */
+		e[k] = c->w[k] == 0 ? 0 : (ch.v[cc[k].charac] - ref - desired_at(&c->want[k], t)) * cc[k].si;
 	}
-	if (c->w[CC_RC] == 0)
-		e[CC_RC] = 0; /* not solved: weighs nothing */
 	return 1;
 }
 
@@ -268,7 +286,7 @@ static void solve_row(const struct cost_spec *c, const struct rig *r, const stru
 {
 	struct solve_warm w = *first; /* the row starts where the last one did */
 	for (size_t i = 0; i < g->nt; i++) {
-		bad[i] = !node_errors(c, r, rf, g->t[i], g->r[j], j, &w, row[i]);
+		bad[i] = !node_errors(c, r, g, rf, g->t[i], g->r[j], j, &w, row[i]);
 		if (i == 0)
 			*first = w;
 		out->poses++;
@@ -399,6 +417,7 @@ void cost_eval_res(const struct cost_spec *c, const struct steer_rig *sr, struct
 	if ((out->why = make_grid(c, sr, &g)) != NULL)
 		return;
 	out->lock = g.lock;
+	g.want = cost_mask(c);
 	out->statics[ST_TIE_ROD] = v3_dist(dg->pt[PT_B], dg->pt[PT_B0]);
 	out->statics[ST_LOCK_RACK] = fabs(g.lock);
 	g.sigma = mod == WHEEL_LEFT ? 1 : -1;
@@ -422,7 +441,7 @@ void cost_statics_rig(const struct steer_rig *sr, double out[ST_COUNT])
 	for (int i = 0; i < ST_CHARACS; i++)
 		out[i] = NAN;
 	if (solve_pose(r, 0, 0, NULL, &p) == SOLVE_OK) {
-		charac_compute(r, &p, &c);
+		charac_compute(r, &p, statics_mask(), &c);
 		for (int i = 0; i < ST_CHARACS; i++)
 			out[i] = c.v[st_charac[i]];
 	}
@@ -438,17 +457,19 @@ int cost_sweep_errors(const struct cost_spec *c, const struct steer_rig *sr,
 	struct solve_warm w = { 0 };
 	struct pose p;
 	struct charac ch;
+	charac_mask want;
 	double ref;
 
 	if (k < 0 || k >= CC_COUNT || n == 0 || n > (size_t)max || solve_pose(r, 0, 0, NULL, &p) != SOLVE_OK)
 		return -1;
-	charac_compute(r, &p, &ch);
+	want = charac_mask_of(cc[k].charac);
+	charac_compute(r, &p, want, &ch);
 	ref = k == CC_TRACK ? 0 : ch.v[cc[k].charac];
 	for (size_t i = 0; i < n; i++) {
 		double t = sweep_at(travel, i);
 		if (solve_pose(r, t, 0, &w, &p) != SOLVE_OK)
 			return -1;
-		charac_compute(r, &p, &ch);
+		charac_compute(r, &p, want, &ch);
 		e[i] = ch.v[cc[k].charac] - ref - desired_at(&c->want[k], t);
 	}
 	return (int)n;

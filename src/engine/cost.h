@@ -69,6 +69,10 @@ struct cost_result {
 
 void cost_spec_init(struct cost_spec *c);  /* the thesis's family-car weights */
 
+/* The characteristic groups (charac.h) the cost's poses need under spec
+ * c: those of the characteristics it weighs, and the steering angles. */
+charac_mask cost_mask(const struct cost_spec *c);
+
 /* The cost under spec c of the design sr was prepared from (steer_setup).
  * Failed grid poses add COST_FAIL_PENALTY each. */
 #define COST_FAIL_PENALTY 1e6

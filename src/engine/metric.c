@@ -25,51 +25,51 @@
 
 static const struct metric_info info[MT_COUNT] = {
 	[MT_TOE_BUMP] = { "toe-bump", "deg", "toe_bump_deg",
-		"toe change from design to the bump end of the travel sweep (rack 0)", MN_DESIGN | MN_SWEEP },
+		"toe change from design to the bump end of the travel sweep (rack 0)", MN_DESIGN | MN_SWEEP, CH_TOE, MH_CODE },
 	[MT_TOE_REBOUND] = { "toe-rebound", "deg", "toe_rebound_deg",
-		"toe change from design to the rebound end of the travel sweep (rack 0)", MN_DESIGN | MN_SWEEP },
+		"toe change from design to the rebound end of the travel sweep (rack 0)", MN_DESIGN | MN_SWEEP, CH_TOE, MH_CODE },
 	[MT_TOE_RANGE] = { "toe-range", "deg", "toe_range_deg",
-		"bump steer: largest minus smallest toe over the travel sweep (rack 0)", MN_SWEEP },
+		"bump steer: largest minus smallest toe over the travel sweep (rack 0)", MN_SWEEP, CH_TOE, MH_RANGE },
 	[MT_CAMBER_CHANGE] = { "camber-change", "deg", "camber_change_deg",
-		"camber at the bump end minus camber at the rebound end of the travel sweep", MN_SWEEP },
+		"camber at the bump end minus camber at the rebound end of the travel sweep", MN_SWEEP, CH_CAMBER, MH_CODE },
 	[MT_CAMBER_GAIN] = { "camber-gain", "deg/mm", "camber_gain_deg_per_mm",
 		"d camber / d travel at design (exact, from the velocity analysis)", MN_DESIGN },
 	[MT_TRACK_RANGE] = { "track-range", "mm", "track_range_mm",
-		"largest minus smallest half-track change over the travel sweep", MN_SWEEP },
-	[MT_CASTER] = { "caster", "deg", "caster_deg", "caster angle at design", MN_DESIGN },
-	[MT_KPI] = { "kpi", "deg", "kpi_deg", "kingpin inclination at design", MN_DESIGN },
-	[MT_SCRUB] = { "scrub", "mm", "scrub_mm", "scrub radius at design", MN_DESIGN },
-	[MT_TRAIL] = { "trail", "mm", "trail_mm", "mechanical trail at design", MN_DESIGN },
-	[MT_RC_HEIGHT] = { "rc-height", "mm", "rc_height_mm", "kinematic roll-centre height above the ground at design", MN_DESIGN },
+		"largest minus smallest half-track change over the travel sweep", MN_SWEEP, CH_TRACK, MH_RANGE },
+	[MT_CASTER] = { "caster", "deg", "caster_deg", "caster angle at design", MN_DESIGN, CH_CASTER, MH_DESIGN },
+	[MT_KPI] = { "kpi", "deg", "kpi_deg", "kingpin inclination at design", MN_DESIGN, CH_KPI, MH_DESIGN },
+	[MT_SCRUB] = { "scrub", "mm", "scrub_mm", "scrub radius at design", MN_DESIGN, CH_SCRUB, MH_DESIGN },
+	[MT_TRAIL] = { "trail", "mm", "trail_mm", "mechanical trail at design", MN_DESIGN, CH_TRAIL, MH_DESIGN },
+	[MT_RC_HEIGHT] = { "rc-height", "mm", "rc_height_mm", "kinematic roll-centre height above the ground at design", MN_DESIGN, CH_RC_HEIGHT, MH_DESIGN },
 	[MT_RC_MIGRATION] = { "rc-migration", "mm", "rc_migration_mm",
-		"largest minus smallest roll-centre height over the travel sweep (rack 0)", MN_SWEEP },
-	[MT_ANTI_DIVE] = { "anti-dive", "%", "anti_dive_pct", "anti-dive at design (help roll-centre)", MN_DESIGN },
-	[MT_ANTI_LIFT] = { "anti-lift", "%", "anti_lift_pct", "anti-lift at design, front-driven on", MN_DESIGN },
+		"largest minus smallest roll-centre height over the travel sweep (rack 0)", MN_SWEEP, CH_RC_HEIGHT, MH_RANGE },
+	[MT_ANTI_DIVE] = { "anti-dive", "%", "anti_dive_pct", "anti-dive at design (help roll-centre)", MN_DESIGN, CH_ANTI_DIVE, MH_DESIGN },
+	[MT_ANTI_LIFT] = { "anti-lift", "%", "anti_lift_pct", "anti-lift at design, front-driven on", MN_DESIGN, CH_ANTI_LIFT, MH_DESIGN },
 	[MT_ROLL_CAMBER] = { "roll-camber", "deg/deg", "roll_camber_deg_per_deg",
 		"camber to the ground per deg of body roll that puts this wheel in bump, at design (exact)", MN_DESIGN },
 	[MT_ROLL_STEER] = { "roll-steer", "deg/deg", "roll_steer_deg_per_deg",
 		"toe per deg of body roll that puts this wheel in bump, at design (exact)", MN_DESIGN },
 	[MT_ACKERMANN] = { "ackermann", "%", "ackermann_pct",
-		"Ackermann % (by angle difference) at full left lock, travel 0", MN_LOCK },
+		"Ackermann % (by angle difference) at full left lock, travel 0", MN_LOCK, CH_STEER, MH_CODE },
 	[MT_STEER_ERROR] = { "steer-error", "deg", "steer_error_deg",
-		"steering error (outer angle minus the target's) at full left lock", MN_LOCK },
+		"steering error (outer angle minus the target's) at full left lock", MN_LOCK, CH_STEER, MH_CODE },
 	[MT_COST] = { "cost", "", "cost", "the weighted cost (see 'help cost'), with its penalties", MN_COST },
 	[MT_ARB_DZ_RATIO] = { "arb-dz-ratio", "", "arb_dz_ratio",
-		"anti-roll bar attachment's vertical motion ratio at design (point L; help arb)", MN_DESIGN },
+		"anti-roll bar attachment's vertical motion ratio at design (point L; help arb)", MN_DESIGN, CH_ARB_DZ_RATIO, MH_DESIGN },
 	[MT_ARB_DTWIST] = { "arb-dtwist", "deg/mm", "arb_dtwist_deg_per_mm",
-		"d(bar twist)/d(travel) of one wheel at design, exact drop link (L, L0, K)", MN_DESIGN },
+		"d(bar twist)/d(travel) of one wheel at design, exact drop link (L, L0, K)", MN_DESIGN, CH_ARB_TWIST_RATE, MH_DESIGN },
 	[MT_ARB_RATIO_EQ] = { "arb-ratio-eq", "", "arb_ratio_eq",
-		"anti-roll bar roll motion ratio d(twist)/d(roll) at design by eqs. 3-28/3-29", MN_DESIGN },
+		"anti-roll bar roll motion ratio d(twist)/d(roll) at design by eqs. 3-28/3-29", MN_DESIGN, CH_ARB_TWIST_EQ, MH_CODE },
 	[MT_ARB_RATIO] = { "arb-ratio", "", "arb_ratio",
-		"anti-roll bar roll motion ratio d(twist)/d(roll) at design, exact drop link", MN_DESIGN },
+		"anti-roll bar roll motion ratio d(twist)/d(roll) at design, exact drop link", MN_DESIGN, CH_ARB_TWIST, MH_CODE },
 	[MT_ARB_ROLL_K_EQ] = { "arb-roll-k-eq", "N.m/deg", "arb_roll_k_eq_nm_per_deg",
-		"roll stiffness the bar adds at design, arb-rate x arb-ratio-eq^2", MN_DESIGN },
+		"roll stiffness the bar adds at design, arb-rate x arb-ratio-eq^2", MN_DESIGN, CH_ARB_TWIST_EQ, MH_CODE },
 	[MT_ARB_ROLL_K] = { "arb-roll-k", "N.m/deg", "arb_roll_k_nm_per_deg",
-		"roll stiffness the bar adds at design, arb-rate x arb-ratio^2", MN_DESIGN },
+		"roll stiffness the bar adds at design, arb-rate x arb-ratio^2", MN_DESIGN, CH_ARB_TWIST, MH_CODE },
 	[MT_SPRING_RATIO] = { "spring-ratio", "", "spring_ratio",
-		"spring/damper motion ratio at design (points S, S0; help spring)", MN_DESIGN },
+		"spring/damper motion ratio at design (points S, S0; help spring)", MN_DESIGN, CH_SPRING_RATIO, MH_DESIGN },
 	[MT_WHEEL_RATE] = { "wheel-rate", "N/mm", "wheel_rate_n_per_mm",
-		"the spring's rate at the wheel at design, spring-rate x spring-ratio^2", MN_DESIGN },
+		"the spring's rate at the wheel at design, spring-rate x spring-ratio^2", MN_DESIGN, CH_WHEEL_RATE, MH_DESIGN },
 };
 
 const struct metric_info *metric_info(int id)
@@ -93,6 +93,17 @@ struct ctx {
 	metric_set want;
 	const char *why;
 };
+
+/* The characteristic groups the poses of need (MN_DESIGN or MN_SWEEP)
+ * compute for the metrics of want: those of the metrics' characteristics. */
+static charac_mask groups_for(metric_set want, unsigned need)
+{
+	charac_mask m = CM(CG_POSE);
+	for (int i = 0; i < MT_COUNT; i++)
+		if ((want & METRIC_BIT(i)) && (info[i].needs & need))
+			m |= charac_mask_of(info[i].ch);
+	return m;
+}
 
 static void fail(struct ctx *x, unsigned needs, const char *why)
 {
@@ -144,6 +155,7 @@ static void roll_metrics(struct ctx *x)
 
 static void design_pose(struct ctx *x, struct charac *ch)
 {
+	charac_mask want = groups_for(x->want, MN_DESIGN);
 	struct pose p;
 
 	if (solve_pose(x->r, 0, 0, NULL, &p) != SOLVE_OK) {
@@ -152,31 +164,27 @@ static void design_pose(struct ctx *x, struct charac *ch)
 		fail(x, MN_DESIGN | MN_SWEEP, solve_reason(p.status));
 		return;
 	}
-	charac_compute(x->r, &p, ch);
+	charac_compute(x->r, &p, want, ch);
 	x->out[MT_CAMBER_GAIN] = vel_camber_rate(&p.c);
-	x->out[MT_CASTER] = ch->v[CH_CASTER];
-	x->out[MT_KPI] = ch->v[CH_KPI];
-	x->out[MT_SCRUB] = ch->v[CH_SCRUB];
-	x->out[MT_TRAIL] = ch->v[CH_TRAIL];
-	x->out[MT_RC_HEIGHT] = ch->v[CH_RC_HEIGHT];
-	x->out[MT_ANTI_DIVE] = ch->v[CH_ANTI_DIVE];
-	x->out[MT_ANTI_LIFT] = ch->v[CH_ANTI_LIFT];
-	accessories(x, ch);
+	for (int i = 0; i < MT_COUNT; i++)
+		if (info[i].how == MH_DESIGN && (x->want & METRIC_BIT(i)))
+			x->out[i] = ch->v[info[i].ch];
+	if (ch->mask & CM(CG_ACCESSORY))
+		accessories(x, ch);
 }
 
-/* The range metrics: largest minus smallest of a characteristic over the
- * travel sweep. */
-static const struct { int metric, ch; } ranges[] = {
-	{ MT_TOE_RANGE, CH_TOE }, { MT_TRACK_RANGE, CH_TRACK }, { MT_RC_MIGRATION, CH_RC_HEIGHT },
-};
-#define NRANGES ((int)(sizeof ranges / sizeof ranges[0]))
+int metric_is_range(int id)
+{
+	return id >= 0 && id < MT_COUNT && info[id].how == MH_RANGE;
+}
 
 static void travel_sweep(struct ctx *x, const struct charac *at0)
 {
 	const struct range *tr = &x->d->travel;
+	charac_mask want = groups_for(x->want, MN_SWEEP);
 	size_t n = sweep_count(tr);
 	struct solve_warm w = { 0 };
-	double lo[NRANGES], hi[NRANGES];
+	double lo[MT_COUNT], hi[MT_COUNT];
 	double end[2][2]; /* [rebound, bump][toe, camber] */
 	int up = tr->to >= tr->from;
 
@@ -184,7 +192,7 @@ static void travel_sweep(struct ctx *x, const struct charac *at0)
 		fail(x, MN_SWEEP, "the travel sweep range is not valid");
 		return;
 	}
-	for (int k = 0; k < NRANGES; k++) {
+	for (int k = 0; k < MT_COUNT; k++) {
 		lo[k] = INFINITY;
 		hi[k] = -INFINITY;
 	}
@@ -195,19 +203,21 @@ static void travel_sweep(struct ctx *x, const struct charac *at0)
 			fail(x, MN_SWEEP, "a pose of the travel sweep cannot be solved");
 			return;
 		}
-		charac_compute(x->r, &p, &c);
-		for (int k = 0; k < NRANGES; k++) {
-			lo[k] = dmin(lo[k], c.v[ranges[k].ch]);
-			hi[k] = dmax(hi[k], c.v[ranges[k].ch]);
-		}
+		charac_compute(x->r, &p, want, &c);
+		for (int k = 0; k < MT_COUNT; k++)
+			if (info[k].how == MH_RANGE && (x->want & METRIC_BIT(k))) {
+				lo[k] = dmin(lo[k], c.v[info[k].ch]);
+				hi[k] = dmax(hi[k], c.v[info[k].ch]);
+			}
 		if (i == 0 || i == n - 1) {
 			int e = (i == 0) != up; /* 1: the bump end */
 			end[e][0] = c.v[CH_TOE];
 			end[e][1] = c.v[CH_CAMBER];
 		}
 	}
-	for (int k = 0; k < NRANGES; k++)
-		x->out[ranges[k].metric] = hi[k] - lo[k];
+	for (int k = 0; k < MT_COUNT; k++)
+		if (info[k].how == MH_RANGE && (x->want & METRIC_BIT(k)))
+			x->out[k] = hi[k] - lo[k];
 	x->out[MT_CAMBER_CHANGE] = end[1][1] - end[0][1];
 	if (at0->status == SOLVE_OK) {
 		x->out[MT_TOE_BUMP] = end[1][0] - at0->v[CH_TOE];
@@ -220,29 +230,18 @@ int metric_range_values(const struct design *d, const struct steer_rig *sr, int 
 	const struct rig *r = &sr->axle.wheel[sr->axle.mod];
 	size_t n = sweep_count(&d->travel);
 	struct solve_warm w = { 0 };
-	int k = 0;
 
-	while (k < NRANGES && ranges[k].metric != id)
-		k++;
-	if (k == NRANGES || n == 0 || n > (size_t)max)
+	if (!metric_is_range(id) || n == 0 || n > (size_t)max)
 		return -1;
 	for (size_t i = 0; i < n; i++) {
 		struct pose p;
 		struct charac c;
 		if (solve_pose(r, sweep_at(&d->travel, i), 0, &w, &p) != SOLVE_OK)
 			return -1;
-		charac_compute(r, &p, &c);
-		y[i] = c.v[ranges[k].ch];
+		charac_compute(r, &p, charac_mask_of(info[id].ch), &c);
+		y[i] = c.v[info[id].ch];
 	}
 	return (int)n;
-}
-
-int metric_is_range(int id)
-{
-	for (int k = 0; k < NRANGES; k++)
-		if (ranges[k].metric == id)
-			return 1;
-	return 0;
 }
 
 static void full_lock(struct ctx *x)
@@ -251,7 +250,7 @@ static void full_lock(struct ctx *x)
 	struct steer_pose p;
 	const char *why = steer_full_lock(x->sr, 1, &rack);
 
-	if (!why && steer_solve(x->sr, 0, rack, NULL, &p) != SOLVE_OK)
+	if (!why && steer_solve(x->sr, 0, rack, groups_for(x->want, MN_LOCK), NULL, &p) != SOLVE_OK)
 		why = "the full-lock inner angle cannot be reached";
 	if (why) {
 		fail(x, MN_LOCK, why);

@@ -31,12 +31,23 @@ enum {
 	MN_COST = 1 << 3,    /* the cost grid */
 };
 
+/* How a metric is made of its characteristic (metric_info's how). */
+enum metric_how {
+	MH_CODE,   /* computed by metric.c from its poses */
+	MH_DESIGN, /* the characteristic's value at the design pose */
+	MH_RANGE,  /* its largest minus smallest value over the travel sweep */
+};
+
 struct metric_info {
 	const char *name;    /* "toe-range" */
 	const char *unit;    /* "deg", "mm", "deg/mm", "%", "" */
 	const char *column;  /* CSV column: "toe_range_deg" */
 	const char *summary; /* the definition, one line */
-	unsigned needs;
+	unsigned needs;      /* MN_*: the poses solved */
+	int ch;              /* the characteristic (charac.h) it is made of: its
+	                      * group is what those poses compute; 0 (travel) for
+	                      * none */
+	enum metric_how how;
 };
 
 /* A set of metrics: bit i is metric i. */

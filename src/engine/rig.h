@@ -85,6 +85,9 @@ struct rig {
 	double camber_s0, toe_s0;   /* geom_camber_of and geom_toe_of spin0 */
 	double reach;               /* farthest the upright's points and patch are from A */
 	struct rig_joints jt;       /* joint angles and limits (joint.h) */
+	unsigned charac_also;       /* characteristic groups (charac.h) every pose computes
+	                             * besides those asked: 0, but CM_ALL where a test
+	                             * checks that asking less changes no value */
 	union { struct rig_mac mac; struct rig_dw dw; } u;
 };
 

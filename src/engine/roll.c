@@ -34,7 +34,7 @@ static void roll_bar(const struct steer_rig *s, struct roll_pose *out)
 	               0.5 * roll_width(s), &out->arb);
 }
 
-enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack,
+enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack, charac_mask want,
                              struct solve_warm *warm, struct roll_pose *out)
 {
 	struct pose p[2];
@@ -48,7 +48,7 @@ enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack
 	out->arb.roll_k = out->arb.roll_k_eq = NAN;
 	axle_roll(&s->axle, roll, out->travel);
 	out->status = axle_solve_poses(&s->axle, out->travel[WHEEL_LEFT], out->travel[WHEEL_RIGHT], rack,
-	                               warm, out->wheel, p);
+	                               want | CM(CG_WHEEL), warm, out->wheel, p);
 	if (out->status != SOLVE_OK) {
 		out->camber[0] = out->camber[1] = NAN;
 		return out->status;
@@ -58,7 +58,8 @@ enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack
 	out->track = patch_width(p[0].c.T, p[1].c.T) - roll_width(s);
 	out->rc_height = out->wheel[WHEEL_LEFT].v[CH_RC_HEIGHT];
 	out->rc_lateral = out->wheel[WHEEL_LEFT].v[CH_RC_LATERAL];
-	roll_bar(s, out);
+	if (out->wheel[WHEEL_LEFT].mask & CM(CG_ACCESSORY))
+		roll_bar(s, out);
 	return SOLVE_OK;
 }
 

@@ -28,8 +28,10 @@ struct roll_pose {
 /* W: the front-view distance between the two contact patches at design. */
 double roll_width(const struct steer_rig *s);
 
-/* Both wheels at roll deg and rack mm.  warm may be NULL or an array of 2. */
-enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack,
+/* Both wheels at roll deg and rack mm, with the characteristic groups of
+ * want and CG_WHEEL (camber); rc_height and rc_lateral need CG_PAIR, arb
+ * CG_ACCESSORY, else they are NaN.  warm may be NULL or an array of 2. */
+enum solve_status roll_solve(const struct steer_rig *s, double roll, double rack, charac_mask want,
                              struct solve_warm *warm, struct roll_pose *out);
 
 /* +1 for the wheel a positive roll puts in bump (the right), -1 for the

@@ -198,6 +198,7 @@ int sanity_axis_top(enum geom_kind kind)
  * wheel alone, so any vehicle serves: the default one. */
 static void prepare(const struct geom *g, struct ctx *c)
 {
+	static const int ids[] = { CH_CASTER, CH_KPI, CH_SCRUB }; /* what the checks look at */
 	struct vehicle v;
 
 	memset(c, 0, sizeof *c);
@@ -208,7 +209,7 @@ static void prepare(const struct geom *g, struct ctx *c)
 	if (!c->set_up || solve_pose(&c->r, 0, 0, NULL, &c->p) != SOLVE_OK)
 		return;
 	c->solved = 1;
-	charac_compute(&c->r, &c->p, &c->ch);
+	charac_compute(&c->r, &c->p, charac_mask_ids(ids, (int)(sizeof ids / sizeof ids[0])), &c->ch);
 }
 
 size_t sanity_run(const struct geom *g, struct sanity_warning *out)

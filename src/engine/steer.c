@@ -107,7 +107,7 @@ enum solve_status steer_setup(struct steer_rig *s, const struct geom *g, const s
 	s->rear_to_cg = s->axle.veh.rear_to_cg;
 	s->spec = *spec;
 	s->left_dir = 1;
-	if (steer_solve(s, 0, 1.0, NULL, &p) == SOLVE_OK)
+	if (steer_solve(s, 0, 1.0, CM(CG_WHEEL), NULL, &p) == SOLVE_OK)
 		s->left_dir = p.wheel[WHEEL_LEFT].v[CH_STEER] + p.wheel[WHEEL_RIGHT].v[CH_STEER] > 0 ? 1 : -1;
 	return SOLVE_OK;
 }
@@ -146,7 +146,7 @@ double steer_overall_ratio(double sw, double left_steer, double right_steer)
 static double mean_steer(const struct steer_rig *s, double travel, double rack)
 {
 	struct charac c[2];
-	if (axle_solve(&s->axle, travel, travel, rack, NULL, c) != SOLVE_OK)
+	if (axle_solve(&s->axle, travel, travel, rack, charac_mask_of(CH_STEER), NULL, c) != SOLVE_OK)
 		return NAN;
 	return 0.5 * (c[WHEEL_LEFT].v[CH_STEER] + c[WHEEL_RIGHT].v[CH_STEER]);
 }
@@ -172,14 +172,14 @@ double steer_turns(const struct steer_rig *s, double rack_a, double rack_b)
 	return fabs(rack_a - rack_b) / (2 * M_PI * s->spec.pinion_radius);
 }
 
-enum solve_status steer_solve(const struct steer_rig *s, double travel, double rack,
+enum solve_status steer_solve(const struct steer_rig *s, double travel, double rack, charac_mask want,
                               struct solve_warm *warm, struct steer_pose *out)
 {
 	memset(out, 0, sizeof *out);
 	out->travel = travel;
 	out->rack = rack;
 	out->sw = steer_wheel_angle(s, rack);
-	out->status = axle_solve(&s->axle, travel, travel, rack, warm, out->wheel);
+	out->status = axle_solve(&s->axle, travel, travel, rack, want | CM(CG_WHEEL), warm, out->wheel);
 	if (out->status != SOLVE_OK) {
 		out->inner = -1;
 		out->d_in = out->d_out = out->target_out = out->error = NAN;
@@ -195,7 +195,7 @@ static double inner_at(const struct steer_rig *s, double travel, int dir, double
                        enum solve_status *st)
 {
 	struct steer_pose p;
-	*st = steer_solve(s, travel, q, NULL, &p);
+	*st = steer_solve(s, travel, q, CM(CG_WHEEL), NULL, &p);
 	if (*st != SOLVE_OK)
 		return NAN;
 	return dir > 0 ? p.wheel[WHEEL_LEFT].v[CH_STEER] : -p.wheel[WHEEL_RIGHT].v[CH_STEER];

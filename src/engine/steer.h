@@ -50,8 +50,10 @@ struct steer_pose {
 enum solve_status steer_setup(struct steer_rig *s, const struct geom *g, const struct vehicle *v,
                               const struct steer_spec *spec, const char **why);
 
-/* Both wheels at one (travel, rack).  warm may be NULL or an array of 2. */
-enum solve_status steer_solve(const struct steer_rig *s, double travel, double rack,
+/* Both wheels at one (travel, rack), with the characteristic groups of
+ * want and CG_WHEEL, which the angles need.  warm may be NULL or an
+ * array of 2. */
+enum solve_status steer_solve(const struct steer_rig *s, double travel, double rack, charac_mask want,
                               struct solve_warm *warm, struct steer_pose *out);
 
 /* The target's outer angle for inner angle d_in (deg), for track w and

@@ -58,7 +58,7 @@ static void add_pose(const struct rig *r, double travel, double rack,
 {
 	struct pose p;
 	solve_pose(r, travel, rack, w, &p);
-	charac_compute(r, &p, &t->row[t->n++]);
+	charac_compute(r, &p, t->mask, &t->row[t->n++]);
 }
 
 static void run_travel(const struct rig *r, const struct range *tr, double rack,
@@ -106,11 +106,12 @@ static long block_opposite(const struct sweep_spec *s, const struct table *t, si
 /* Block j is solved: pair it with its opposite block if that is solved,
  * and that block with it if j is its opposite, while both are still in
  * the cache (a grid's table is larger).  Every block is paired once, with
- * its own opposite block, in pair_solved or pair_rest. */
+ * its own opposite block, in pair_solved or pair_rest; none when the
+ * roll centre was not asked for. */
 static void pair_solved(const struct rig *r, const struct sweep_spec *s, struct table *t,
                         size_t j)
 {
-	long o = block_opposite(s, t, j);
+	long o = (t->mask & CM(CG_PAIR)) ? block_opposite(s, t, j) : -1;
 
 	if (o < 0 || (size_t)o > j)
 		return;
@@ -126,6 +127,8 @@ static void pair_rest(const struct rig *r, const struct sweep_spec *s, struct ta
 {
 	size_t nt = t->ntravel;
 
+	if (!(t->mask & CM(CG_PAIR)))
+		return;
 	for (size_t j = 0; j < t->nrack; j++) {
 		double q = t->row[j * nt].v[CH_RACK];
 		long o = block_opposite(s, t, j);
@@ -142,13 +145,13 @@ static void pair_rest(const struct rig *r, const struct sweep_spec *s, struct ta
 			if (c->status != SOLVE_OK)
 				continue;
 			solve_pose(r, c->v[CH_TRAVEL], -q, &w, &p);
-			charac_compute(r, &p, &extra);
+			charac_compute(r, &p, CM(CG_VELOCITY), &extra);
 			charac_pair(r, c, NULL, &extra);
 		}
 	}
 }
 
-int sweep_run(const struct rig *r, const struct sweep_spec *s, struct table *t,
+int sweep_run(const struct rig *r, const struct sweep_spec *s, charac_mask want, struct table *t,
               const char **why)
 {
 	size_t nt = s->kind == SWEEP_RACK ? 1 : sweep_count(&s->travel);
@@ -160,6 +163,7 @@ int sweep_run(const struct rig *r, const struct sweep_spec *s, struct table *t,
 		return -1;
 	}
 	table_reserve(t, nt * nr);
+	t->mask = charac_mask_close(want | r->charac_also);
 	t->ntravel = nt;
 	t->nrack = nr;
 	if (s->kind == SWEEP_TRAVEL) {

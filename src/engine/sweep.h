@@ -24,6 +24,7 @@ struct table {
 	size_t n, cap;
 	struct charac *row;
 	size_t nrack, ntravel; /* grid shape: nrack blocks of ntravel rows */
+	charac_mask mask;      /* the groups its rows hold (charac.h) */
 };
 
 #define SWEEP_MAX_ROWS 1000000
@@ -33,9 +34,10 @@ struct table {
 size_t sweep_count(const struct range *r);
 double sweep_at(const struct range *r, size_t i);
 
-/* Run spec on rig r into t (replacing its rows).  Returns 0, or -1 with a
- * static reason in *why if the spec is not valid. */
-int sweep_run(const struct rig *r, const struct sweep_spec *spec, struct table *t,
+/* Run spec on rig r into t (replacing its rows), each row with the
+ * characteristic groups of want.  Returns 0, or -1 with a static reason
+ * in *why if the spec is not valid. */
+int sweep_run(const struct rig *r, const struct sweep_spec *spec, charac_mask want, struct table *t,
               const char **why);
 
 void table_init(struct table *t);

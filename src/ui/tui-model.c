@@ -112,6 +112,11 @@ static const struct rig *rig_quietly(struct tui_model *m, struct session *s)
 
 /* ---- the analysis ---- */
 
+const int tui_statics_ids[TUI_NSTATICS] = {
+	CH_CASTER, CH_KPI, CH_SCRUB, CH_TRAIL, CH_RC_HEIGHT, CH_ANTI_DIVE, CH_ANTI_LIFT, CH_RC_LATERAL,
+};
+const int tui_range_ids[TUI_NRANGES] = { CH_CAMBER, CH_TOE, CH_TRACK, CH_CASTER, CH_KPI, CH_RC_HEIGHT };
+
 static void ranges(struct tui_model *m)
 {
 	for (int j = 0; j < CH_COUNT; j++)
@@ -143,7 +148,7 @@ static void travel_sweep(struct tui_model *m, const struct rig *r, const struct 
 	struct sweep_spec sp = { SWEEP_TRAVEL, s->d.travel, { 0, 0, 1 } };
 	const char *why;
 
-	if (sweep_run(r, &sp, &m->sweep, &why) != 0)
+	if (sweep_run(r, &sp, charac_mask_ids(tui_range_ids, TUI_NRANGES), &m->sweep, &why) != 0)
 		m->sweep.n = 0;
 	ranges(m);
 }
@@ -162,7 +167,7 @@ static void ackermann(struct tui_model *m, const struct session *s)
 	else
 		m->ack_why = why;
 	if (st == SOLVE_OK)
-		st = steer_solve(&sr, 0, m->ack_rack, NULL, &p);
+		st = steer_solve(&sr, 0, m->ack_rack, CM(CG_WHEEL), NULL, &p);
 	m->ack_status = st;
 	if (st != SOLVE_OK) {
 		if (!m->ack_why)
@@ -190,7 +195,7 @@ void tui_model_analyse(struct tui_model *m, struct session *s)
 	m->rig_ok = r != NULL;
 	if (r) {
 		solve_pose(r, 0, 0, NULL, &p);
-		charac_compute(r, &p, &m->at_design);
+		charac_compute(r, &p, charac_mask_ids(tui_statics_ids, TUI_NSTATICS), &m->at_design);
 		travel_sweep(m, r, s);
 	} else {
 		m->sweep.n = 0;
@@ -232,7 +237,8 @@ void tui_model_curve(struct tui_model *m, struct session *s, int curve, int axis
 		m->cy[i] = NAN;
 		if (!r)
 			continue;
-		charac_solve(r, axis == AXIS_TRAVEL ? x : 0, axis == AXIS_RACK ? x : 0, &w, &p, &c);
+		charac_solve(r, axis == AXIS_TRAVEL ? x : 0, axis == AXIS_RACK ? x : 0, charac_mask_of(id), &w,
+		             &p, &c);
 		m->cy[i] = c.v[id];
 		if (p.status != SOLVE_OK && m->curve_fail++ == 0)
 			m->curve_status = p.status;

@@ -20,6 +20,16 @@ int tui_curve_id(int i);             /* enum charac_id of curve i */
 enum tui_axis { AXIS_TRAVEL, AXIS_RACK, AXIS_COUNT };
 const char *tui_axis_name(int axis);
 
+/* The characteristics the statics panel shows of the design pose, and
+ * those whose range over the travel sweep it shows (a narrow screen the
+ * first TUI_NRANGES_NARROW): the model computes their groups (charac.h)
+ * and no more. */
+#define TUI_NSTATICS 8
+#define TUI_NRANGES 6
+#define TUI_NRANGES_NARROW 3
+extern const int tui_statics_ids[TUI_NSTATICS];
+extern const int tui_range_ids[TUI_NRANGES];
+
 /* Whether coordinate axis (0 x, 1 y, 2 z) of point pt is free for the
  * optimizer (1) or fixed (0). */
 int tui_point_free(const struct session *s, int pt, int axis);

@@ -369,6 +369,8 @@ static void range_line(struct lines *l, const struct tui_model *m, int id)
 	line(l, A_NORMAL, "  %-7s%8s .. %s %s", charac_info(id)->name, lo, hi, charac_info(id)->unit);
 }
 
+/* The design pose's statics: tui_statics_ids (tui-model.c), which the
+ * model computes. */
 static void statics(struct lines *l, const struct tui *t)
 {
 	const struct tui_model *m = &t->m;
@@ -407,9 +409,8 @@ static void sweep_ranges(struct lines *l, const struct tui *t)
 	const struct range *tr = &t->s->d.travel;
 
 	line(l, at.head, "Over travel %g..%g mm, %zu poses", tr->from, tr->to, m->sweep.n);
-	range_line(l, m, CH_CAMBER);
-	range_line(l, m, CH_TOE);
-	range_line(l, m, CH_TRACK);
+	for (int i = 0; i < TUI_NRANGES_NARROW; i++)
+		range_line(l, m, tui_range_ids[i]);
 	if (m->nfail) {
 		char why[200];
 		snprintf(why, sizeof why, "%zu not solved, first at %g mm: %s", m->nfail, m->fail_travel,
@@ -571,9 +572,8 @@ static void design_column(struct lines *l, const struct tui *t)
 	value_line(l, "anti-lift", ok ? c->v[CH_ANTI_LIFT] : NAN, "%");
 	value_line(l, "RC lat", ok ? c->v[CH_RC_LATERAL] : NAN, "mm");
 	sweep_ranges(l, t);
-	range_line(l, m, CH_CASTER);
-	range_line(l, m, CH_KPI);
-	range_line(l, m, CH_RC_HEIGHT);
+	for (int i = TUI_NRANGES_NARROW; i < TUI_NRANGES; i++)
+		range_line(l, m, tui_range_ids[i]);
 }
 
 /* Rows of the wide form's columns. */

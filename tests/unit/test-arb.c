@@ -53,7 +53,7 @@ static int steer_rig_of(const struct design *d, struct steer_rig *sr)
 static int at(const struct rig *r, double travel, double rack, struct charac *c)
 {
 	struct pose p;
-	charac_solve(r, travel, rack, NULL, &p, c);
+	charac_solve(r, travel, rack, CM_ALL, NULL, &p, c);
 	return c->status == SOLVE_OK;
 }
 
@@ -151,7 +151,7 @@ static void test_vertical(const char *kind_text)
 		       "vertical link, travel %+g: eq. 3-28 %.5f within 0.2%% of exact %.5f deg", t,
 		       c1.v[CH_ARB_TWIST_EQ], c1.v[CH_ARB_TWIST]);
 	}
-	if (!steer_rig_of(&d, &sr) || roll_solve(&sr, 0, 0, NULL, &rp) != SOLVE_OK) {
+	if (!steer_rig_of(&d, &sr) || roll_solve(&sr, 0, 0, CM_ALL, NULL, &rp) != SOLVE_OK) {
 		tap_ok(0, "vertical link: roll set up");
 		return;
 	}
@@ -239,9 +239,9 @@ static void test_roll_rates(const struct subject *sj)
 	}
 	for (double phi = -4; phi <= 4; phi += 2) {
 		struct roll_pose a, b, c;
-		if (roll_solve(&sr, phi, 0, NULL, &c) != SOLVE_OK ||
-		    roll_solve(&sr, phi + h, 0, NULL, &a) != SOLVE_OK ||
-		    roll_solve(&sr, phi - h, 0, NULL, &b) != SOLVE_OK) {
+		if (roll_solve(&sr, phi, 0, CM_ALL, NULL, &c) != SOLVE_OK ||
+		    roll_solve(&sr, phi + h, 0, CM_ALL, NULL, &a) != SOLVE_OK ||
+		    roll_solve(&sr, phi - h, 0, CM_ALL, NULL, &b) != SOLVE_OK) {
 			tap_ok(0, "%s: roll %g solves", sj->name, phi);
 			continue;
 		}

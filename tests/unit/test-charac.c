@@ -49,7 +49,7 @@ static void test_constrain(void)
 		preset_load(preset_name(k), &d);
 		metric_eval(&d, METRIC_ALL | METRIC_ACCESSORY, mv, NULL);
 		if (solve_setup(&r, &d.g, &d.veh, NULL) != SOLVE_OK ||
-		    charac_solve(&r, 0, 0, NULL, &p, &c) != SOLVE_OK) {
+		    charac_solve(&r, 0, 0, CM_ALL, NULL, &p, &c) != SOLVE_OK) {
 			tap_ok(0, "%s: the design pose solves", preset_name(k));
 			continue;
 		}

@@ -125,7 +125,7 @@ static void test_steer_part(void)
 	for (int j = 0; j <= 12; j++) { /* trapezoid of (d_out - target)^2 in rad over s = rack/lock */
 		struct steer_pose p;
 		double e;
-		steer_solve(&sr, 0, lock * (-1 + j / 6.0), NULL, &p);
+		steer_solve(&sr, 0, lock * (-1 + j / 6.0), CM_ALL, NULL, &p);
 		e = (p.inner < 0 ? 0 : p.d_out - p.target_out) * M_PI / 180;
 		if (j)
 			J += 0.5 * (1 / 6.0) * (prev * prev + e * e);
@@ -176,11 +176,11 @@ static void test_rc_term(void)
 	for (int j = 0; j < 13; j++) {
 		double rack = lock * (-1 + j / 6.0), at0 = NAN;
 		struct charac ch[2];
-		axle_solve(&a, 0, 0, rack, NULL, ch);
+		axle_solve(&a, 0, 0, rack, CM_ALL, NULL, ch);
 		at0 = ch[mod].v[CH_RC_HEIGHT];
 		for (int i = 0; i < 17; i++) {
 			double t = -80 + 10 * i;
-			axle_solve(&a, t, t, rack, NULL, ch);
+			axle_solve(&a, t, t, rack, CM_ALL, NULL, ch);
 			rc[j][i] = 1e-3 * (ch[mod].v[CH_RC_HEIGHT] - at0);
 		}
 	}

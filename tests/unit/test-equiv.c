@@ -148,8 +148,8 @@ static void check_pair(const char *label, const struct geom *a, const struct geo
 	e = fmax(line_dist(pb.c.A, pa.c.A, pa.c.k),
 	         line_dist(v3_axpy(pb.c.A, top, pb.c.k), pa.c.A, pa.c.k));
 	tap_ok(e <= 1e-9, "%s: the steering axis is the same line (%.1e mm)", label, e);
-	charac_compute(&ra, &pa, &ca);
-	charac_compute(&rb, &pb, &cb);
+	charac_compute(&ra, &pa, CM_ALL, &ca);
+	charac_compute(&rb, &pb, CM_ALL, &cb);
 	/* what the table says the construction matches (CF_EQUIV, the rows of
 	 * compare topology): to 1e-9, relative beyond 1 (mm, deg, %) */
 	e = 0;
@@ -176,8 +176,8 @@ static void check_second_order(const char *label, const struct geom *a, const st
 	for (int sgn = -1; sgn <= 1; sgn += 2) {
 		struct pose pa, pb;
 		struct charac ca, cb;
-		if (charac_solve(&ra, sgn * 80.0, 0, NULL, &pa, &ca) != SOLVE_OK ||
-		    charac_solve(&rb, sgn * 80.0, 0, NULL, &pb, &cb) != SOLVE_OK)
+		if (charac_solve(&ra, sgn * 80.0, 0, CM_ALL, NULL, &pa, &ca) != SOLVE_OK ||
+		    charac_solve(&rb, sgn * 80.0, 0, CM_ALL, NULL, &pb, &cb) != SOLVE_OK)
 			continue;
 		d = fmax(d, fabs(ca.v[CH_CAMBER] - cb.v[CH_CAMBER]));
 	}

@@ -380,7 +380,7 @@ static void sweep(void)
 	    solve_setup(&r, &d.g, &d.veh, &why) != SOLVE_OK)
 		return;
 	table_init(&t);
-	sweep_run(&r, &sp, &t, &why);
+	sweep_run(&r, &sp, CM_ALL, &t, &why);
 	for (size_t i = 0; i < t.n; i++)
 		if (t.row[i].status == SOLVE_STROKE) {
 			char buf[160];

@@ -30,7 +30,7 @@ static void check_sweep(const struct design *d, const double *m, const char *nam
 
 	table_init(&t);
 	solve_setup(&r, &d->g, &d->veh, NULL);
-	sweep_run(&r, &sp, &t, &why);
+	sweep_run(&r, &sp, CM_ALL, &t, &why);
 	for (size_t i = 0; i < t.n; i++) {
 		for (int k = 0; k < 4; k++) {
 			lo[k] = fmin(lo[k], t.row[i].v[ch[k]]);
@@ -59,14 +59,14 @@ static double camber_at(const struct rig *r, double travel)
 	struct pose p;
 	struct charac c;
 	solve_pose(r, travel, 0, NULL, &p);
-	charac_compute(r, &p, &c);
+	charac_compute(r, &p, CM_ALL, &c);
 	return c.v[CH_CAMBER];
 }
 
 /* Inner angle of a left turn at rack q. */
 static double inner(const struct steer_rig *sr, double q, struct steer_pose *p)
 {
-	steer_solve(sr, 0, q, NULL, p);
+	steer_solve(sr, 0, q, CM_ALL, NULL, p);
 	return p->wheel[WHEEL_LEFT].v[CH_STEER];
 }
 
@@ -107,8 +107,8 @@ static void check_roll(const struct design *d, const double *m, const char *name
 
 	steer_setup(&sr, &d->g, &d->veh, &d->steer, NULL);
 	w = sr.axle.mod;
-	roll_solve(&sr, h, 0, NULL, &p[1]);
-	roll_solve(&sr, -h, 0, NULL, &p[0]);
+	roll_solve(&sr, h, 0, CM_ALL, NULL, &p[1]);
+	roll_solve(&sr, -h, 0, CM_ALL, NULL, &p[0]);
 	snprintf(what, sizeof what, "%s (%s wheel): roll-camber vs a central difference over roll", name,
 	         w == WHEEL_LEFT ? "left" : "right");
 	tap_near(m[MT_ROLL_CAMBER], roll_side_sign(w) * (p[1].camber[w] - p[0].camber[w]) / (2 * h), 1e-8, what);

@@ -23,7 +23,7 @@ static double rate_5pt(const struct steer_rig *sr, double q, double r)
 	double slope = 0;
 	for (int j = 0; j < 4; j++) {
 		struct steer_pose p;
-		steer_solve(sr, 0, q + at[j] * h, NULL, &p);
+		steer_solve(sr, 0, q + at[j] * h, CM_ALL, NULL, &p);
 		slope += k[j] * 0.5 * (p.wheel[WHEEL_LEFT].v[CH_STEER] + p.wheel[WHEEL_RIGHT].v[CH_STEER]);
 	}
 	slope /= 12 * h;
@@ -48,7 +48,7 @@ static void test_lock(const char *name, double r)
 		int dir = i == 0 ? 1 : -1;
 		double hand;
 		if (steer_rack_for_inner(&sr, 0, dir, d_in, &rack[i]) != SOLVE_OK ||
-		    steer_solve(&sr, 0, rack[i], NULL, &p[i]) != SOLVE_OK) {
+		    steer_solve(&sr, 0, rack[i], CM_ALL, NULL, &p[i]) != SOLVE_OK) {
 			tap_ok(0, "%s: lock %s reached", name, i ? "right" : "left");
 			return;
 		}
@@ -85,9 +85,9 @@ static void test_centre(const char *name, double r)
 		tap_ok(0, "%s: set up", name);
 		return;
 	}
-	steer_solve(&sr, 0, h, NULL, &a);
-	steer_solve(&sr, 0, -h, NULL, &b);
-	steer_solve(&sr, 0, 0, NULL, &c);
+	steer_solve(&sr, 0, h, CM_ALL, NULL, &a);
+	steer_solve(&sr, 0, -h, CM_ALL, NULL, &b);
+	steer_solve(&sr, 0, 0, CM_ALL, NULL, &c);
 	slope = (a.wheel[0].v[CH_STEER] + a.wheel[1].v[CH_STEER] - b.wheel[0].v[CH_STEER] -
 	         b.wheel[1].v[CH_STEER]) / (4 * h); /* deg of mean angle per mm */
 	tap_near(fabs(a.ratio_secant), DEG / r / fabs(slope), 1e-5 * fabs(a.ratio_secant),

@@ -207,8 +207,8 @@ static void test_mirror(void)
 			struct charac c, cm;
 			solve_pose(&r, t, q, NULL, &p);
 			solve_pose(&rm, t, -q, NULL, &pm);
-			charac_compute(&r, &p, &c);
-			charac_compute(&rm, &pm, &cm);
+			charac_compute(&r, &p, CM_ALL, &c);
+			charac_compute(&rm, &pm, CM_ALL, &cm);
 			for (size_t j = 0; j < sizeof ids / sizeof ids[0]; j++)
 				if (!isnan(c.v[ids[j]]))
 					e = fmax(e, fabs(c.v[ids[j]] - cm.v[ids[j]]));
@@ -439,7 +439,7 @@ static void test_statics_peugeot(void)
 	double gx = 503.46 + t * kx, gy = 687.25 + t * ky;
 
 	solve_pose(&r, 0, 0, NULL, &p);
-	charac_compute(&r, &p, &c);
+	charac_compute(&r, &p, CM_ALL, &c);
 	tap_near(c.v[CH_CASTER], atan2(kx, kz) * DEG, 1e-9, "peugeot405 caster (x rearward)");
 	tap_near(c.v[CH_KPI], atan2(-ky, kz) * DEG, 1e-9, "peugeot405 KPI");
 	tap_near(c.v[CH_SCRUB], 748.94 - gy, 1e-9, "peugeot405 scrub radius");
@@ -461,7 +461,7 @@ static void test_statics_suv(void)
 	double t = (-400 + 187) / kz, gx = 9.8 + t * kx, gy = -10 + t * ky;
 
 	solve_pose(&r, 0, 0, NULL, &p);
-	charac_compute(&r, &p, &c);
+	charac_compute(&r, &p, CM_ALL, &c);
 	tap_near(c.v[CH_CASTER], atan2(-kx, kz) * DEG, 1e-9, "suv caster (x forward)");
 	tap_near(c.v[CH_KPI], atan2(-ky, kz) * DEG, 1e-9, "suv KPI");
 	tap_near(c.v[CH_SCRUB], 0 - gy, 1e-9, "suv scrub radius");
@@ -481,7 +481,7 @@ static void test_static_settings(void)
 	g.toe0 = 0.2;
 	solve_setup(&r, &g, &veh, NULL);
 	solve_pose(&r, 0, 0, NULL, &p);
-	charac_compute(&r, &p, &c);
+	charac_compute(&r, &p, CM_ALL, &c);
 	tap_near(c.v[CH_CAMBER], -1.25, 1e-12, "static camber reported at design");
 	tap_near(c.v[CH_TOE], 0.2, 1e-12, "static toe reported at design");
 	tap_near(c.v[CH_STEER], 0, 1e-12, "steer angle is zero at design with static toe");
@@ -549,12 +549,12 @@ static void test_sweep_matches_cold(void)
 	double e = 0;
 
 	table_init(&t);
-	sweep_run(&r, &sp, &t, &why);
+	sweep_run(&r, &sp, CM_ALL, &t, &why);
 	tap_ok(t.n == 33 * 9 && t.ntravel == 33 && t.nrack == 9, "grid has 33 x 9 rows");
 	for (size_t i = 0; i < t.n; i++) {
 		struct pose p;
 		struct charac c;
-		charac_solve(&r, t.row[i].v[CH_TRAVEL], t.row[i].v[CH_RACK], NULL, &p, &c);
+		charac_solve(&r, t.row[i].v[CH_TRAVEL], t.row[i].v[CH_RACK], CM_ALL, NULL, &p, &c);
 		for (int j = 0; j < CH_COUNT; j++) /* relative beyond 1: far instant centres */
 			if (isnan(c.v[j]) != isnan(t.row[i].v[j]))
 				e = INFINITY;
@@ -582,9 +582,9 @@ static void test_derivatives(void)
 		solve_pose(&r, t + 1e-3, q, NULL, &pp);
 		solve_pose(&r, t - 1e-3, q, NULL, &pm);
 		solve_pose(&r, t, q, NULL, &p0);
-		charac_compute(&r, &pp, &cp);
-		charac_compute(&r, &pm, &cm);
-		charac_compute(&r, &p0, &c0);
+		charac_compute(&r, &pp, CM_ALL, &cp);
+		charac_compute(&r, &pm, CM_ALL, &cm);
+		charac_compute(&r, &p0, CM_ALL, &c0);
 		em = fmax(em, fabs((cp.v[CH_STRUT] - cm.v[CH_STRUT]) / 2e-3 - c0.v[CH_STRUT_RATIO]));
 	}
 	tap_ok(e < 1e-7, "d(patch z)/d(arm angle) matches central differences (rel %.1e)", e);

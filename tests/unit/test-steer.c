@@ -101,8 +101,8 @@ static void test_symmetry(void)
 		steer_setup(&s, &g, &veh, &ack, NULL);
 		for (double q = -50; q <= 50; q += 5) {
 			struct steer_pose a, b;
-			steer_solve(&s, 0, q, NULL, &a);
-			steer_solve(&s, 0, -q, NULL, &b);
+			steer_solve(&s, 0, q, CM_ALL, NULL, &a);
+			steer_solve(&s, 0, -q, CM_ALL, NULL, &b);
 			e = fmax(e, fabs(a.wheel[WHEEL_LEFT].v[CH_STEER] + b.wheel[WHEEL_RIGHT].v[CH_STEER]));
 			e = fmax(e, fabs(a.d_in - b.d_in) + fabs(a.d_out - b.d_out));
 			e = fmax(e, fabs(a.wheel[WHEEL_LEFT].v[CH_TRACK] - b.wheel[WHEEL_RIGHT].v[CH_TRACK]));
@@ -120,11 +120,11 @@ static void test_exact_ackermann(void)
 
 	load("peugeot405", &g);
 	steer_setup(&s, &g, &veh, &ack, NULL);
-	steer_solve(&s, 0, 35, NULL, &p);
+	steer_solve(&s, 0, 35, CM_ALL, NULL, &p);
 	/* choose the wheelbase that makes this pair exactly Ackermann */
 	veh.wheelbase = vehicle_track(&veh, &g) / (cotd(p.d_out) - cotd(p.d_in));
 	steer_setup(&s, &g, &veh, &ack, NULL);
-	steer_solve(&s, 0, 35, NULL, &p);
+	steer_solve(&s, 0, 35, CM_ALL, NULL, &p);
 	tap_near(p.ack_angle, 100, 1e-6, "made-Ackermann vehicle reports 100 % (angle) at that rack");
 	tap_near(p.ack_cot, 100, 1e-6, "made-Ackermann vehicle reports 100 % (cot) at that rack");
 	tap_near(p.error, 0, 1e-9, "and zero steering error there");
@@ -140,7 +140,7 @@ static double error_at(struct geom g, double dy)
 	struct steer_pose p;
 	g.pt[PT_B].y += dy;
 	steer_setup(&s, &g, &veh, &ack, NULL);
-	steer_solve(&s, 0, 35, NULL, &p);
+	steer_solve(&s, 0, 35, CM_ALL, NULL, &p);
 	return p.error;
 }
 
@@ -162,11 +162,11 @@ static void test_ackermann_by_points(void)
 	}
 	g.pt[PT_B].y += mid;
 	steer_setup(&s, &g, &veh, &ack, NULL);
-	steer_solve(&s, 0, 35, NULL, &p);
+	steer_solve(&s, 0, 35, CM_ALL, NULL, &p);
 	tap_ok(fabs(p.ack_angle - 100) < 1e-6 && fabs(p.ack_cot - 100) < 1e-6,
 	       "B moved %.3f mm along y: Ackermann %.6f %% (angle), %.6f %% (cot) at rack 35",
 	       mid, p.ack_angle, p.ack_cot);
-	steer_solve(&s, 0, 10, NULL, &p);
+	steer_solve(&s, 0, 10, CM_ALL, NULL, &p);
 	tap_ok(fabs(p.ack_angle - 100) > 1e-3, "and not exactly 100 %% elsewhere (%.3f %% at rack 10)", p.ack_angle);
 }
 
@@ -188,7 +188,7 @@ static void test_inverse(void)
 					fails++;
 					continue;
 				}
-				steer_solve(&s, 0, rack, NULL, &p);
+				steer_solve(&s, 0, rack, CM_ALL, NULL, &p);
 				e = fmax(e, fabs(p.d_in - d) + (p.inner != (dir > 0 ? WHEEL_LEFT : WHEEL_RIGHT)));
 			}
 		tap_ok(!fails && e < 1e-9, "%s: rack for an inner angle inverts the forward solve (%.1e)",
@@ -217,12 +217,12 @@ static void test_axle(void)
 	m.frame.side = g.frame.side == SIDE_LEFT ? SIDE_RIGHT : SIDE_LEFT;
 	for (double tl = -60; tl <= 60; tl += 30)
 		for (double tr = -60; tr <= 60; tr += 40) {
-			axle_solve(&a, tl, tr, 7.5, NULL, c);
+			axle_solve(&a, tl, tr, 7.5, CM_ALL, NULL, c);
 			for (int k = 0; k < 2; k++) {
 				int mine = (k == WHEEL_LEFT) == (g.frame.side == SIDE_LEFT);
 				solve_setup(&lone, mine ? &g : &m, &veh, NULL);
 				solve_pose(&lone, k == WHEEL_LEFT ? tl : tr, 7.5, NULL, &p);
-				charac_compute(&lone, &p, &one);
+				charac_compute(&lone, &p, CM_ALL, &one);
 				for (int j = CH_CAMBER; j <= CH_TRAIL; j++)
 					e = fmax(e, fabs(c[k].v[j] - one.v[j]));
 			}

@@ -65,12 +65,12 @@ static void toe_sweep(const struct design *d, double *range, double *maxdev)
 
 	solve_setup(&rg, &d->g, &d->veh, NULL);
 	solve_pose(&rg, 0, 0, NULL, &p);
-	charac_compute(&rg, &p, &c);
+	charac_compute(&rg, &p, CM_ALL, &c);
 	t0 = c.v[CH_TOE];
 	*maxdev = 0;
 	for (double t = d->travel.from; t <= d->travel.to + 1e-9; t += d->travel.step) {
 		solve_pose(&rg, t, 0, NULL, &p);
-		charac_compute(&rg, &p, &c);
+		charac_compute(&rg, &p, CM_ALL, &c);
 		lo = fmin(lo, c.v[CH_TOE]);
 		hi = fmax(hi, c.v[CH_TOE]);
 		*maxdev = fmax(*maxdev, fabs(c.v[CH_TOE] - t0));

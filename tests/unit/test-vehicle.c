@@ -373,8 +373,8 @@ static void test_roll_mirror(void)
 			continue;
 		for (double phi = 0.5; phi <= 4; phi += 0.5) {
 			struct roll_pose a, b;
-			if (roll_solve(&sr, phi, 0, NULL, &a) != SOLVE_OK ||
-			    roll_solve(&sr, -phi, 0, NULL, &b) != SOLVE_OK) {
+			if (roll_solve(&sr, phi, 0, CM_ALL, NULL, &a) != SOLVE_OK ||
+			    roll_solve(&sr, -phi, 0, CM_ALL, NULL, &b) != SOLVE_OK) {
 				e = INFINITY;
 				break;
 			}
@@ -402,8 +402,8 @@ static void test_roll_coefficients(void)
 		struct charac c;
 		double cam[2], st[2], h = 1e-3, e = 0;
 		if (!roll_rig(preset_name(k), &sr) || roll_coefficients(&sr, 0, cam, st) != SOLVE_OK ||
-		    roll_solve(&sr, h, 0, NULL, &p) != SOLVE_OK || roll_solve(&sr, -h, 0, NULL, &m) != SOLVE_OK ||
-		    roll_solve(&sr, 0, 0, NULL, &z) != SOLVE_OK) {
+		    roll_solve(&sr, h, 0, CM_ALL, NULL, &p) != SOLVE_OK || roll_solve(&sr, -h, 0, CM_ALL, NULL, &m) != SOLVE_OK ||
+		    roll_solve(&sr, 0, 0, CM_ALL, NULL, &z) != SOLVE_OK) {
 			tap_ok(0, "%s: roll poses solve", preset_name(k));
 			continue;
 		}
@@ -414,7 +414,7 @@ static void test_roll_coefficients(void)
 		tap_ok(e < 1e-6, "%s: roll camber and roll steer match central differences (%.1e)",
 		       preset_name(k), e);
 		solve_pose(&sr.axle.wheel[WHEEL_LEFT], 0, 0, NULL, &q);
-		charac_compute(&sr.axle.wheel[WHEEL_LEFT], &q, &c);
+		charac_compute(&sr.axle.wheel[WHEEL_LEFT], &q, CM_ALL, &c);
 		tap_ok(fabs(z.rc_height - c.v[CH_RC_HEIGHT]) < 1e-9 && fabs(z.rc_lateral) < 1e-9,
 		       "%s: at zero roll the roll centre is the symmetric one (%.6f mm)", preset_name(k),
 		       z.rc_height);
