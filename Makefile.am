@@ -213,9 +213,19 @@ EXTRA_PROGRAMS += bench/trust
 bench_trust_SOURCES = bench/trust.c bench/trust-tasks.h bench/trust-tasks.c
 bench_trust_LDADD = $(LIB_LAYERS)
 bench_trust_CFLAGS = $(AM_CFLAGS) -O2
+# The pose rates beside an older tree's, built in the same run:
+# bench/compare.sh [REV] (29e0c86 by default), with bench/poses.c.
+EXTRA_PROGRAMS += bench/poses
+bench_poses_SOURCES = bench/poses.c
+bench_poses_LDADD = $(LIB_LAYERS)
+bench_poses_CFLAGS = $(AM_CFLAGS) -O2
+EXTRA_DIST += bench/compare.sh
+BENCH_BASE = 29e0c86
 .PHONY: bench
-bench: bench/bench$(EXEEXT) bench/tui-frame$(EXEEXT) bench/trust$(EXEEXT)
+bench: bench/bench$(EXEEXT) bench/tui-frame$(EXEEXT) bench/trust$(EXEEXT) bench/poses$(EXEEXT)
+	srcdir='$(abs_top_srcdir)' builddir='$(abs_top_builddir)' CC='$(CC)' \
+	  LINK_LIBS='$(NLOPT_LIBS) $(GSL_LIBS) $(LIBS)' $(SHELL) $(srcdir)/bench/compare.sh $(BENCH_BASE)
 	./bench/bench$(EXEEXT)
 	./bench/tui-frame$(EXEEXT)
 	./bench/trust$(EXEEXT)
-CLEANFILES += bench/bench$(EXEEXT) bench/trust$(EXEEXT)
+CLEANFILES += bench/bench$(EXEEXT) bench/trust$(EXEEXT) bench/poses$(EXEEXT)
