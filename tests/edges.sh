@@ -81,5 +81,17 @@ awk -F, -v s="$static" 'NR > 1 { r = $5; n++ } END { exit !(s != "" && n < 100 &
 ok $? "its last sample has settled to the static rack travel (10 x $static mm) within 0.3 %"
 head -1 dyn.csv | grep -q 'rack'
 ok $? "its CSV has the rack column this test reads"
+
+# --- names that forgive: aliases and British spellings
+"$HARDPOINT" -c 'metrics bump-steer' >a 2>/dev/null && "$HARDPOINT" -c 'metrics toe-range' >b 2>/dev/null &&
+	cmp -s a b && grep -q '^  toe-range ' a
+ok $? "bump-steer is toe-range (the help calls it bump steer)"
+"$HARDPOINT" -q -c 'free B.z 5; optimise minimise toe-range maxeval 60' 2>/dev/null | grep -v 'evaluations in' >a &&
+	"$HARDPOINT" -q -c 'free B.z 5; optimize minimize toe-range maxeval 60' 2>/dev/null | grep -v 'evaluations in' >b &&
+	cmp -s a b && grep -q '(the objective)' a
+ok $? "optimise minimise is optimize minimize, word for word"
+"$HARDPOINT" -c 'help optimse' 2>&1 | grep -q "did you mean 'optimize'"
+ok $? "a help topic too: did you mean"
+
 echo "1..$n"
 [ "$failed" -eq 0 ]

@@ -18,16 +18,37 @@ int arg_is_number(const char *t)
 	return end != t && *end == '\0';
 }
 
+int spelling_us(const char *w, char *buf, size_t size)
+{
+	static const char *const pairs[][2] = { { "ise", "ize" }, { "isation", "ization" }, { "tyre", "tire" },
+	                                        { "centre", "center" }, { "colour", "color" } };
+	for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++) {
+		const char *at = strstr(w, pairs[i][0]);
+		if (at && strlen(w) - strlen(pairs[i][0]) + strlen(pairs[i][1]) < size) {
+			snprintf(buf, size, "%.*s%s%s", (int)(at - w), w, pairs[i][1], at + strlen(pairs[i][0]));
+			return 1;
+		}
+	}
+	return 0;
+}
+
 /* Which option word w is: its index, LOOKUP_NONE (a positional word) or
  * LOOKUP_AMBIGUOUS. */
 static int which(const struct optdef *spec, const char *w, struct lookup *l)
 {
+	char us[64];
+	int k;
+
 	lookup_init(l, w);
 	if (arg_is_number(w))
 		return LOOKUP_NONE;
 	for (int i = 0; spec[i].name; i++)
 		lookup_name(l, spec[i].name, i);
-	return lookup_result(l);
+	if ((k = lookup_result(l)) == LOOKUP_NONE && spelling_us(w, us, sizeof us))
+		for (int i = 0; spec[i].name; i++)
+			if (strcasecmp(us, spec[i].name) == 0)
+				return i;
+	return k;
 }
 
 int opts_parse(struct session *s, const struct optdef *spec, int argc, char **argv, struct optargs *o)

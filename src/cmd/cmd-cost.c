@@ -26,9 +26,11 @@ int coord_parse(struct session *s, const char *text, int *pt, int *axis)
 		return session_err(s, "expected POINT or POINT.x|y|z, got '%.40s'", text);
 	memcpy(name, text, n);
 	name[n] = '\0';
-	if ((*pt = geom_point_find(name)) < 0)
-		return session_err(s, "unknown point '%.20s'; expected one of %s", name,
-		                   geom_point_list());
+	if ((*pt = geom_point_find(name)) < 0) {
+		char dym[80];
+		return session_err(s, "unknown point '%.20s'; expected one of %s%s", name, geom_point_list(),
+		                   did_you_mean_of(name, geom_point_name, PT_COUNT, dym, sizeof dym));
+	}
 	if (dot) {
 		const char *a = dot + 1;
 		if (strlen(a) != 1 || !strchr("xyzXYZ", *a))
@@ -280,6 +282,11 @@ static const char *static_list(char *buf, size_t size, const char *sep)
 	return buf;
 }
 
+static const char *static_name_at(int i)
+{
+	return static_name((enum static_id)i);
+}
+
 static int parse_operand(struct session *s, const char *text, struct operand *o)
 {
 	char names[128];
@@ -303,9 +310,13 @@ static int parse_operand(struct session *s, const char *text, struct operand *o)
 		return 0;
 	}
 	o->kind = OPD_COORD;
-	if (!strchr(text, '.') && geom_point_find(text) < 0)
+	if (!strchr(text, '.') && geom_point_find(text) < 0) {
+		char dym[80];
+		if (!*did_you_mean_metric(text, dym, sizeof dym))
+			did_you_mean_of(text, static_name_at, ST_COUNT, dym, sizeof dym);
 		return session_err(s, "unknown operand '%.40s': expected POINT.x|y|z, a number, a static "
-		                   "(%s) or a metric (help metrics)", text, static_list(names, sizeof names, " "));
+		                   "(%s) or a metric (help metrics)%s", text, static_list(names, sizeof names, " "), dym);
+	}
 	if (coord_parse(s, text, &o->pt, &o->axis) < 0)
 		return -1;
 	if (o->axis < 0)

@@ -14,8 +14,10 @@
 static int find_point(struct session *s, const char *name)
 {
 	int pt = geom_point_find(name);
+	char dym[80];
 	if (pt < 0)
-		session_err(s, "unknown point '%.40s'; expected one of %s", name, geom_point_list());
+		session_err(s, "unknown point '%.40s'; expected one of %s%s", name, geom_point_list(),
+		            did_you_mean_of(name, geom_point_name, PT_COUNT, dym, sizeof dym));
 	return pt;
 }
 
@@ -122,8 +124,11 @@ int cmd_set(struct session *s, int argc, char **argv)
 
 	if (!p && lookup_result(&l) == LOOKUP_AMBIGUOUS)
 		return lookup_error(s, "setting", LOOKUP_AMBIGUOUS, &l, argv[1], NULL);
-	if (!p)
-		return session_err(s, "unknown setting '%.40s' (type 'show params' for the list)", argv[1]);
+	if (!p) {
+		char dym[80];
+		return session_err(s, "unknown setting '%.40s' (type 'show params' for the list)%s", argv[1],
+		                   did_you_mean(&l, dym, sizeof dym));
+	}
 	if (argc == 2) {
 		struct strbuf b;
 		sb_init(&b);

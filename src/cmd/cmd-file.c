@@ -63,7 +63,7 @@ int cmd_preset(struct session *s, int argc, char **argv)
 		return 0;
 	}
 	if (!(p = preset_find(argv[1])))
-		return session_err(s, "unknown preset '%.40s' (type 'preset' for the list)", argv[1]);
+		return preset_unknown(s, argv[1]);
 	snprintf(name, sizeof name, "preset %s", p->name);
 	if (rebuild(s, run_text, p->text, name) != 0)
 		return -1;
@@ -236,7 +236,7 @@ static int other_design(struct session *s, int argc, char **argv, struct session
 	if (strcmp(argv[1], "preset") != 0)
 		return session_err(s, "expected FILE or 'preset NAME', got '%.40s %.40s'", argv[1], argv[2]);
 	if (!(p = preset_find(argv[2])))
-		return session_err(s, "unknown preset '%.40s' (type 'preset' for the list)", argv[2]);
+		return preset_unknown(s, argv[2]);
 	snprintf(name, sizeof name, "preset %s", p->name);
 	*label = p->name;
 	return rebuild(other, run_text, p->text, name);

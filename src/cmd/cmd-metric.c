@@ -18,8 +18,11 @@ int arg_metrics(struct session *s, int argc, char **argv, metric_set *set)
 			*set |= METRIC_ALL;
 			continue;
 		}
-		if ((id = metric_find(argv[i])) < 0)
-			return session_err(s, "unknown metric '%.40s' ('help metrics' lists them)", argv[i]);
+		if ((id = metric_find(argv[i])) < 0) {
+			char dym[80];
+			return session_err(s, "unknown metric '%.40s' ('help metrics' lists them)%s", argv[i],
+			                   did_you_mean_metric(argv[i], dym, sizeof dym));
+		}
 		*set |= METRIC_BIT(id);
 	}
 	if (!*set)

@@ -52,8 +52,11 @@ static int parse_objective(struct session *s, const struct optargs *a, struct ob
 	if (a->given[O_MINIMIZE]) {
 		ob->kind = OBJ_METRIC;
 		ob->metric = metric_find(a->val[O_MINIMIZE][0]);
-		if (ob->metric < 0)
-			return session_err(s, "minimize: no metric called '%.40s' (help metrics)", a->val[O_MINIMIZE][0]);
+		if (ob->metric < 0) {
+			char dym[80];
+			return session_err(s, "minimize: no metric called '%.40s' (help metrics)%s", a->val[O_MINIMIZE][0],
+			                   did_you_mean_metric(a->val[O_MINIMIZE][0], dym, sizeof dym));
+		}
 	}
 	if (a->given[O_MINIMAX]) {
 		ob->kind = OBJ_MINIMAX;

@@ -53,9 +53,12 @@ int plot_quantity(struct session *s, const char *w, int first)
 	}
 	if ((id = lookup_result(&l)) == LOOKUP_AMBIGUOUS)
 		return lookup_error(s, "quantity", id, &l, w, NULL);
-	if (id < 0)
+	if (id < 0) {
+		char dym[80];
 		return session_err(s, "cannot plot '%.40s': expected a characteristic (camber, toe, "
-		                   "... 'help characteristics')%s", w, first ? ", steering or error" : "");
+		                   "... 'help characteristics')%s%s", w, first ? ", steering or error" : "",
+		                   did_you_mean(&l, dym, sizeof dym));
+	}
 	return id;
 }
 

@@ -67,7 +67,7 @@ static int load_with(struct session *s, const struct with *w, const char *base, 
 		return 0;
 	}
 	if (w->kind == WITH_PRESET && !(p = preset_find(w->arg)))
-		return session_err(s, "unknown preset '%.40s' (type 'preset' for the list)", w->arg);
+		return preset_unknown(s, w->arg);
 	if (design_build(s, p, w->arg, &sj->d) != 0)
 		return -1; /* build_design's script reported why, with file:line */
 	snprintf(sj->name, sizeof sj->name, "%s", p ? p->name : design_file_base(w->arg));

@@ -114,7 +114,8 @@ int cmd_show(struct session *s, int argc, char **argv)
 {
 	const char *what = argc > 1 ? argv[1] : "all";
 	const struct param *p;
-	struct lookup l;
+	struct lookup l, lt;
+	char dym[80];
 	int t, rc;
 
 	if (geom_point_find(what) >= 0) { /* exact point names first: "A" is not "all" */
@@ -122,10 +123,10 @@ int cmd_show(struct session *s, int argc, char **argv)
 		return cmd_point(s, 2, av);
 	}
 	/* Then the topics, then the settings: "show static" is the statics. */
-	if ((rc = choice_lookup(topics, what, &t, &l)) == 0)
+	if ((rc = choice_lookup(topics, what, &t, &lt)) == 0)
 		return topic_fn[t](s);
 	if (rc == LOOKUP_AMBIGUOUS)
-		return lookup_error(s, "topic", rc, &l, what, NULL);
+		return lookup_error(s, "topic", rc, &lt, what, NULL);
 	if ((p = param_find(what, &l)) != NULL) {
 		struct strbuf b;
 		sb_init(&b);
@@ -136,5 +137,7 @@ int cmd_show(struct session *s, int argc, char **argv)
 	}
 	if (lookup_result(&l) == LOOKUP_AMBIGUOUS)
 		return lookup_error(s, "setting", LOOKUP_AMBIGUOUS, &l, what, NULL);
-	return session_err(s, "nothing called '%.40s'; expected points, params, statics, pose, sweep, steering, optimize, all, a setting or a point", what);
+	if (!*did_you_mean(&lt, dym, sizeof dym))
+		did_you_mean(&l, dym, sizeof dym);
+	return session_err(s, "nothing called '%.40s'; expected points, params, statics, pose, sweep, steering, optimize, all, a setting or a point%s", what, dym);
 }

@@ -60,10 +60,18 @@ static void coord_column(struct coord c, const char *prefix, struct strbuf *b)
 	sb_printf(b, "%s%s_%c_mm", prefix, geom_point_name(c.pt), axis_name[c.axis]);
 }
 
-/* POINT or POINT.c into c[*n] (all three for a point). */
+/* POINT or POINT.c into c[*n] (all three for a point).  A word that is
+ * neither a point nor a metric (where either may stand) says so. */
 static int add_coords(struct session *s, const char *text, struct coord *c, size_t *n)
 {
 	int pt, axis;
+	if (!strchr(text, '.') && geom_point_find(text) < 0) {
+		char dym[80];
+		if (!*did_you_mean_metric(text, dym, sizeof dym))
+			did_you_mean_of(text, geom_point_name, PT_COUNT, dym, sizeof dym);
+		return session_err(s, "'%.40s' is neither a point nor a metric: expected POINT[.x|.y|.z] "
+		                   "(%s) or a metric (help metrics)%s", text, geom_point_list(), dym);
+	}
 	if (coord_parse(s, text, &pt, &axis) < 0)
 		return -1;
 	for (int a = axis < 0 ? 0 : axis; a <= (axis < 0 ? 2 : axis); a++) {

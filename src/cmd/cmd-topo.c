@@ -155,7 +155,7 @@ int cmd_type(struct session *s, int argc, char **argv)
 	}
 	k = kind_find(argv[1]);
 	if (k < 0)
-		return session_err(s, "unknown type '%.40s'; expected %s", argv[1], kind_list());
+		return kind_unknown(s, argv[1]);
 	if (argc == 3) {
 		int rc = choice_lookup(hows, argv[2], &how, &l);
 		if (rc < 0)
@@ -205,7 +205,7 @@ int compare_topology(struct session *s, int argc, char **argv)
 	if (argc == 2) {
 		int f = kind_find(argv[1]);
 		if (f < 0)
-			return session_err(s, "unknown type '%.40s'; expected %s", argv[1], kind_list());
+			return kind_unknown(s, argv[1]);
 		k = (enum geom_kind)f;
 	}
 	if (topo_other(s, k, &other, &done) < 0)

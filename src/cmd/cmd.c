@@ -5,6 +5,7 @@
 #include "cmd.h"
 #include "cmd-check.h"
 #include "number.h"
+#include "preset.h"
 #include "engine.h"
 
 #include <errno.h>
@@ -39,42 +40,14 @@ const struct cmd *cmd_find(const char *name, int *ambiguous)
 	return id >= 0 ? &t[id] : NULL;
 }
 
-static size_t edit_distance(const char *a, const char *b)
-{
-	size_t la = strlen(a), lb = strlen(b), row[64];
-
-	if (lb >= 63 || la >= 63)
-		return 99;
-	for (size_t j = 0; j <= lb; j++)
-		row[j] = j;
-	for (size_t i = 1; i <= la; i++) {
-		size_t diag = row[0];
-		row[0] = i;
-		for (size_t j = 1; j <= lb; j++) {
-			size_t up = row[j], cost = (a[i - 1] | 32) != (b[j - 1] | 32);
-			size_t best = diag + cost;
-			if (up + 1 < best) best = up + 1;
-			if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
-			row[j] = best;
-			diag = up;
-		}
-	}
-	return row[lb];
-}
-
 static int unknown_command(struct session *s, const char *name)
 {
-	size_t n, best = 99;
-	const struct cmd *t = cmd_table(&n), *near = NULL;
+	struct lookup l;
+	char dym[80];
 
-	for (size_t i = 0; i < n; i++) {
-		size_t d = edit_distance(name, t[i].name);
-		if (d < best) { best = d; near = &t[i]; }
-	}
-	if (near && best <= 2 && best < strlen(name))
-		return session_err(s, "unknown command '%s'; did you mean '%s'? (type 'help' for the list)",
-		                   name, near->name);
-	return session_err(s, "unknown command '%s' (type 'help' for the list)", name);
+	find(name, &l);
+	return session_err(s, "unknown command '%s'%s (type 'help' for the list)", name,
+	                   did_you_mean(&l, dym, sizeof dym));
 }
 
 /* A design file is data (DESIGN.md): what it may not do, in one line that
@@ -230,12 +203,78 @@ const char *choice_list(const struct choice *c)
 	return buf;
 }
 
+const char *did_you_mean(const struct lookup *l, char *buf, size_t size)
+{
+	const char *near = lookup_suggest(l);
+
+	if (near)
+		snprintf(buf, size, "; did you mean '%.40s'?", near);
+	else if (size)
+		buf[0] = '\0';
+	return buf;
+}
+
+const char *did_you_mean_of(const char *word, const char *(*name)(int), int n, char *buf, size_t size)
+{
+	struct lookup l;
+
+	lookup_init(&l, word);
+	for (int i = 0; i < n; i++)
+		lookup_name(&l, name(i), i);
+	return did_you_mean(&l, buf, size);
+}
+
+const char *did_you_mean_metric(const char *word, char *buf, size_t size)
+{
+	struct lookup l;
+	const char *a;
+	int id;
+
+	lookup_init(&l, word);
+	for (int i = 0; i < MT_COUNT; i++)
+		lookup_name(&l, metric_info(i)->name, i);
+	for (int i = 0; (a = metric_alias(i, &id)) != NULL; i++)
+		lookup_alias(&l, a, id);
+	return did_you_mean(&l, buf, size);
+}
+
+static const char *preset_at(int i)
+{
+	size_t n;
+	return preset_table(&n)[i].name;
+}
+
+int preset_unknown(struct session *s, const char *name)
+{
+	size_t n;
+	char dym[80];
+
+	preset_table(&n);
+	return session_err(s, "unknown preset '%.40s' (type 'preset' for the list)%s", name,
+	                   did_you_mean_of(name, preset_at, (int)n, dym, sizeof dym));
+}
+
+static const char *kind_at(int i)
+{
+	return kind_name((enum geom_kind)i);
+}
+
+int kind_unknown(struct session *s, const char *name)
+{
+	char dym[80];
+	return session_err(s, "unknown type '%.40s'; expected %s%s", name, kind_list(),
+	                   did_you_mean_of(name, kind_at, GEOM_NKINDS, dym, sizeof dym));
+}
+
 int lookup_error(struct session *s, const char *what, int rc, const struct lookup *l,
                  const char *text, const char *expected)
 {
+	char dym[80];
+
 	if (rc == LOOKUP_AMBIGUOUS)
 		return session_err(s, "ambiguous %s: %.40s, could be: %s", what, text, l->could);
-	return session_err(s, "%s: unknown '%.40s'; expected %s", what, text, expected);
+	return session_err(s, "%s: unknown '%.40s'; expected %s%s", what, text, expected,
+	                   did_you_mean(l, dym, sizeof dym));
 }
 
 int arg_number(struct session *s, const char *what, const char *text, double *out)

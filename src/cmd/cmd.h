@@ -66,6 +66,16 @@ const char *choice_list(const struct choice *c);
  * a, b". Returns -1. */
 int lookup_error(struct session *s, const char *what, int rc, const struct lookup *l,
                  const char *text, const char *expected);
+/* "; did you mean 'NAME'?" for a failed lookup l with a near name
+ * (lookup_suggest), else ""; into buf.  _of offers names name(0..n) of a
+ * table that is not looked up through struct lookup itself. */
+const char *did_you_mean(const struct lookup *l, char *buf, size_t size);
+const char *did_you_mean_of(const char *word, const char *(*name)(int), int n, char *buf, size_t size);
+/* The same among the metrics and their aliases; and the errors of an
+ * unknown preset and an unknown topology, with their suggestion. */
+const char *did_you_mean_metric(const char *word, char *buf, size_t size);
+int preset_unknown(struct session *s, const char *name);
+int kind_unknown(struct session *s, const char *name);
 
 /* Argument parsing that reports its own errors.  what names the argument
  * in the message.  Numbers must be finite and within +-1e6. */
@@ -92,6 +102,10 @@ struct optargs {
 	int given[OPTS_MAX];
 };
 int opts_parse(struct session *s, const struct optdef *spec, int argc, char **argv, struct optargs *o);
+/* The American spelling of a British word (-ise, -isation, tyre, centre,
+ * colour) into buf: 1, or 0 when w has none of them.  Option words take
+ * both (optimize minimise). */
+int spelling_us(const char *w, char *buf, size_t size);
 /* The whole word is a number (strtod). */
 int arg_is_number(const char *text);
 

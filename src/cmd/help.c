@@ -203,8 +203,17 @@ static int show_topic(struct session *s, const char *word)
 
 	if (rc < 0)
 		return -1;
-	if (rc == 0 && !c)
-		return session_err(s, "no help topic '%.40s' (type 'help' for the list)", word);
+	if (rc == 0 && !c) {
+		static char names[128][72];
+		struct lookup l;
+		char dym[80];
+		int k = topic_names(names, 128);
+		lookup_init(&l, word);
+		for (int i = 0; i < k; i++)
+			lookup_name(&l, names[i], i);
+		return session_err(s, "no help topic '%.40s' (type 'help' for the list)%s", word,
+		                   did_you_mean(&l, dym, sizeof dym));
+	}
 	if (rc == 0)
 		session_out(s, "%s\n    %s\n", c->usage, c->summary);
 	else

@@ -12,6 +12,78 @@ void lookup_init(struct lookup *l, const char *word)
 	l->exact = l->alias = -1;
 	l->nids = 0;
 	l->could[0] = '\0';
+	l->nnames = 0;
+}
+
+static void offered(struct lookup *l, const char *name)
+{
+	if (name && l->nnames < LOOKUP_MAX_NAMES)
+		l->names[l->nnames++] = name;
+}
+
+/* The letters of s without separators, lower case, into buf (size 64);
+ * its length, or 99 if too long. */
+static size_t letters(const char *s, char *buf)
+{
+	size_t n = 0;
+	for (; *s; s++) {
+		if (*s == '-' || *s == '_' || *s == ' ')
+			continue;
+		if (n == 63)
+			return 99;
+		buf[n++] = (char)tolower((unsigned char)*s);
+	}
+	buf[n] = '\0';
+	return n;
+}
+
+/* Optimal string alignment distance: changes, insertions, deletions and
+ * swaps of neighbours. */
+size_t lookup_distance(const char *a0, const char *b0)
+{
+	char a[64], b[64];
+	size_t la = letters(a0, a), lb = letters(b0, b), d[64][64];
+
+	if (la > 63 || lb > 63)
+		return 99;
+	for (size_t i = 0; i <= la; i++)
+		d[i][0] = i;
+	for (size_t j = 0; j <= lb; j++)
+		d[0][j] = j;
+	for (size_t i = 1; i <= la; i++)
+		for (size_t j = 1; j <= lb; j++) {
+			size_t c = a[i - 1] != b[j - 1], best = d[i - 1][j - 1] + c;
+			if (d[i - 1][j] + 1 < best)
+				best = d[i - 1][j] + 1;
+			if (d[i][j - 1] + 1 < best)
+				best = d[i][j - 1] + 1;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < best)
+				best = d[i - 2][j - 2] + 1;
+			d[i][j] = best;
+		}
+	return d[la][lb];
+}
+
+const char *lookup_suggest(const struct lookup *l)
+{
+	size_t n = strlen(l->word), most = n <= 4 ? 1 : n <= 8 ? 2 : 3, best = most + 1;
+	const char *near = NULL;
+
+	for (int i = 0; i < l->nnames; i++) {
+		char head[64];
+		size_t d = lookup_distance(l->word, l->names[i]), k = strlen(l->names[i]);
+		if (n < k && n < sizeof head) { /* or a slip in the start of a longer name */
+			memcpy(head, l->names[i], n);
+			head[n] = '\0';
+			if (lookup_distance(l->word, head) < d)
+				d = lookup_distance(l->word, head);
+		}
+		if (d < best && d < n) {
+			best = d;
+			near = l->names[i];
+		}
+	}
+	return near;
 }
 
 static int seen(const struct lookup *l, int id)
@@ -38,6 +110,7 @@ void lookup_name(struct lookup *l, const char *name, int id)
 	/* an exact match and a prefix both start with the word's first letter:
 	 * most names are skipped without a call (this runs for every command
 	 * and setting name at every command of a file) */
+	offered(l, name);
 	if (!l->len || !name || tolower((unsigned char)name[0]) != tolower((unsigned char)l->word[0]))
 		return;
 	if (l->exact < 0 && strcasecmp(name, l->word) == 0)
@@ -51,6 +124,7 @@ void lookup_name(struct lookup *l, const char *name, int id)
 
 void lookup_alias(struct lookup *l, const char *alias, int id)
 {
+	offered(l, alias);
 	if (l->len && alias && l->alias < 0 && tolower((unsigned char)alias[0]) == tolower((unsigned char)l->word[0]) &&
 	    strcasecmp(alias, l->word) == 0)
 		l->alias = id;

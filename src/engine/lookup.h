@@ -22,6 +22,7 @@
 enum { LOOKUP_NONE = -1, LOOKUP_AMBIGUOUS = -2 };
 
 #define LOOKUP_MAX_IDS 64
+#define LOOKUP_MAX_NAMES 256
 
 struct lookup {
 	const char *word;
@@ -30,6 +31,8 @@ struct lookup {
 	int ids[LOOKUP_MAX_IDS];  /* distinct ids matched as a prefix */
 	int nids;
 	char could[512];          /* "a, b, c": the names matched as a prefix */
+	const char *names[LOOKUP_MAX_NAMES]; /* every name and alias offered, for lookup_suggest */
+	int nnames;
 };
 
 void lookup_init(struct lookup *l, const char *word);
@@ -40,6 +43,15 @@ void lookup_alias(struct lookup *l, const char *alias, int id);
 /* The id found, LOOKUP_NONE or LOOKUP_AMBIGUOUS (l->could then lists the
  * candidates).  An empty word matches nothing. */
 int lookup_result(const struct lookup *l);
+
+/* "Did you mean": the name or alias offered that is nearest the word,
+ * by the edits (a letter changed, added, left out, or two swapped; case
+ * and the separators - _ aside) that turn one into the other, if near
+ * enough to be a slip: at most 1 edit for a word of up to 4 letters, 2
+ * up to 8, 3 beyond.  NULL if none is.  The names must outlive l. */
+const char *lookup_suggest(const struct lookup *l);
+/* The edits between a and b as lookup_suggest counts them. */
+size_t lookup_distance(const char *a, const char *b);
 
 /* The common case: a NULL-terminated array of names; the id is the index. */
 int lookup_names(const char *const *names, const char *word);

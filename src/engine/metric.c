@@ -77,12 +77,29 @@ const struct metric_info *metric_info(int id)
 	return id >= 0 && id < MT_COUNT ? &info[id] : NULL;
 }
 
+/* The names an engineer tries first (help metrics): the help calls
+ * toe-range bump steer. */
+static const struct { const char *alias; int id; } aliases[] = {
+	{ "bump-steer", MT_TOE_RANGE },
+};
+
 int metric_find(const char *name)
 {
 	for (int i = 0; i < MT_COUNT; i++)
 		if (strcasecmp(name, info[i].name) == 0 || strcasecmp(name, info[i].column) == 0)
 			return i;
+	for (size_t i = 0; i < sizeof aliases / sizeof aliases[0]; i++)
+		if (strcasecmp(name, aliases[i].alias) == 0)
+			return aliases[i].id;
 	return -1;
+}
+
+const char *metric_alias(int i, int *id)
+{
+	if (i < 0 || (size_t)i >= sizeof aliases / sizeof aliases[0])
+		return NULL;
+	*id = aliases[i].id;
+	return aliases[i].alias;
 }
 
 struct ctx {

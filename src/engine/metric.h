@@ -61,8 +61,10 @@ typedef unsigned long metric_set;
 #define METRIC_ALL (((1ul << MT_COUNT) - 1) & ~METRIC_ACCESSORY)
 
 const struct metric_info *metric_info(int id); /* NULL if out of range */
-/* By name or CSV column, ignoring case; -1 if unknown. */
+/* By name, CSV column or alias, ignoring case; -1 if unknown. */
 int metric_find(const char *name);
+/* Alias i (from 0) and its metric, or NULL past the last. */
+const char *metric_alias(int i, int *id);
 
 /* The metrics of want for design d into out[MT_COUNT]; the others are
  * left alone.  A metric that cannot be computed (the design, a sweep pose
