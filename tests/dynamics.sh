@@ -32,6 +32,23 @@ ok $? "sample times k/100 s and the steering-wheel angle of the ramp"
 awk -F, 'NR > 1 && ($4 != "" || $13 != "ok") { bad++ } END { exit bad > 0 }' ramp.csv
 ok $? "no assist: the valve column is empty; every row's road wheels solved"
 
+# --- numbers that cannot be: '-', never nan or inf -------------------------------
+# A step the road wheels cannot follow: the summary's road-wheel angles.
+"$HARDPOINT" -q -c 'dynamics step 3600' >out 2>err
+[ $? -eq 0 ] && grep -q 'inner -, outer - deg' out && ! grep -qiw -e nan -e inf out
+ok $? "dynamics: road-wheel angles the wheels cannot reach are '-', never nan"
+# A ramp shorter than one sample interval is refused (it printed inf, or a
+# 300-digit torque); one sample interval long is a ramp.
+"$HARDPOINT" -q -c 'dynamics ramp 90 1e-310' >out 2>err
+[ $? -eq 1 ] && [ "$(wc -l <err)" -eq 1 ] && grep -q 'shorter than one sample interval' err && ! grep -qi inf out
+ok $? "dynamics ramp 90 1e-310: refused, shorter than a sample interval"
+"$HARDPOINT" -q -c 'dynamics ramp 90 1e-300' >out 2>err
+[ $? -eq 1 ] && grep -q 'shorter than one sample interval' err
+ok $? "dynamics ramp 90 1e-300: refused too"
+"$HARDPOINT" -q -c 'set dyn-rate 1000; dynamics ramp 90 0.001' >out 2>err
+[ $? -eq 0 ] && ! grep -qiw -e nan -e inf out && [ "$(grep -o 'peak driver torque [0-9.]*' out | wc -c)" -lt 40 ]
+ok $? "a ramp of one sample interval runs, with plain numbers"
+
 # --- interactive: progress and Ctrl-C -----------------------------------------
 [ "${TMUX_BIN+set}" = set ] || TMUX_BIN=$(command -v tmux || true)
 if [ -z "$TMUX_BIN" ] || [ ! -x "$TMUX_BIN" ]; then

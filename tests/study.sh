@@ -85,6 +85,19 @@ awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) col[FILENAME, $i] = i; next }
 	}' s.csv p.csv t.csv
 ok $? "study B.z 290 290 1 equals solve at B.z = 290 (statics; toe-bump from the sweep)"
 
+# --- a design that cannot be assembled: '-', never nan -------------------------
+"$HARDPOINT" -q -c 'point B0 639.178 664.471 292.165; tolerance 5 toe-range kpi' >out 2>err
+[ $? -eq 0 ] && grep -q '^toe-range  *deg  *- *- *- *- *- *- *-$' out && ! grep -qiw -e nan -e inf out
+ok $? "tolerance on a design that cannot assemble: '-' in every column, as every report"
+
+# --- tolerance: words that contradict each other are refused ------------------
+for c in 'A +-1 A +-2|A is given a tolerance twice' 'A +-1 A.x +-1|A.x is given a tolerance twice' \
+	'uniform normal|normal and uniform' 'seed 1 seed 2|two seeds' '+-1 +-2|two tolerances'; do
+	"$HARDPOINT" -q -c "tolerance 3 ${c%%|*}" >out 2>err
+	[ $? -eq 1 ] && [ "$(wc -l <err)" -eq 1 ] && grep -q "${c#*|}" err && [ ! -s out ]
+	ok $? "tolerance 3 ${c%%|*}: refused in one line (${c#*|})"
+done
+
 # --- sensitivity CSV: ranked by magnitude ------------------------------------
 "$HARDPOINT" -c 'sensitivity toe-range camber-gain; export csv sens.csv' > /dev/null
 awk -F, 'NR == 1 { ok = ($1 == "coord" && $3 == "toe_range_deg_per_mm"); next }

@@ -154,6 +154,9 @@ static int parse_input(struct session *s, int sub, int argc, char **argv, struct
 	r->in.kind = sub == SUB_STEP ? INPUT_STEP : sub == SUB_RAMP ? INPUT_RAMP : INPUT_SINE;
 	if (sub == SUB_RAMP && parse_positive(s, "SECONDS", argv[3], 3600, &r->in.param) < 0)
 		return -1;
+	if (sub == SUB_RAMP && r->in.param < 1 / s->d.column.rate) /* faster is a step the samples miss */
+		return session_err(s, "a ramp of %g s is shorter than one sample interval, 1/dyn-rate = %g s "
+		                   "(use a step, or raise dyn-rate)", r->in.param, 1 / s->d.column.rate);
 	if (sub == SUB_SINE && parse_positive(s, "HZ", argv[3], 1000, &r->in.param) < 0)
 		return -1;
 	if (sub == SUB_STEP)
@@ -202,8 +205,19 @@ static void print_row(struct strbuf *b, const struct dyn_row *w)
 	sb_printf(b, "  %s\n", solve_code((enum solve_status)w->status));
 }
 
+/* A road-wheel angle, or '-' where the wheels cannot reach the rack travel. */
+static const char *angle(double v, char buf[32])
+{
+	if (isfinite(v))
+		snprintf(buf, 32, "%.3f", v);
+	else
+		snprintf(buf, 32, "-");
+	return buf;
+}
+
 static void summary(struct session *s, const struct dyn_run *r)
 {
+	char in[32], out[32];
 	size_t peak_t = 0, peak_f = 0, bad = 0;
 	const struct dyn_row *e = &r->rows[r->n - 1];
 
@@ -217,8 +231,8 @@ static void summary(struct session *s, const struct dyn_run *r)
 	session_out(s, "peak driver torque %.3f N m at t = %.3f s; peak assist force %.1f N at t = %.3f s\n",
 	            r->rows[peak_t].o.torque, r->rows[peak_t].o.t, r->rows[peak_f].o.assist, r->rows[peak_f].o.t);
 	session_out(s, "at t = %.3f s: rack %.3f mm, driver torque %.3f N m, assist %.1f N, tyres %.1f N,"
-	            " inner %.3f, outer %.3f deg\n", e->o.t, e->o.rack, e->o.torque, e->o.assist, e->o.tyre,
-	            e->d_in, e->d_out);
+	            " inner %s, outer %s deg\n", e->o.t, e->o.rack, e->o.torque, e->o.assist, e->o.tyre,
+	            angle(e->d_in, in), angle(e->d_out, out));
 	if (bad)
 		session_out(s, "%zu of %zu samples: the road wheels cannot reach that rack travel (status column)\n",
 		            bad, r->n);

@@ -279,13 +279,76 @@ static int parse_seed(struct session *s, const char *text, uint64_t *seed)
 	return 0;
 }
 
-struct tol_args { double all; int have_all, free_only, nmetric; size_t named; char *metric[CMD_MAX_ARGS]; };
+struct tol_args {
+	double all;
+	int have_all, free_only, nmetric, have_dist, have_seed;
+	size_t named;
+	char *metric[CMD_MAX_ARGS];
+};
 
 enum { TW_NORMAL, TW_UNIFORM, TW_SEED, TW_FREE };
 static const struct choice tol_words[] = {
 	{ "normal", TW_NORMAL }, { "uniform", TW_UNIFORM }, { "seed", TW_SEED }, { "free", TW_FREE },
 	{ NULL, 0 },
 };
+
+/* The words that set one thing may not set it two ways: `normal
+ * uniform`, two seeds, two +-MM for all, a coordinate given twice. */
+static int tol_dist(struct session *s, enum tol_dist d, struct tol_spec *sp, struct tol_args *a)
+{
+	if (a->have_dist && sp->dist != d)
+		return session_err(s, "normal and uniform: give one distribution");
+	a->have_dist = 1;
+	sp->dist = d;
+	return 0;
+}
+
+static int tol_seed(struct session *s, const char *text, struct tol_spec *sp, struct tol_args *a)
+{
+	uint64_t seed = sp->seed;
+
+	if (parse_seed(s, text, &sp->seed) < 0)
+		return -1;
+	if (a->have_seed && seed != sp->seed)
+		return session_err(s, "two seeds, %" PRIu64 " and %" PRIu64 ": give one", seed, sp->seed);
+	a->have_seed = 1;
+	return 0;
+}
+
+static int tol_all(struct session *s, const char *text, struct tol_args *a)
+{
+	double v;
+
+	if (parse_tol_value(s, text, &v) < 0)
+		return -1;
+	if (a->have_all && v != a->all)
+		return session_err(s, "two tolerances for every coordinate, +-%g and +-%g: give one", a->all, v);
+	a->have_all = 1;
+	a->all = v;
+	return 0;
+}
+
+/* POINT[.c] +-MM; a coordinate named before is refused. */
+static int tol_named(struct session *s, int argc, char **argv, int *i, struct tol_spec *sp, struct tol_args *a)
+{
+	const char *w = argv[*i];
+	size_t n0 = sp->nc;
+	int axis, pt;
+	double v;
+
+	if (coord_parse(s, w, &pt, &axis) < 0 || add_coords(s, w, sp->c, &sp->nc) < 0)
+		return -1;
+	if (sp->nc - n0 < (axis < 0 ? 3u : 1u))
+		return session_err(s, "%s is given a tolerance twice: name each coordinate once", w);
+	if (*i + 1 >= argc || !is_tol(argv[*i + 1]))
+		return session_err(s, "expected +-MM after %s", w);
+	if (parse_tol_value(s, argv[++*i], &v) < 0)
+		return -1;
+	for (size_t j = n0; j < sp->nc; j++)
+		sp->tol[j] = v;
+	a->named = sp->nc;
+	return 0;
+}
 
 /* One word after N; *i may advance past a value. */
 static int tol_word(struct session *s, int argc, char **argv, int *i, struct tol_spec *sp,
@@ -296,29 +359,17 @@ static int tol_word(struct session *s, int argc, char **argv, int *i, struct tol
 
 	choice_exact(tol_words, w, &k); /* whole words: they share the line with points */
 	if (k == TW_NORMAL || k == TW_UNIFORM)
-		sp->dist = k == TW_UNIFORM ? TOL_UNIFORM : TOL_NORMAL;
-	else if (k == TW_SEED)
-		return *i + 1 < argc ? parse_seed(s, argv[++*i], &sp->seed) : session_err(s, "seed needs a number");
-	else if (k == TW_FREE)
+		return tol_dist(s, k == TW_UNIFORM ? TOL_UNIFORM : TOL_NORMAL, sp, a);
+	if (k == TW_SEED)
+		return *i + 1 < argc ? tol_seed(s, argv[++*i], sp, a) : session_err(s, "seed needs a number");
+	if (k == TW_FREE)
 		a->free_only = 1;
-	else if (is_tol(w)) {
-		a->have_all = 1;
-		return parse_tol_value(s, w, &a->all);
-	} else if (metric_find(w) >= 0 || !strcasecmp(w, "all"))
+	else if (is_tol(w))
+		return tol_all(s, w, a);
+	else if (metric_find(w) >= 0 || !strcasecmp(w, "all"))
 		a->metric[a->nmetric++] = argv[*i];
-	else {
-		size_t n0 = sp->nc;
-		double v;
-		if (add_coords(s, w, sp->c, &sp->nc) < 0)
-			return -1;
-		if (*i + 1 >= argc || !is_tol(argv[*i + 1]))
-			return session_err(s, "expected +-MM after %s", w);
-		if (parse_tol_value(s, argv[++*i], &v) < 0)
-			return -1;
-		for (size_t j = n0; j < sp->nc; j++)
-			sp->tol[j] = v;
-		a->named = sp->nc;
-	}
+	else
+		return tol_named(s, argc, argv, i, sp, a);
 	return 0;
 }
 
@@ -368,6 +419,16 @@ static void tol_csv(const struct tol_spec *sp, const struct tol_result *r, struc
 	}
 }
 
+/* A statistic, or '-' where there is none (no sample assembled, or the
+ * design itself cannot be), as every report prints it. */
+static void stat_cell(struct strbuf *b, double v)
+{
+	if (isfinite(v))
+		sb_printf(b, " %11.5g", v);
+	else
+		sb_printf(b, " %11s", "-");
+}
+
 static void tol_report(struct session *s, const struct tol_spec *sp, const struct tol_result *r)
 {
 	double base[MT_COUNT];
@@ -385,11 +446,17 @@ static void tol_report(struct session *s, const struct tol_spec *sp, const struc
 	            "mean", "sd", "min", "p5", "p95", "max");
 	for (int k = 0; k < MT_COUNT; k++) {
 		struct tol_stat t;
+		struct strbuf b;
 		if (!(sp->want & METRIC_BIT(k)))
 			continue;
 		tol_stats(r, k, &t);
-		session_out(s, "%-14s %-6s %11.5g %11.5g %11.5g %11.5g %11.5g %11.5g %11.5g\n", metric_info(k)->name,
-		            metric_info(k)->unit, base[k], t.mean, t.sd, t.min, t.p5, t.p95, t.max);
+		sb_init(&b);
+		sb_printf(&b, "%-14s %-6s", metric_info(k)->name, metric_info(k)->unit);
+		for (const double *v = (const double[]){ base[k], t.mean, t.sd, t.min, t.p5, t.p95, t.max },
+		     *e = v + 7; v < e; v++)
+			stat_cell(&b, *v);
+		session_out(s, "%s\n", sb_str(&b));
+		sb_free(&b);
 	}
 }
 
