@@ -115,5 +115,52 @@ printf 'echo from-source-$k\n' >inner.inc
 same "$(hp -c 'for k in 1 2 { source inner.inc }' | tr '\n' ' ')" "from-source-1 from-source-2 "
 ok $? "a sourced file sees the loop's variable"
 
+# -k and a broken line inside a loop over several lines: the loop is
+# dropped whole, its other lines never run at top level, the run goes on.
+printf 'for i in 1 2 {\n  echo in $i\n  "unterminated\n  echo also $i\n}\necho after\n' >broken.hp
+hp -q -k -f broken.hp >out 2>err
+[ $? -eq 1 ] && [ "$(cat out)" = after ] && [ "$(wc -l <err)" -eq 1 ] &&
+	grep -q '^broken.hp:3: unterminated quote; the loop around it is not run$' err
+ok $? "-k: a syntax error inside a loop drops the loop (one line), nothing of it runs, the rest does"
+printf 'for i in 1 2 {\n for j in a b {\n  echo $i$j\n  "bad {\n }\n echo mid\n}\necho after\n' >broken2.hp
+hp -q -k -f broken2.hp >out 2>err
+[ $? -eq 1 ] && [ "$(cat out)" = after ] && [ "$(wc -l <err)" -eq 1 ]
+ok $? "-k: the same in an inner loop drops the outer one with it, to its '}'"
+{ printf 'for i in 1 2 {\n  echo in $i\n  echo %s\n  echo also $i\n}\necho after\n' "$(printf '%05000d' 0)"; } >long.hp
+hp -q -k -f long.hp >out 2>err
+[ $? -eq 1 ] && [ "$(cat out)" = after ] && grep -q '^long.hp:3: line longer than 4096 bytes$' err
+ok $? "-k: a line too long inside a loop drops the loop too"
+
+# The documented limits are the real ones.
+max=$(sed -n 's/^#define CMD_MAX_ARGS \([0-9]*\).*/\1/p' "$srcdir/src/cmd/cmd.h")
+vals=$((max - 4))
+grep -q "$max words: $vals values" "$srcdir/help/for.txt"
+ok $? "help for says a list loop takes $vals values ($max words)"
+printf 'for x in %s {\n echo $x\n}\n' "$(seq 1 $vals | tr '\n' ' ')" >list.hp
+printf 'for x in %s {\n echo $x\n}\n' "$(seq 1 $((vals + 1)) | tr '\n' ' ')" >list2.hp
+hp -q -f list.hp >out 2>err && [ "$(wc -l <out)" -eq $vals ] && ! hp -q -f list2.hp >/dev/null 2>&1
+ok $? "a list loop takes $vals values and not $((vals + 1))"
+i=1
+while [ $i -le 9 ]; do
+	printf 'for v%d in a b {\n source n%d.hp\n}\n' $i $((i + 1)) >n$i.hp
+	i=$((i + 1))
+done
+echo 'echo bottom' >n10.hp
+hp -q -k -f n1.hp >out 2>err
+[ $? -eq 1 ] && [ ! -s out ] && [ "$(wc -l <err)" -eq 1 ] && grep -q '^n9.hp:1: .*loops nested more than 8 deep' err
+ok $? "loops nest at most 8 deep through source too, refused before the 9th runs"
+head -n 8 n1.hp >/dev/null
+sed -i 's/source n9.hp/echo deepest/' n8.hp
+hp -q -f n1.hp >out 2>err && [ "$(grep -c deepest out)" -eq 256 ]
+ok $? "and 8 deep through source runs"
+printf 'for a = 1 99 1 {\n for b = 1 10000 1 { }\n}\necho one\nfor a = 1 99 1 {\n for b = 1 10000 1 { }\n}\necho two\n' >budget.hp
+hp -q -k -f budget.hp >out 2>err
+[ $? -eq 1 ] && [ "$(cat out)" = "one
+two" ] && grep -q '^budget.hp:6: .*would pass the 1000000 of one run' err && [ "$(wc -l <err)" -eq 1 ]
+ok $? "the 1000000 iterations bound a whole run: the second nest of 990099 is refused"
+hp -q -c 'for a = 1 99 1 { for b = 1 10000 1 { } }' -c 'for a = 1 99 1 { for b = 1 10000 1 { } }; echo both' >out 2>err &&
+	[ "$(cat out)" = both ]
+ok $? "each -c line is a run of its own"
+
 echo "1..$n"
 [ "$failed" -eq 0 ]

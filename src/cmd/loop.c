@@ -122,6 +122,7 @@ int prog_add_line(struct prog *p, const char *line, long lineno, const char **wh
 	char buf[CMD_MAX_LINE + 2], *argv[CMD_MAX_ARGS];
 	const char *rest;
 	size_t len = strlen(line);
+	int depth = p->depth; /* the loops open before this line */
 
 	if (len > CMD_MAX_LINE) {
 		static char msg[64];
@@ -146,7 +147,27 @@ int prog_add_line(struct prog *p, const char *line, long lineno, const char **wh
 	return 0;
 fail:
 	prog_free(p);
+	p->skip = depth;
+	prog_skip_line(p, line); /* what the line itself closes */
 	return -1;
+}
+
+void prog_skip_line(struct prog *p, const char *line)
+{
+	char buf[CMD_MAX_LINE + 2], *argv[CMD_MAX_ARGS];
+	const char *rest, *why;
+	size_t len = strlen(line);
+
+	if (len > CMD_MAX_LINE)
+		return;
+	memcpy(buf, line, len + 1);
+	for (char *q = buf; q && p->skip > 0; q = (char *)rest) {
+		int argc = cmd_split(q, argv, CMD_MAX_ARGS, &rest, &why);
+		if (argc < 0)
+			return; /* a broken piece: its words are not read */
+		for (int i = 0; i < argc && p->skip > 0; i++)
+			p->skip += (strcmp(argv[i], "{") == 0) - (strcmp(argv[i], "}") == 0);
+	}
 }
 
 /* ---- running ---- */
@@ -168,7 +189,10 @@ int cmd_run_line(struct session *s, const char *line)
 		return session_err(s, "'{' without its '}' on this line (a loop over several lines "
 		                   "belongs in a command file)");
 	}
+	if (s->runs++ == 0)
+		s->loop_done = 0; /* a line at the prompt or of -c: a run of its own */
 	rc = prog_run(s, &p);
+	s->runs--;
 	prog_free(&p);
 	return rc;
 }
@@ -324,6 +348,38 @@ static void value_text(const struct values *v, size_t i, char *out, size_t size)
 
 enum { REFUSED = -2 }; /* run_loop: the iteration budget was exceeded */
 
+static int running_loops(const struct session *s)
+{
+	int k = 0;
+	for (const struct loop_frame *l = s->loop; l; l = l->up)
+		k++;
+	return k;
+}
+
+/* A loop of n values inside loops of outer iterations in all: 1 (after
+ * the error) if it goes past a bound, counted over every file running
+ * (a loop in a sourced file nests in the loops of the file sourcing it):
+ * LOOP_MAX_DEPTH loops at once, limits.loops iterations of the whole nest,
+ * and limits.loops iterations in all since the run began. */
+static int loop_refused(struct session *s, double outer, size_t n)
+{
+	double limit = (double)s->limits.loops;
+
+	if (running_loops(s) >= LOOP_MAX_DEPTH)
+		session_err(s, "loops nested more than %d deep (counting those of the files that "
+		            "source this one)", LOOP_MAX_DEPTH);
+	else if (outer * (double)n > limit)
+		session_err(s, "for: %.0f iterations with the loops around it; at most %ld",
+		            outer * (double)n, s->limits.loops);
+	else if (s->loop_done + (double)n > limit)
+		session_err(s, "for: %zu more iterations would pass the %ld of one run (%.0f done)", n,
+		            s->limits.loops, s->loop_done);
+	else
+		return 0;
+	s->loops_stopped = s->loop != NULL; /* the loops around it stop, wherever they run */
+	return 1;
+}
+
 static int run_loop(struct session *s, const struct prog *p, size_t at)
 {
 	struct values v;
@@ -340,9 +396,7 @@ static int run_loop(struct session *s, const struct prog *p, size_t at)
 		argv[n] = b[n].p ? b[n].p : (char *)"";
 	}
 	if (rc == 0 && parse_header(s, argv, n, &v) == 0) {
-		if (outer * (double)v.n > (double)s->limits.loops) {
-			session_err(s, "for: %.0f iterations with the loops around it; at most %ld",
-			            outer * (double)v.n, s->limits.loops);
+		if (loop_refused(s, outer, v.n)) {
 			rc = REFUSED;
 		} else {
 			f.name = argv[1];
@@ -350,13 +404,15 @@ static int run_loop(struct session *s, const struct prog *p, size_t at)
 			f.up = s->loop;
 			s->loop = &f;
 			s->loop_total = outer * (double)v.n;
-			for (size_t i = 0; i < v.n && (rc == 0 || session_keep_going(s)) && !s->quit; i++) {
+			for (size_t i = 0; i < v.n && (rc == 0 || session_keep_going(s)) && !s->quit &&
+			                   !s->loops_stopped; i++) {
 				f.i = i + 1;
 				value_text(&v, i, f.value, sizeof f.value);
 				if (s->interrupted) {
 					rc = session_err(s, "interrupted");
 					break;
 				}
+				s->loop_done++;
 				int r = run_range(s, p, at + 2, p->it[at + 1].match);
 				if (r == REFUSED) {
 					rc = REFUSED;
@@ -367,6 +423,10 @@ static int run_loop(struct session *s, const struct prog *p, size_t at)
 			}
 			s->loop = f.up;
 			s->loop_total = outer;
+			if (!s->loop && s->loops_stopped) { /* the outermost: the refusal is done with */
+				s->loops_stopped = 0;
+				rc = REFUSED;
+			}
 		}
 	} else {
 		rc = -1;
@@ -391,7 +451,7 @@ static int run_range(struct session *s, const struct prog *p, size_t from, size_
 		} else {
 			r = run_cmd(s, it);
 		}
-		if (r == REFUSED)
+		if (r == REFUSED || s->loops_stopped)
 			return REFUSED; /* a loop too long stops every loop, even with -k */
 		if (r != 0) {
 			rc = -1;

@@ -30,8 +30,13 @@ static int run_one(struct session *s, struct prog *p, struct script_loc *loc, co
 	if (session_interrupted(s))
 		return session_err(s, "interrupted");
 	s->loc = loc;
+	if (p->skip > 0) { /* the rest of a loop dropped after an error */
+		prog_skip_line(p, line);
+		return 0;
+	}
 	if (prog_add_line(p, line, at, &why) < 0)
-		return session_err(s, "%s", why);
+		return p->skip > 0 ? session_err(s, "%s; the loop around it is not run", why)
+		                   : session_err(s, "%s", why);
 	if (p->depth > 0)
 		return 0; /* inside a loop: read on to its '}' */
 	rc = prog_run(s, p);
@@ -48,9 +53,15 @@ static int run_reader(struct session *s, struct reader *r)
 	char *line;
 	int got, rc = 0;
 
+	if (s->runs++ == 0)
+		s->loop_done = 0; /* -f FILE, standard input, a preset: a run begins */
 	prog_init(&p);
 	while (!s->quit && (got = reader_line(r, &line)) != 0) {
 		s->loc = &r->loc;
+		if (got < 0 && p.depth > 0) { /* a line refused inside a loop: the loop goes */
+			p.skip = p.depth;
+			prog_clear(&p);
+		}
 		if ((got < 0 ? -1 : run_one(s, &p, &r->loc, line)) != 0) {
 			rc = -1;
 			if (!session_keep_going(s) || !reader_more(r))
@@ -63,6 +74,7 @@ static int run_reader(struct session *s, struct reader *r)
 		rc = session_err(s, "this 'for' has no closing '}' before the end of %s", r->loc.file);
 	}
 	prog_free(&p);
+	s->runs--;
 	return rc;
 }
 

@@ -107,6 +107,11 @@ struct session {
 	struct dyn_state *dyn;    /* dynamics: the last run (dyn-state.h) */
 	struct loop_frame *loop;  /* the running loops, innermost first */
 	double loop_total;        /* iterations the running loops make in all */
+	double loop_done;         /* iterations run since the run began (loop.h) */
+	int loops_stopped;        /* a loop was refused: every running loop stops,
+	                           * in the files that source this one too */
+	int runs;                 /* files, streams and lines running, nested: at 0
+	                           * a run begins (script.c, loop.c) */
 	char *data_header;        /* the CSV header `export csv - append` wrote */
 	struct plot_state *plot;  /* plot, replot, term: gnuplot and its terminal (plot.h) */
 	struct study_state *study; /* the last sensitivity, tolerance or study (cmd-study.h) */

@@ -138,7 +138,8 @@ static void count_lines(void *ctx, const char *text)
 		echoed += *text == '\n';
 }
 
-/* limits.loops bounds the iterations of the running loops in all. */
+/* limits.loops bounds the iterations of a run's loops in all (and of a
+ * nest: the product), checked before each loop starts. */
 static void test_loop_limit(void)
 {
 	struct session s;
@@ -148,10 +149,17 @@ static void test_loop_limit(void)
 	s.sink.out = count_lines;
 	s.sink.err = quiet;
 	tap_ok(s.limits.loops == LOOP_MAX_TOTAL, "the default loop limit is LOOP_MAX_TOTAL (%d)", LOOP_MAX_TOTAL);
-	s.limits.loops = 12;
+	/* every loop's iterations count: 3 of the outer loop, 12 of the inner */
+	s.limits.loops = 15;
 	echoed = 0;
 	rc = cmd_run_line(&s, "for a = 1 3 1 { for b in x y z w { echo $a$b } }");
-	tap_ok(rc == 0 && echoed == 12, "limits.loops 12: 3 x 4 iterations run (%zu lines)", echoed);
+	tap_ok(rc == 0 && echoed == 12, "limits.loops 15: 3 + 3 x 4 iterations run (%zu lines)", echoed);
+	s.limits.loops = 14;
+	echoed = 0;
+	rc = cmd_run_line(&s, "for a = 1 3 1 { for b in x y z w { echo $a$b } }");
+	tap_ok(rc != 0 && echoed == 8, "limits.loops 14: the third inner loop is refused before it runs (%zu lines)",
+	       echoed);
+	s.limits.loops = 12;
 	echoed = 0;
 	rc = cmd_run_line(&s, "for a = 1 13 1 { echo $a }");
 	tap_ok(rc != 0 && echoed == 0, "limits.loops 12: a loop of 13 is refused before it runs");
