@@ -103,5 +103,21 @@ ez=$(awk '$1 == "E.z" { print $2 }' out2)
 [ "$top2" = "A.z E.z " ] && echo "$sens" | grep -q "^E.z +\{0,1\}$(printf '%.4g' "$ez")" && echo "$sens" | grep -q 'A.z'
 ok $? "the coordinates not free that move it most are sensitivity's (A.z, E.z; E.z $ez): $sens"
 
+# Constraints that contradict each other, or a free coordinate's bounds,
+# are refused before the optimizer runs (it said "nothing left to gain").
+"$HARDPOINT" -q -c 'free A.z; constrain A.z > 500; constrain A.z < 100; optimize' >out 2>err
+[ $? -eq 1 ] && [ "$(wc -l <err)" -eq 1 ] && ! grep -q evaluations out &&
+	grep -q 'constraints 1 (A.z > 500) and 2 (A.z < 100) contradict each other' err
+ok $? "A.z > 500 and A.z < 100: said to contradict each other, before running"
+"$HARDPOINT" -q -c 'free A; constrain kpi > 12; constrain 11 > kpi; optimize' >out 2>err
+[ $? -eq 1 ] && ! grep -q evaluations out && grep -q 'constraints 1 (kpi > 12) and 2 (11 > kpi) contradict' err
+ok $? "the same for a metric, either way round"
+"$HARDPOINT" -q -c 'free A.z; constrain A.z > 500; optimize' >out 2>err
+[ $? -eq 1 ] && ! grep -q evaluations out && grep -q 'A.z is free from 91.5 to 291.5 mm only' err
+ok $? "a free coordinate bounded out of reach of its free bounds: refused before running"
+"$HARDPOINT" -q -c 'free A.z; constrain A.z > 150; constrain A.z < 200; constrain A.z > B.z; optimize maxeval 50' >out 2>err
+! grep -q contradict err
+ok $? "bounds that leave room, and a constraint between two operands, are not refused"
+
 echo "1..$n"
 [ "$failed" -eq 0 ]

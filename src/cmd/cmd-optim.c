@@ -15,6 +15,8 @@
 #include "handlers.h"
 #include "optim.h"
 #include "optim-explain.h"
+#include "serial.h"
+#include "strbuf.h"
 
 /* The callbacks' context: the session, and the evaluations so far (each
  * evaluation polls on_stop once), held to the session's limit. */
@@ -223,6 +225,44 @@ static void print_infeasible(struct session *s, const struct optim_opts *o, cons
 	optim_explain(s, &s->d, r);
 }
 
+/* The text of constraint i as `constrain` lists it, in b. */
+static const char *cons_text(const struct session *s, int i, struct strbuf *b)
+{
+	sb_init(b);
+	design_write_constraint(&s->d.prob.cons[i], b);
+	return sb_str(b) + strlen("constrain ");
+}
+
+/* Refuse, before running, constraints no design can satisfy: 0, or -1
+ * after saying which and why. */
+static int refuse_contradiction(struct session *s)
+{
+	struct contradiction c;
+	struct strbuf a, b;
+	const struct constraint *k;
+	int rc;
+
+	if (!problem_contradiction(&s->d.prob, &s->d.g, &c))
+		return 0;
+	k = &s->d.prob.cons[c.a];
+	sb_init(&a);
+	sb_init(&b);
+	if (c.b >= 0)
+		rc = session_err(s, "constraints %d (%s) and %d (%s) contradict each other: no design holds both "
+		                 "(not optimized)", c.a + 1, cons_text(s, c.a, &a), c.b + 1, cons_text(s, c.b, &b));
+	else {
+		const struct operand *x = k->lhs.kind == OPD_COORD ? &k->lhs : &k->rhs;
+		if (k->range && k->rhs.kind == OPD_COORD)
+			x = &k->rhs;
+		rc = session_err(s, "constraint %d, %s, is out of reach: %s.%c is free from %g to %g mm only "
+		                 "(not optimized; widen its bounds with free)", c.a + 1, cons_text(s, c.a, &a),
+		                 geom_point_name(x->pt), "xyz"[x->axis], c.lo, c.hi);
+	}
+	sb_free(&a);
+	sb_free(&b);
+	return rc;
+}
+
 int cmd_optimize(struct session *s, int argc, char **argv)
 {
 	struct optim_opts o;
@@ -243,6 +283,8 @@ int cmd_optimize(struct session *s, int argc, char **argv)
 		o.maxeval = s->limits.evals;
 	if (o.starts > s->limits.evals)
 		o.starts = (int)s->limits.evals;
+	if (refuse_contradiction(s) < 0)
+		return -1;
 	if (topologies) /* cmd-topo-optim.c */
 		return optimize_topologies(s, &o, &cb);
 	if (optim_run(&s->d, &o, &cb, &r, &why) < 0)

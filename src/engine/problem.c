@@ -22,6 +22,92 @@ int constraint_halves(const struct constraint *c, struct constraint h[2])
 	return 2;
 }
 
+static int same_operand(const struct operand *x, const struct operand *y)
+{
+	if (x->kind != y->kind)
+		return 0;
+	switch (x->kind) {
+	case OPD_COORD: return x->pt == y->pt && x->axis == y->axis;
+	case OPD_STATIC: return x->id == y->id;
+	case OPD_METRIC: return x->metric == y->metric;
+	default: return 0;
+	}
+}
+
+/* A half "X < number" or "number < X" (either way round): 1 with X in
+ * *x, and *lo, *hi the interval it allows (one of them infinite). */
+static int bound_of(const struct constraint *h, const struct operand **x, double *lo, double *hi)
+{
+	int x_left = h->rhs.kind == OPD_NUMBER && h->lhs.kind != OPD_NUMBER;
+
+	if (!x_left && !(h->lhs.kind == OPD_NUMBER && h->rhs.kind != OPD_NUMBER))
+		return 0;
+	*x = x_left ? &h->lhs : &h->rhs;
+	*lo = -INFINITY;
+	*hi = INFINITY;
+	if (x_left == h->less) /* X < c, or c > X */
+		*hi = x_left ? h->rhs.value : h->lhs.value;
+	else
+		*lo = x_left ? h->rhs.value : h->lhs.value;
+	return 1;
+}
+
+/* The halves of every constraint, with the constraint each comes from. */
+static int all_halves(const struct problem *p, struct constraint *h, int *from)
+{
+	int n = 0;
+
+	for (int i = 0; i < p->ncons; i++) {
+		int k = constraint_halves(&p->cons[i], h + n);
+		for (int j = 0; j < k; j++)
+			from[n++] = i;
+	}
+	return n;
+}
+
+/* A free coordinate's bounds against the interval lo..hi a half allows.
+ * (Not a fixed one: optimize topologies builds the points of another
+ * kind, and keep-tie-rod solves a coordinate.) */
+static int out_of_reach(const struct problem *p, const struct geom *g, const struct operand *x, double lo,
+                        double hi, struct contradiction *c)
+{
+	double blo = p->lo[x->pt][x->axis], bhi = p->hi[x->pt][x->axis];
+
+	if (!p->free[x->pt][x->axis] || !geom_has(g, x->pt) || !(lo > bhi || hi < blo))
+		return 0;
+	c->b = -1;
+	c->lo = blo;
+	c->hi = bhi;
+	return 1;
+}
+
+int problem_contradiction(const struct problem *p, const struct geom *g, struct contradiction *c)
+{
+	struct constraint h[2 * CONSTRAINT_MAX];
+	int from[2 * CONSTRAINT_MAX], n = all_halves(p, h, from);
+
+	for (int i = 0; i < n; i++) { /* each other first */
+		const struct operand *x, *y;
+		double lo, hi, lo2, hi2;
+		if (!bound_of(&h[i], &x, &lo, &hi))
+			continue;
+		c->a = from[i];
+		for (int j = i + 1; j < n; j++)
+			if (bound_of(&h[j], &y, &lo2, &hi2) && same_operand(x, y) && (lo > hi2 || lo2 > hi)) {
+				c->b = from[j];
+				return 1;
+			}
+	}
+	for (int i = 0; i < n; i++) {
+		const struct operand *x;
+		double lo, hi;
+		c->a = from[i];
+		if (bound_of(&h[i], &x, &lo, &hi) && x->kind == OPD_COORD && out_of_reach(p, g, x, lo, hi, c))
+			return 1;
+	}
+	return 0;
+}
+
 int problem_fit(struct problem *p, const struct geom *g, struct problem_widened *w)
 {
 	int n = 0;

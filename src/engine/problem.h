@@ -41,6 +41,16 @@ struct problem {
 
 void problem_init(struct problem *p);
 
+/* What no design can satisfy, found before an optimization runs: two
+ * constraint halves that bound one operand (not a number) by numbers from
+ * both sides with nothing between (A.z > 500 and A.z < 100), else one
+ * that bounds a free coordinate by a number out of reach of its bounds.
+ * The constraints' indices are a and b (b = -1: against the free bounds
+ * lo..hi). */
+struct contradiction { int a, b; double lo, hi; };
+/* 1 with *c filled if p holds one, else 0. */
+int problem_contradiction(const struct problem *p, const struct geom *g, struct contradiction *c);
+
 /* One free coordinate whose bounds problem_fit widened to hold v. */
 struct problem_widened { int pt, axis; double lo, hi, v; };
 
