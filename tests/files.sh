@@ -185,4 +185,21 @@ ok $? "quit ends standard input"
 [ $? -eq 0 ] && [ ! -s out ] && [ ! -s err ]
 ok $? "empty standard input: nothing printed, status 0"
 
+# A read-only file (0444) the user owns is not replaced, even as root, as
+# cp without -f would not: save, export csv, export csv append, export points.
+"$HARDPOINT" -q -c 'save ro.hp; sweep travel -10 10 10; export csv ro.csv' >/dev/null || exit 1
+chmod 444 ro.hp ro.csv
+cp ro.hp ro.hp.before
+cp ro.csv ro.csv.before
+for c in 'save ro.hp' 'sweep travel -10 10 10; export csv ro.csv' 'sweep travel -10 10 10; export csv ro.csv append' \
+	'export points ro.csv'; do
+	"$HARDPOINT" -q -c "$c" >/dev/null 2>err
+	[ $? -eq 1 ] && [ "$(wc -l <err)" -eq 1 ] && grep -q 'read-only to you' err &&
+		cmp -s ro.hp ro.hp.before && cmp -s ro.csv ro.csv.before
+	ok $? "$c: a read-only file is refused in one line and left as it was"
+done
+chmod 644 ro.hp
+"$HARDPOINT" -q -c 'save ro.hp' 2>err
+ok $? "once writable it is saved"
+
 echo "1..$n"

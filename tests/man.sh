@@ -70,6 +70,12 @@ expect_exit() { # expect_exit CODE DESCRIPTION ARGS...
 expect_exit 0 "success" -c 'echo'
 expect_exit 1 "a failed command" -c 'frobnicate'
 expect_exit 2 "a bad command line" --no-such-option
+# The statuses listed are those the program exits with, as --help says;
+# the signals it may end by (SIGPIPE: 141 in a shell) are not statuses.
+listed=$(sed -n 's/^\.B \([0-9][0-9]*\)$/\1/p' "$tmp/exit" | tr '\n' ' ')
+said=$(sed -n 's/^Exit status: //p' "$tmp/help" | grep -o '[0-9][0-9]* [a-z]' | cut -d' ' -f1 | tr '\n' ' ')
+[ "$listed" = "0 1 2 " ] && [ "$said" = "$listed" ]
+ok $? "EXIT STATUS lists 0, 1 and 2, as --help does, and no signal's number (listed: $listed; --help: $said)"
 
 section "$man1" ENVIRONMENT > "$tmp/env"
 for var in $(sed -n 's/.*getenv("\([A-Za-z_]*\)").*/\1/p' "$srcdir"/src/*/*.c | sort -u); do

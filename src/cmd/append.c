@@ -37,13 +37,18 @@ static int write_all(int fd, const char *text, size_t len)
 	return 0;
 }
 
-/* A file that is there must be a regular file (st NULL: not there). */
+/* A file that is there must be a regular file, and not read-only (st
+ * NULL: not there). */
 static int refuse_kind(struct session *s, const char *path, const struct stat *st)
 {
-	if (!st || S_ISREG(st->st_mode))
+	if (!st)
 		return 0;
-	return session_err(s, "cannot append to '%s': %s", path,
-	                   S_ISDIR(st->st_mode) ? "it is a directory" : "not a regular file");
+	if (!S_ISREG(st->st_mode))
+		return session_err(s, "cannot append to '%s': %s", path,
+		                   S_ISDIR(st->st_mode) ? "it is a directory" : "not a regular file");
+	if (!(st->st_mode & (S_IWUSR | S_IWGRP | S_IWOTH))) /* root may write it: refused all the same */
+		return session_err(s, "cannot append to '%s': it is read-only to you", path);
+	return 0;
 }
 
 /* Take the lock, polling so that Ctrl-C and a lock held for ever end the

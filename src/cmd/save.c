@@ -139,6 +139,8 @@ static const char *refusal(const char *target, const char *shown)
 		return "not a regular file (a device, FIFO or socket): not replaced";
 	if (st.st_nlink > 1)
 		return because("'%.100s' has other hard links; replacing it would split them (save to a name of its own)", shown);
+	if (!(st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) || access(target, W_OK) != 0)
+		return "it is read-only to you (make it writable to replace it)";
 	return NULL;
 }
 

@@ -8,7 +8,8 @@
  * name until it is complete.  A symlink is followed: the file it names is
  * replaced and the link kept.  Anything but a regular file (directory,
  * device, FIFO, socket) is refused, as is a file with more than one hard
- * link (replacing it would split its names).  Temporary files of
+ * link (replacing it would split its names) and a file the user may not
+ * write (a 0444 file, even for root: cp without -f refuses it too).  Temporary files of
  * hardpoint's naming, FILE.tmp.XXXXXX, left by a killed save and older
  * than a minute are removed at the next save of FILE. */
 #ifndef HP_SAVE_H

@@ -116,7 +116,8 @@ static void usage(FILE *f)
 	        "  -h, --help            show this help and exit\n"
 	        "  -V, --version         show the version and exit\n"
 	        "\n"
-	        "Exit status: 0 success, 1 a command failed, 2 bad command line.\n"
+	        "Exit status: 0 success, 1 a command failed, 2 bad command line; a broken pipe\n"
+	        "ends it by SIGPIPE, a hang-up by SIGHUP or SIGTERM (see hardpoint(1)).\n"
 	        "Type 'help' in hardpoint for the commands; see hardpoint(1) and hardpoint(5).\n");
 }
 
