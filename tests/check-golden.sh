@@ -174,7 +174,7 @@ done
 ok $st "preset lists every presets/*.hp with its first comment line, and nothing else"
 
 # --- CSV and sweep shapes ------------------------------------------------------
-cols='travel_mm,rack_mm,camber_deg,toe_deg,steer_deg,track_mm,caster_deg,kpi_deg,scrub_mm,trail_mm,wc_x_mm,wc_y_mm,wc_z_mm,strut_mm,strut_ratio,wheelbase_mm,arm_deg,fvic_y_mm,fvic_z_mm,fvsa_mm,svic_x_mm,svic_z_mm,svsa_mm,rc_height_mm,rc_lateral_mm,anti_dive_pct,anti_lift_pct,arm_fvic_y_mm,arm_fvic_z_mm,arm_rc_height_mm,arb_dz_mm,arb_dz_ratio,arb_twist_eq_deg,arb_twist_deg,arb_dtwist_deg_per_mm,arb_link_deg,spring_mm,spring_ratio,wheel_rate_n_per_mm,status'
+cols='travel_mm,rack_mm,camber_deg,toe_deg,steer_deg,track_mm,caster_deg,kpi_deg,scrub_mm,trail_mm,hub_trail_mm,kp_offset_mm,normal_trail_mm,wc_x_mm,wc_y_mm,wc_z_mm,strut_mm,strut_ratio,wheelbase_mm,arm_deg,fvic_y_mm,fvic_z_mm,fvsa_mm,svic_x_mm,svic_z_mm,svsa_mm,rc_height_mm,rc_lateral_mm,anti_dive_pct,anti_lift_pct,arm_fvic_y_mm,arm_fvic_z_mm,arm_rc_height_mm,arb_dz_mm,arb_dz_ratio,arb_twist_eq_deg,arb_twist_deg,arb_dtwist_deg_per_mm,arb_link_deg,spring_mm,spring_ratio,wheel_rate_n_per_mm,status'
 (cd "$tmp" && "$HARDPOINT" -c 'sweep travel -80 80 20; export csv sweep.csv' >/dev/null)
 [ "$(sed -n 1p "$tmp/sweep.csv")" = "$cols" ]
 ok $? "CSV header is exactly $cols"

@@ -113,15 +113,21 @@ ok $? "LSA .shk: the TYPE line's topology, the tyre rolling radius, the spindle'
 # -50, 300) = (-10, 675, 0); the contact patch is below P at (0, 700, 0):
 # scrub 700 - 675 = +25 mm (inboard), trail +10 mm (the axis meets the
 # ground 10 mm ahead, x rearward).  Camber and toe 0 (the spindle point is
-# straight inboard of the wheel centre).
+# straight inboard of the wheel centre).  At the wheel centre's height
+# (z 300) the axis is at A + 0.5 (20, -50, 300) = (10, 625, 300), 10 mm
+# behind P = (0, 700, 300) and 75 mm inboard of it: hub_trail -10,
+# kp_offset +75.  Perpendicular to the axis in the side view the trail is
+# 10 cos(caster) = 10 x 300 / sqrt(300^2 + 20^2) = 9.9778516 mm.
 "$HARDPOINT" --csv -c 'import wishbone.shk; sweep travel 0 0 1; export csv -' >out 2>/dev/null
 awk -F, 'function ab(x) { return x < 0 ? -x : x }
 	NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
 	{ c = $col["caster_deg"]; k = $col["kpi_deg"]; s = $col["scrub_mm"]; t = $col["trail_mm"]
-	  cam = $col["camber_deg"]; toe = $col["toe_deg"] }
+	  cam = $col["camber_deg"]; toe = $col["toe_deg"]; h = $col["hub_trail_mm"]
+	  o = $col["kp_offset_mm"]; n = $col["normal_trail_mm"] }
 	END { exit !(ab(c - atan2(20, 300) * 45 / atan2(1, 1)) < 1e-9 && ab(k - atan2(50, 300) * 45 / atan2(1, 1)) < 1e-9 &&
-	             ab(s - 25) < 1e-9 && ab(t - 10) < 1e-9 && cam == 0 && toe == 0) }' out
-ok $? "LSA double wishbone: caster 3.8140748, KPI 9.4623222 deg, scrub 25, trail 10 mm as worked by hand"
+	             ab(s - 25) < 1e-9 && ab(t - 10) < 1e-9 && cam == 0 && toe == 0 &&
+	             ab(h + 10) < 1e-9 && ab(o - 75) < 1e-9 && ab(n - 3000 / sqrt(90400)) < 1e-9) }' out
+ok $? "LSA double wishbone: caster, KPI, scrub, trail, hub trail, kingpin offset, normal trail as worked by hand"
 [ $? -eq 0 ] || diag out
 
 # LSA text report, MacPherson strut: the two strut axis points, the

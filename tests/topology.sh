@@ -103,8 +103,8 @@ for p in peugeot405 suv; do
 		END { exit !(n == 5 && bad == 0) }' ref cmp
 	ok $? "$p: the other column's statics and cost are those of type $other"
 	awk '/^  at design/ { on = 1; next } /^  second order/ { on = 0 }
-		on { n++; if ($NF + 0 != 0) bad++ } END { exit !(n == 14 && bad == 0) }' cmp
-	ok $? "$p: the 14 figures matched at design differ by 0"
+		on { n++; if ($NF + 0 != 0) bad++ } END { exit !(n == 17 && bad == 0) }' cmp
+	ok $? "$p: the 17 figures matched at design differ by 0"
 	awk '/^  camber [-+]80/ { if ($NF + 0 != 0) k++ } END { exit !(k >= 1) }' cmp
 	ok $? "$p: camber at +-80 mm differs"
 done

@@ -37,6 +37,12 @@ static const struct charac_info info[CH_COUNT] = {
 		CG_AXIS, CF_TABLE | CF_TUI | CF_PLOT | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
 	[CH_TRAIL] = { "trail", "mm", "trail_mm", "mechanical trail, + steering axis meets the ground ahead of the contact patch",
 		CG_AXIS, CF_TABLE | CF_TUI | CF_PLOT | CF_CONSTRAIN | CF_CMP_ALL | CF_EQUIV },
+	[CH_HUB_TRAIL] = { "hub_trail", "mm", "hub_trail_mm", "castor trail at the hub: the steering axis at the wheel centre's height, + ahead of the wheel centre",
+		CG_OFFSETS, CF_PLOT | CF_CMP_DESIGN | CF_EQUIV },
+	[CH_SPINDLE_OFFSET] = { "kp_offset", "mm", "kp_offset_mm", "kingpin offset at the wheel centre (spindle offset), + the wheel centre outboard of the steering axis",
+		CG_OFFSETS, CF_PLOT | CF_CMP_DESIGN | CF_EQUIV },
+	[CH_NORMAL_TRAIL] = { "normal_trail", "mm", "normal_trail_mm", "mechanical trail perpendicular to the steering axis (side view), + axis ahead of the contact patch",
+		CG_OFFSETS, CF_PLOT | CF_EQUIV },
 	[CH_WC_X] = { "wc_x", "mm", "wc_x_mm", "wheel-centre displacement along x of the hard-point frame",
 		CG_WHEEL, CF_TUI | CF_PLOT },
 	[CH_WC_Y] = { "wc_y", "mm", "wc_y_mm", "wheel-centre displacement along y of the hard-point frame",
@@ -96,6 +102,36 @@ static const struct charac_info info[CH_COUNT] = {
 	[CH_WHEEL_RATE] = { "wheel_rate", "N/mm", "wheel_rate_n_per_mm", "the spring's rate at the wheel: spring-rate x spring_ratio^2",
 		CG_ACCESSORY, CF_PLOT | CF_CONSTRAIN, "the spring's points S and S0 (help spring)" },
 };
+
+/* Each characteristic in words, as an axis label says it. */
+static const char *const labels[CH_COUNT] = {
+	[CH_TRAVEL] = "wheel travel", [CH_RACK] = "rack travel", [CH_CAMBER] = "camber angle",
+	[CH_TOE] = "toe angle", [CH_STEER] = "road-wheel steer angle", [CH_TRACK] = "half-track change",
+	[CH_CASTER] = "caster angle", [CH_KPI] = "kingpin inclination", [CH_SCRUB] = "scrub radius",
+	[CH_TRAIL] = "mechanical trail at the ground", [CH_HUB_TRAIL] = "castor trail at the hub",
+	[CH_SPINDLE_OFFSET] = "kingpin offset at the wheel centre",
+	[CH_NORMAL_TRAIL] = "trail perpendicular to the steering axis",
+	[CH_WC_X] = "wheel-centre movement along x", [CH_WC_Y] = "wheel-centre movement along y",
+	[CH_WC_Z] = "wheel-centre movement along z", [CH_STRUT] = "strut length",
+	[CH_STRUT_RATIO] = "strut motion ratio", [CH_WHEELBASE] = "wheelbase change",
+	[CH_THETA] = "lower-arm angle", [CH_FVIC_Y] = "front-view instant centre, y",
+	[CH_FVIC_Z] = "front-view instant centre, z", [CH_FVSA] = "front-view swing-arm length",
+	[CH_SVIC_X] = "side-view instant centre, x", [CH_SVIC_Z] = "side-view instant centre, z",
+	[CH_SVSA] = "side-view swing-arm length", [CH_RC_HEIGHT] = "roll-centre height",
+	[CH_RC_LATERAL] = "roll-centre lateral offset", [CH_ANTI_DIVE] = "anti-dive",
+	[CH_ANTI_LIFT] = "anti-lift", [CH_ARM_FVIC_Y] = "arm-plane instant centre, y",
+	[CH_ARM_FVIC_Z] = "arm-plane instant centre, z", [CH_ARM_RC_HEIGHT] = "arm-plane roll-centre height",
+	[CH_ARB_DZ] = "anti-roll bar link movement", [CH_ARB_DZ_RATIO] = "anti-roll bar motion ratio",
+	[CH_ARB_TWIST_EQ] = "anti-roll bar twist (eq. 3-28)", [CH_ARB_TWIST] = "anti-roll bar twist",
+	[CH_ARB_TWIST_RATE] = "anti-roll bar twist rate", [CH_ARB_LINK] = "drop-link lean",
+	[CH_SPRING] = "spring length", [CH_SPRING_RATIO] = "spring motion ratio",
+	[CH_WHEEL_RATE] = "wheel rate",
+};
+
+const char *charac_label(int id)
+{
+	return id >= 0 && id < CH_COUNT ? (labels[id] ? labels[id] : info[id].name) : NULL;
+}
 
 const struct charac_info *charac_info(int id)
 {
@@ -200,6 +236,29 @@ static void axis_terms(const struct rig *r, const struct pose *p, struct charac 
 	v[CH_TRAIL] = -v3_dot(d, h);
 }
 
+/* The axis's offsets from the wheel centre at its height, along and
+ * across the heading as trail and scrub are (the castor trail at the hub
+ * and the kingpin offset of Lotus and Adams), and the ground trail seen
+ * perpendicular to the axis in the wheel's side view (heading and up). */
+static void offset_terms(const struct rig *r, const struct pose *p, struct charac *out)
+{
+	const struct chain *c = &p->c;
+	double *v = out->v;
+	vec3 k = c->k, s = c->spin, h, l, d;
+	double ih = 1.0 / sqrt(s.x * s.x + s.y * s.y), t;
+
+	h = v3(s.y * ih, -s.x * ih, 0);
+	if (v3_dot(h, r->fwd) < 0)
+		h = v3_scale(h, -1);
+	l = v3(s.x * ih, s.y * ih, 0);
+	t = (c->P.z - c->A.z) / k.z;
+	d = v3_sub(c->P, v3_axpy(c->A, t, k));
+	v[CH_HUB_TRAIL] = -v3_dot(d, h);
+	v[CH_SPINDLE_OFFSET] = v3_dot(d, l);
+	t = v3_dot(k, h);
+	v[CH_NORMAL_TRAIL] = v[CH_TRAIL] * k.z / sqrt(t * t + k.z * k.z);
+}
+
 /* Instant centres, anti-dive and anti-lift, and the roll-centre lines. */
 static void velocity_terms(const struct rig *r, const struct pose *p, struct charac *out)
 {
@@ -278,6 +337,8 @@ static const struct charac_group_info groups[CG_COUNT] = {
 	[CG_POSE] = { "pose", "travel and rack", 0, NULL },
 	[CG_WHEEL] = { "wheel", "camber, toe, steer, track, wheel centre, lower arm, strut", 0, wheel_terms },
 	[CG_AXIS] = { "axis", "the steering axis: caster, kpi, scrub, trail", 0, axis_terms },
+	[CG_OFFSETS] = { "offsets", "the axis at the wheel centre: hub trail, kingpin offset; normal trail",
+	                 CM(CG_AXIS), offset_terms },
 	[CG_VELOCITY] = { "velocity", "instant centres, swing arms, anti-dive, anti-lift", 0, velocity_terms },
 	[CG_PAIR] = { "pair", "the roll centre, from both wheels", CM(CG_VELOCITY), pair_terms },
 	[CG_ACCESSORY] = { "accessory", "the anti-roll bar and the spring/damper", 0, accessory_terms },

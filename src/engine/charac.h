@@ -16,7 +16,7 @@
 
 enum charac_id {
 	CH_TRAVEL, CH_RACK, CH_CAMBER, CH_TOE, CH_STEER, CH_TRACK, CH_CASTER,
-	CH_KPI, CH_SCRUB, CH_TRAIL, CH_WC_X, CH_WC_Y, CH_WC_Z, CH_STRUT,
+	CH_KPI, CH_SCRUB, CH_TRAIL, CH_HUB_TRAIL, CH_SPINDLE_OFFSET, CH_NORMAL_TRAIL, CH_WC_X, CH_WC_Y, CH_WC_Z, CH_STRUT,
 	CH_STRUT_RATIO, CH_WHEELBASE, CH_THETA,
 	CH_FVIC_Y, CH_FVIC_Z, CH_FVSA, CH_SVIC_X, CH_SVIC_Z, CH_SVSA,
 	CH_RC_HEIGHT, CH_RC_LATERAL, CH_ANTI_DIVE, CH_ANTI_LIFT,
@@ -33,6 +33,7 @@ enum charac_group {
 	CG_POSE,      /* travel and rack: every pose has them */
 	CG_WHEEL,     /* camber, toe, steer, track, wheel centre, arm, strut */
 	CG_AXIS,      /* the steering axis: caster, kpi, scrub, trail */
+	CG_OFFSETS,   /* its offsets at the wheel centre, trail normal to it */
 	CG_VELOCITY,  /* instant centres, swing arms, anti-dive, anti-lift */
 	CG_PAIR,      /* the roll centre: this wheel's line with the other's */
 	CG_ACCESSORY, /* the anti-roll bar and the spring/damper */
@@ -112,6 +113,8 @@ int charac_has(const struct charac *c, int id);
 /* The ids whose flags include every bit of flag, in table order, into
  * ids[CH_COUNT].  Returns how many. */
 int charac_list(unsigned flag, int ids[CH_COUNT]);
+/* The characteristic in words, for axis labels: "roll-centre height". */
+const char *charac_label(int id);
 /* Find by short name or CSV column name, ignoring case; -1 if unknown. */
 int charac_find(const char *name);
 

@@ -224,6 +224,15 @@ class Model:
             head = scale(head, -1)
         v["scrub"] = dot(dd, lat)
         v["trail"] = -dot(dd, head)
+        # at the wheel centre's height: castor trail and kingpin offset
+        gh = add(q["A"], scale(k, (q["P"][2] - q["A"][2]) / k[2]))
+        dh = sub(q["P"], gh)
+        v["hub_trail"] = -dot(dh, head)
+        v["kp_offset"] = dot(dh, lat)
+        # the contact patch's distance from the axis in the wheel's side view
+        # (the plane of heading and up), by the 2-D cross product
+        a2, t2, k2 = (dot(q["A"], head), q["A"][2]), (dot(T, head), T[2]), (dot(k, head), k[2])
+        v["normal_trail"] = -((t2[0] - a2[0]) * k2[1] - (t2[1] - a2[1]) * k2[0]) / math.hypot(*k2)
         dp = sub(q["P"], p["P"])
         v["wc_x"], v["wc_y"], v["wc_z"] = dp
         v["wheelbase"] = dot(dp, fwd)

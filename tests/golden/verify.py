@@ -217,7 +217,8 @@ def check_table(d, data, where):
 
 
 CSV_HEAD = ["travel_mm", "rack_mm", "camber_deg", "toe_deg", "steer_deg", "track_mm",
-            "caster_deg", "kpi_deg", "scrub_mm", "trail_mm", "wc_x_mm", "wc_y_mm",
+            "caster_deg", "kpi_deg", "scrub_mm", "trail_mm", "hub_trail_mm",
+            "kp_offset_mm", "normal_trail_mm", "wc_x_mm", "wc_y_mm",
             "wc_z_mm", "strut_mm", "strut_ratio", "wheelbase_mm", "arm_deg",
             "fvic_y_mm", "fvic_z_mm", "fvsa_mm", "svic_x_mm", "svic_z_mm", "svsa_mm",
             "rc_height_mm", "rc_lateral_mm", "anti_dive_pct", "anti_lift_pct",
