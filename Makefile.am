@@ -25,11 +25,12 @@ libengine_a_CFLAGS = $(AM_CFLAGS) -fno-math-errno -fno-trapping-math
 libengine_a_SOURCES = \
 	src/engine/arb.c src/engine/arb.h src/engine/arm-solve.c src/engine/arm.c src/engine/arm.h \
 	src/engine/axle.c src/engine/axle.h src/engine/charac.c src/engine/charac.h \
-	src/engine/column.c src/engine/column.h src/engine/cost.c src/engine/cost.h \
+	src/engine/column.c src/engine/column.h src/engine/cost.c src/engine/cost.h src/engine/dense.h \
 	src/engine/design.c src/engine/design.h src/engine/distance.c src/engine/distance.h src/engine/engine.h src/engine/equiv.c \
 	src/engine/equiv.h src/engine/evaluate.c src/engine/evaluate.h src/engine/geom.c \
 	src/engine/geom.h src/engine/joint.c src/engine/joint.h src/engine/kind-list.h src/engine/kind-macpherson.c \
 	src/engine/kind-wishbone.c src/engine/kind.c src/engine/kind.h src/engine/lookup.c \
+	src/engine/loads-axle.c src/engine/loads-case.c src/engine/loads-metric.c src/engine/loads.c src/engine/loads.h \
 	src/engine/lookup.h src/engine/metric.c src/engine/metric.h src/engine/mount.c \
 	src/engine/mount.h src/engine/problem.c src/engine/problem.h src/engine/rig.h \
 	src/engine/ride.c src/engine/ride.h \
@@ -148,7 +149,7 @@ EXTRA_DIST = bootstrap presets/embed.sh README.md HACKING NEWS LICENSE .ci/run d
 # drive the program.  A new unit test is a file and a word in check_PROGRAMS.
 check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost \
 	tests/unit/test-design-data tests/unit/test-distance tests/unit/test-dynamics tests/unit/test-equiv \
-	tests/unit/test-help tests/unit/test-joint tests/unit/test-mask tests/unit/test-metric tests/unit/test-optim \
+	tests/unit/test-help tests/unit/test-joint tests/unit/test-loads tests/unit/test-mask tests/unit/test-metric tests/unit/test-optim \
 	tests/unit/test-ratio tests/unit/test-reader tests/unit/test-roundtrip tests/unit/test-sanity \
 	tests/unit/test-ride tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
 	tests/unit/test-trust tests/unit/test-vehicle

@@ -44,18 +44,22 @@ int cmd_metrics(struct session *s, int argc, char **argv)
 	metric_set want;
 	double m[MT_COUNT];
 	const char *why;
+	int w = 14;
 
 	if (arg_metrics(s, argc - 1, argv + 1, &want) < 0)
 		return -1;
 	metric_eval(&s->d, want, m, &why);
+	for (int i = 0; i < MT_COUNT; i++) /* the names' column: 14, or the longest asked for */
+		if ((want & METRIC_BIT(i)) && (int)strlen(metric_info(i)->name) > w)
+			w = (int)strlen(metric_info(i)->name);
 	for (int i = 0; i < MT_COUNT; i++) {
 		const struct metric_info *in = metric_info(i);
 		if (!(want & METRIC_BIT(i)))
 			continue;
 		if (isnan(m[i]))
-			session_out(s, "  %-14s %14s %-6s %s\n", in->name, "-", in->unit, in->summary);
+			session_out(s, "  %-*s %14s %-6s %s\n", w, in->name, "-", in->unit, in->summary);
 		else
-			session_out(s, "  %-14s %14.6g %-6s %s\n", in->name, m[i], in->unit, in->summary);
+			session_out(s, "  %-*s %14.6g %-6s %s\n", w, in->name, m[i], in->unit, in->summary);
 	}
 	if (why)
 		session_out(s, "  (-: cannot be computed: %s)\n", why);

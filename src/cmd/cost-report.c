@@ -44,20 +44,36 @@ void cost_print_shares(struct session *s, const struct cost_result *r, const str
 		             "(see 'weight', or optimize minimize METRIC)", name[top], 100 * part[top] / r->total);
 }
 
+/* The loads' metrics join the report when the run was about them: the
+ * objective or a constraint is one. */
+static metric_set loads_asked(const struct design *d, int mark)
+{
+	metric_set m = mark >= 0 && mark < MT_COUNT ? METRIC_BIT(mark) : 0;
+
+	for (int i = 0; i < d->prob.ncons; i++) {
+		const struct operand *o[2] = { &d->prob.cons[i].lhs, &d->prob.cons[i].rhs };
+		for (int k = 0; k < 2; k++)
+			if (o[k]->kind == OPD_METRIC)
+				m |= METRIC_BIT(o[k]->metric);
+	}
+	return m & METRIC_LOADS ? METRIC_LOADS : 0;
+}
+
 void metrics_print_change(struct session *s, const struct design *before, const struct design *after,
                           int mark)
 {
 	double a[MT_COUNT], b[MT_COUNT];
+	metric_set want = METRIC_ALL | METRIC_ACCESSORY | loads_asked(after, mark);
 
 	for (int i = 0; i < MT_COUNT; i++)
 		a[i] = b[i] = NAN;
-	metric_eval(before, METRIC_ALL | METRIC_ACCESSORY, a, NULL);
-	metric_eval(after, METRIC_ALL | METRIC_ACCESSORY, b, NULL);
+	metric_eval(before, want, a, NULL);
+	metric_eval(after, want, b, NULL);
 	session_out(s, "%-15s %-6s %12s %12s %12s\n", "metric", "unit", "before", "after", "change");
 	for (int i = 0; i < MT_COUNT; i++) {
 		const struct metric_info *m = metric_info(i);
-		if ((METRIC_BIT(i) & METRIC_ACCESSORY) && isnan(a[i]) && isnan(b[i]))
-			continue; /* the design has no such accessory */
+		if (!(METRIC_BIT(i) & want) || ((METRIC_BIT(i) & ~METRIC_ALL) && isnan(a[i]) && isnan(b[i])))
+			continue; /* not asked for, or the design has no such accessory */
 		session_out(s, "%-15s %-6s %12.6g %12.6g %+12.6g%s\n", m->name, m->unit, a[i], b[i], b[i] - a[i],
 		            i == mark ? "  (the objective)" : "");
 	}

@@ -122,6 +122,30 @@ int arb_link_at(const struct rig *r, const struct chain *c, vec3 *L, vec3 *L0, m
 	return 1;
 }
 
+int arb_link_rate(const struct rig *r, const struct chain *c, struct arb_link *out)
+{
+	const struct geom *g = &r->g;
+	double abc[3], co, si, den;
+	struct lever lv;
+	vec3 dn, link;
+
+	if (!geom_has(g, PT_L) || !lever_setup(g, r->fwd, &lv) ||
+	    !mount_point(r, c, g->arb_carrier, g->pt[PT_L], &out->L, &out->dL))
+		return 0;
+	lever_coeffs(&lv, out->L, abc);
+	if (!solve_cos_sin(abc[0], abc[1], abc[2], lv.sig, &co, &si))
+		return 0;
+	out->L0 = v3_add(v3_add(v3_add(lv.K, lv.par), v3_scale(lv.perp, co)), v3_scale(lv.b, si));
+	dn = v3_sub(v3_scale(lv.b, co), v3_scale(lv.perp, si)); /* dL0 per radian, a x (L0 - K) */
+	link = v3_sub(out->L, out->L0);
+	den = v3_dot(link, dn);
+	if (!(fabs(den) > 1e-9 * v3_norm(link) * v3_norm(dn)))
+		return 0; /* the link is dead on the lever */
+	out->dtheta = v3_dot(link, out->dL) / den;
+	out->lever = v3_dot(dn, link) / v3_norm(link);
+	return 1;
+}
+
 void arb_at_design(const struct rig *r, const struct arb_wheel *w, struct arb_roll *out)
 {
 	arb_roll_terms(r, w, w, 0, fabs(r->T0.y - r->veh.centre_y), out);

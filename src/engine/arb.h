@@ -46,6 +46,18 @@ void arb_wheel(const struct rig *r, const struct chain *c, struct arb_wheel *out
  * lever there. */
 int arb_link_at(const struct rig *r, const struct chain *c, vec3 *L, vec3 *L0, mat3 *lever);
 
+/* The exact lever and link at chain c, for the loads (loads.h): the
+ * link's ends L and L0, its carrier's point L moving dL per mm of travel,
+ * the lever's turn per mm of travel (rad/mm, + raising its end) and the
+ * bar's torque about its axis per N of link tension (N.mm, + raising the
+ * lever's end).  Returns 0 when the design has no exact lever and link
+ * (L, L0, K), or the link cannot reach the lever here. */
+struct arb_link {
+	vec3 L, L0, dL;
+	double dtheta, lever;
+};
+int arb_link_rate(const struct rig *r, const struct chain *c, struct arb_link *out);
+
 /* The bar over a body roll (roll.h): the left and the right wheel's
  * bar at roll phi (deg), half the
  * contact-patch distance half_w (mm, eq. 3-27), for the bar of rig r (the

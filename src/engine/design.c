@@ -16,4 +16,5 @@ void design_init(struct design *d)
 	cost_spec_init(&d->cost);
 	problem_init(&d->prob);
 	column_spec_init(&d->column);
+	loads_spec_init(&d->loads);
 }

@@ -10,6 +10,7 @@
 #include "cost.h"
 #include "problem.h"
 #include "geom.h"
+#include "loads.h"
 #include "steer.h"
 #include "sweep.h"
 #include "topo.h"
@@ -27,6 +28,7 @@ struct design {
 	struct column_spec column; /* steering-column dynamics (thesis 4.2.1) */
 	struct topo_store topo;    /* the other topologies' own points (topo.h) */
 	struct equiv_spec equiv;   /* the free choices of building one (equiv.h) */
+	struct load_spec loads;    /* the load cases' settings and the user's cases (loads.h) */
 };
 
 void design_init(struct design *d);

@@ -5,7 +5,7 @@
  * The engine is plain C over plain structs: geometry and its topologies
  * (kinds), the pose solve and its velocity state, the characteristics,
  * sweeps, the axle and its steering, body roll, the equivalent topology,
- * the accessories, the cost, the optimizer's problem and its evaluation,
+ * the accessories, the static loads, the cost, the optimizer's problem and its evaluation,
  * the metrics and studies, the steering-column model and the plausibility
  * checks.  It does no I/O, never prints and links no foreign library.
  * Files inside the engine include the headers they need by name; files
@@ -35,6 +35,7 @@
 #include "arb.h"
 #include "spring.h"
 #include "joint.h"
+#include "loads.h"
 #include "design.h"
 #include "cost.h"
 #include "problem.h"

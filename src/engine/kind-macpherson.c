@@ -7,6 +7,7 @@
  * fixes (solve.c).  No I/O. */
 #include "arm.h"
 #include "equiv.h"
+#include "loads.h"
 
 #include <stddef.h>
 
@@ -86,6 +87,42 @@ static double mac_residual(const struct rig *r, const struct chain *c)
 	return v3_norm(v3_cross(v3_sub(r->g.pt[PT_C0], c->C), u));
 }
 
+/* The strut rod (loads.h): spherical at C0, sliding and turning in the
+ * tube; with no axial force of its own (the damper at rest) it can put on
+ * the upright only a force across the strut axis, through C0.  The
+ * coaxial spring, when S and S0 are not given, pulls the upright along
+ * the axis towards C0 (tension +). */
+static void mac_upper_loads(const struct rig *r, const struct chain *c, struct load_upper *u)
+{
+	vec3 ax = m3_apply(c->M, r->u.mac.u), e1 = perp(ax);
+
+	u->dir[0] = e1;
+	u->dir[1] = v3_cross(ax, e1);
+	u->at[0] = u->at[1] = r->g.pt[PT_C0];
+	u->has_spring = 1;
+	u->spring_at = c->C;
+	u->spring_dir = ax;
+	u->strut = 1;
+}
+
+/* The rod's force on the upright, its bending at the guide C (the
+ * prismatic joint, thesis 3.4), and the top mount: the rod's force on the
+ * body, and the coaxial spring's. */
+static void mac_upper_result(const struct rig *r, const struct chain *c, const struct load_upper *u,
+                             const double x[2], double spring, int own_spring, struct loads *out)
+{
+	vec3 rod = v3_add(v3_scale(u->dir[0], x[0]), v3_scale(u->dir[1], x[1]));
+	vec3 top = v3_scale(rod, -1);
+
+	(void)r;
+	if (own_spring)
+		top = v3_axpy(top, -spring, u->spring_dir);
+	out->side = rod;
+	out->side_load = v3_norm(rod);
+	out->bending = out->side_load * c->strut / 1000.0;
+	out->joint[LJ_C0] = top;
+}
+
 static const char *mac_check(const struct geom *g)
 {
 	const char *why = arm_check(g);
@@ -157,5 +194,7 @@ const struct kind kind_macpherson = {
 	.strut_rate = mac_strut_rate,
 	.residual = mac_residual,
 	.joints = (1u << JT_A) | (1u << JT_B) | (1u << JT_B0) | (1u << JT_C0),
+	.upper_loads = mac_upper_loads,
+	.upper_result = mac_upper_result,
 	.equiv = mac_equiv,
 };

@@ -6,6 +6,7 @@
  * The upright then turns about A-C until the tie rod closes (solve.c). */
 #include "arm.h"
 #include "equiv.h"
+#include "loads.h"
 
 #include <stddef.h>
 
@@ -110,6 +111,47 @@ static void dw_upper_plane(const struct rig *r, const struct chain *c, vec3 *n, 
 	*q = c->C;
 }
 
+/* The upper arm (loads.h): its two legs C-F and C-G, or, on a single
+ * axis (through C0 along the rig's n), the two forces in the plane of C
+ * and the axis, along the axis and along the arm's radius to C. */
+static void dw_upper_loads(const struct rig *r, const struct chain *c, struct load_upper *u)
+{
+	const struct rig_dw *w = &r->u.dw;
+
+	if (geom_has(&r->g, PT_F)) {
+		u->dir[0] = v3_unit(v3_sub(r->g.pt[PT_F], c->C));
+		u->dir[1] = v3_unit(v3_sub(r->g.pt[PT_G], c->C));
+	} else {
+		u->dir[0] = w->n;
+		u->dir[1] = v3_unit(v3_sub(c->C, w->Cc));
+	}
+	u->at[0] = u->at[1] = c->C;
+	u->has_spring = 0;
+	u->strut = 0;
+}
+
+/* The legs' axial forces and the pickups F and G, or the single axis's
+ * force and moment about C0. */
+static void dw_upper_result(const struct rig *r, const struct chain *c, const struct load_upper *u,
+                            const double x[2], double spring, int own_spring, struct loads *out)
+{
+	vec3 onc = v3_add(v3_scale(u->dir[0], x[0]), v3_scale(u->dir[1], x[1]));
+	vec3 arm = v3_scale(onc, -1); /* the upright on the arm */
+
+	(void)spring;
+	(void)own_spring;
+	out->joint[LJ_C] = arm;
+	if (geom_has(&r->g, PT_F)) {
+		out->member[LM_LEG_CF] = x[0];
+		out->member[LM_LEG_CG] = x[1];
+		out->joint[LJ_F] = v3_scale(u->dir[0], -x[0]);
+		out->joint[LJ_G] = v3_scale(u->dir[1], -x[1]);
+		return;
+	}
+	out->joint[LJ_UPPER] = arm;
+	out->upper_moment = v3_scale(v3_cross(v3_sub(c->C, r->g.pt[PT_C0]), arm), 1e-3);
+}
+
 static const char *dw_check(const struct geom *g)
 {
 	const char *why;
@@ -208,5 +250,7 @@ const struct kind kind_wishbone = {
 	.upright = dw_upright,
 	.rows = dw_rows,
 	.residual = dw_residual,
+	.upper_loads = dw_upper_loads,
+	.upper_result = dw_upper_result,
 	.equiv = dw_equiv,
 };

@@ -12,6 +12,8 @@
 #include "rig.h"
 
 struct equiv_ctx;
+struct load_upper;
+struct loads;
 
 struct kind {
 	const char *name;              /* "macpherson": type, save files, help topic */
@@ -58,6 +60,15 @@ struct kind {
 	 * angle turns about. */
 	unsigned joints;
 	void (*upper_axis)(const struct rig *r, vec3 *o, vec3 *n);
+
+	/* The loads (loads.h): the upper link's two unit forces on the
+	 * upright at pose c, and its own spring line if it has one; then
+	 * the upper link's members and joints (and a strut's side load)
+	 * from the sizes x of those two forces and the spring's force,
+	 * into out. */
+	void (*upper_loads)(const struct rig *r, const struct chain *c, struct load_upper *u);
+	void (*upper_result)(const struct rig *r, const struct chain *c, const struct load_upper *u,
+	                     const double x[2], double spring, int own_spring, struct loads *out);
 
 	/* Place this kind's own points in dst (which has the shared ones) so
 	 * that its design has the velocity state and steering axis of x

@@ -70,6 +70,16 @@ static const struct metric_info info[MT_COUNT] = {
 		"spring/damper motion ratio at design (points S, S0; help spring)", MN_DESIGN, CH_SPRING_RATIO, MH_DESIGN },
 	[MT_WHEEL_RATE] = { "wheel-rate", "N/mm", "wheel_rate_n_per_mm",
 		"the spring's rate at the wheel at design, spring-rate x spring-ratio^2", MN_DESIGN, CH_WHEEL_RATE, MH_DESIGN },
+	[MT_SIDE_LOAD] = { "strut-side-load", "N", "strut_side_load_n",
+		"the strut rod's side load at design under the static case (help loads)", MN_DESIGN, CH_TRAVEL, MH_CODE },
+	[MT_SIDE_OFFSET] = { "side-load-offset", "mm", "side_load_offset_mm",
+		"the shift of the spring's line that cancels the static side load", MN_DESIGN, CH_TRAVEL, MH_CODE },
+	[MT_MAX_JOINT] = { "max-joint-load", "N", "max_joint_load_n",
+		"the largest ball-joint force (A, B, C) at design over every load case", MN_DESIGN, CH_TRAVEL, MH_CODE },
+	[MT_MAX_MEMBER] = { "max-member-force", "N", "max_member_force_n",
+		"the largest |axial force| of a member at design over every load case", MN_DESIGN, CH_TRAVEL, MH_CODE },
+	[MT_JACKING] = { "jacking", "N", "jacking_n",
+		"both wheels' jacking force at design, cornering (corner-outer), + lifts", MN_DESIGN, CH_TRAVEL, MH_CODE },
 };
 
 const struct metric_info *metric_info(int id)
@@ -148,7 +158,7 @@ static void accessories(struct ctx *x, const struct charac *ch)
 	x->out[MT_SPRING_RATIO] = ch->v[CH_SPRING_RATIO];
 	x->out[MT_WHEEL_RATE] = ch->v[CH_WHEEL_RATE];
 	if (!x->why && (x->want & METRIC_ACCESSORY))
-		for (int i = MT_ARB_DZ_RATIO; i < MT_COUNT; i++)
+		for (int i = MT_ARB_DZ_RATIO; i <= MT_WHEEL_RATE; i++)
 			if ((x->want & METRIC_BIT(i)) && isnan(x->out[i])) {
 				x->why = i < MT_SPRING_RATIO ? "the anti-roll bar's points do not define it (help arb)"
 				                             : "the design has no spring/damper (points S and S0)";
@@ -170,6 +180,22 @@ static void roll_metrics(struct ctx *x)
 	x->out[MT_ROLL_STEER] = roll_side_sign(w) * steer[w];
 }
 
+/* The loads' (loads.h), only when asked for: they solve every case. */
+static void loads_terms(struct ctx *x)
+{
+	struct load_metrics m;
+
+	loads_metrics(x->d, x->r, &m);
+	x->out[MT_SIDE_LOAD] = m.side;
+	x->out[MT_SIDE_OFFSET] = m.offset;
+	x->out[MT_MAX_JOINT] = m.joint;
+	x->out[MT_MAX_MEMBER] = m.member;
+	x->out[MT_JACKING] = m.jacking;
+	for (int i = MT_SIDE_LOAD; !x->why && i < MT_COUNT; i++)
+		if ((x->want & METRIC_BIT(i)) && isnan(x->out[i]))
+			x->why = m.why ? m.why : "the loads cannot be solved at design";
+}
+
 static void design_pose(struct ctx *x, struct charac *ch)
 {
 	charac_mask want = groups_for(x->want, MN_DESIGN);
@@ -182,6 +208,8 @@ static void design_pose(struct ctx *x, struct charac *ch)
 		return;
 	}
 	charac_compute(x->r, &p, want, ch);
+	if (x->want & METRIC_LOADS)
+		loads_terms(x);
 	x->out[MT_CAMBER_GAIN] = vel_camber_rate(&p.c);
 	for (int i = 0; i < MT_COUNT; i++)
 		if (info[i].how == MH_DESIGN && (x->want & METRIC_BIT(i)))

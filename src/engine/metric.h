@@ -20,6 +20,7 @@ enum metric_id {
 	MT_ACKERMANN, MT_STEER_ERROR, MT_COST,
 	MT_ARB_DZ_RATIO, MT_ARB_DTWIST, MT_ARB_RATIO_EQ, MT_ARB_RATIO, MT_ARB_ROLL_K_EQ, MT_ARB_ROLL_K,
 	MT_SPRING_RATIO, MT_WHEEL_RATE,
+	MT_SIDE_LOAD, MT_SIDE_OFFSET, MT_MAX_JOINT, MT_MAX_MEMBER, MT_JACKING,
 	MT_COUNT
 };
 
@@ -53,12 +54,13 @@ struct metric_info {
 /* A set of metrics: bit i is metric i. */
 typedef unsigned long metric_set;
 #define METRIC_BIT(id) (1ul << (id))
-/* The accessories' metrics (anti-roll bar, spring/damper): defined only
- * for a design with their points, so asked for by name, and not in
- * METRIC_ALL, the set every design has (`metrics`, `all`, the studies'
- * default). */
-#define METRIC_ACCESSORY (((1ul << MT_COUNT) - 1) & ~((1ul << MT_ARB_DZ_RATIO) - 1))
-#define METRIC_ALL (((1ul << MT_COUNT) - 1) & ~METRIC_ACCESSORY)
+/* The accessories' metrics (anti-roll bar, spring/damper) and the
+ * loads': defined only for a design with their points (a wishbone's loads
+ * need its spring), so asked for by name, and not in METRIC_ALL, the set
+ * every design has (`metrics`, `all`, the studies' default). */
+#define METRIC_LOADS (((1ul << MT_COUNT) - 1) & ~((1ul << MT_SIDE_LOAD) - 1))
+#define METRIC_ACCESSORY (((1ul << MT_SIDE_LOAD) - 1) & ~((1ul << MT_ARB_DZ_RATIO) - 1))
+#define METRIC_ALL (((1ul << MT_COUNT) - 1) & ~METRIC_ACCESSORY & ~METRIC_LOADS)
 
 const struct metric_info *metric_info(int id); /* NULL if out of range */
 /* By name, CSV column or alias, ignoring case; -1 if unknown. */

@@ -16,6 +16,7 @@ void vehicle_init(struct vehicle *v)
 	v->front_driven = 1;
 	v->spring_rate = 25.0; /* typical placeholders (help spring, help arb) */
 	v->arb_rate = 30.0;
+	v->mass = 1400.0; /* a placeholder mid-size car (help loads) */
 }
 
 double vehicle_track(const struct vehicle *v, const struct geom *g)

@@ -1,5 +1,5 @@
 /* vehicle.h - the car around the axle: track, centre plane, wheelbase,
- * turning circle, centre of mass and the brake and drive layout.
+ * turning circle, mass and its centre, and the brake and drive layout.
  *
  * Held once in the design (struct design's veh), beside the geometry;
  * the solver's rig, the axle and steering take it explicitly.  Geometry
@@ -21,6 +21,7 @@ struct vehicle {
 	int front_driven;    /* 1: the front axle is driven */
 	double spring_rate;  /* spring/damper's spring rate, N/mm (spring.h) */
 	double arb_rate;     /* anti-roll bar's torsional rate, N.m per deg of twist (arb.h) */
+	double mass;         /* the car's mass, kg (the load cases, loads.h) */
 };
 
 void vehicle_init(struct vehicle *v);   /* the defaults of a new design */
