@@ -55,7 +55,7 @@ libcmd_a_CFLAGS = $(AM_CFLAGS)
 libcmd_a_SOURCES = \
 	src/cmd/append.c src/cmd/append.h src/cmd/cmd-analysis.c src/cmd/cmd-args.c src/cmd/cmd-check.c src/cmd/cmd-check.h \
 	src/cmd/cmd-cost.c src/cmd/cmd-design.c src/cmd/cmd-dynamics.c src/cmd/cmd-file.c \
-	src/cmd/cmd-metric.c src/cmd/cmd-optim.c src/cmd/cmd-plot-req.c src/cmd/cmd-plot-req.h \
+	src/cmd/cmd-loads.c src/cmd/cmd-metric.c src/cmd/cmd-optim.c src/cmd/cmd-plot-req.c src/cmd/cmd-plot-req.h \
 	src/cmd/cmd-import.c src/cmd/cmd-plot.c src/cmd/cmd-session.c src/cmd/cmd-show.c \
 	src/cmd/cmd-steer.c src/cmd/cmd-study.c src/cmd/cmd-study.h src/cmd/cmd-table.c \
 	src/cmd/cmd-topo-optim.c src/cmd/cmd-topo.c src/cmd/cmd-topo.h src/cmd/cmd-tui.c \
@@ -66,11 +66,11 @@ libcmd_a_SOURCES = \
 	src/cmd/import-table.c src/cmd/import-util.c \
 	src/cmd/loop.c src/cmd/loop.h src/cmd/number.c src/cmd/number.h src/cmd/param-accessory.c \
 	src/cmd/optim-explain.c src/cmd/optim-explain.h \
-	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c src/cmd/param-pack.c \
+	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c src/cmd/param-loads.c src/cmd/param-pack.c \
 	src/cmd/param-registry.c src/cmd/param.c src/cmd/param.h src/cmd/plot-figure.c \
 	src/cmd/plot-figure.h src/cmd/plot-send.c src/cmd/plot-send.h src/cmd/plot.c \
 	src/cmd/plot.h src/cmd/points-csv.h src/cmd/preset.c src/cmd/preset.h src/cmd/recover.c src/cmd/recover.h \
-	src/cmd/report-roll.c src/cmd/report-steer.c src/cmd/report.c src/cmd/report.h \
+	src/cmd/report-loads.c src/cmd/report-roll.c src/cmd/report-steer.c src/cmd/report.c src/cmd/report.h \
 	src/cmd/save.c src/cmd/save.h src/cmd/script.c src/cmd/script.h src/cmd/serial.c \
 	src/cmd/serial.h src/cmd/session.c src/cmd/session.h src/cmd/statefile.c \
 	src/cmd/statefile.h src/cmd/strbuf.c src/cmd/strbuf.h src/cmd/study-plot.c \

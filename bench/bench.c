@@ -77,6 +77,78 @@ static void bench_preset(const char *name)
 	session_free(&s);
 }
 
+/* ns per pose of fn over a travel sweep of rig r at rack 0, best of
+ * five rounds of 0.2 s. */
+struct loads_run {
+	const struct rig *r;
+	const struct design *d;
+	int cases;          /* 0: the pose alone; else this many cases' loads */
+	double sink;
+};
+
+static void loads_sweep(struct loads_run *x)
+{
+	struct solve_warm w = { 0 };
+	for (int i = -80; i <= 80; i++) {
+		struct load_pose lp;
+		struct load_pair pair;
+		struct load_axle ax;
+		if (!x->cases) {
+			solve_pose(x->r, i, 0, &w, &lp.p);
+			x->sink += lp.p.c.theta;
+			continue;
+		}
+		loads_pose(x->r, i, 0, &w, &lp);
+		for (int k = 0; k < x->cases; k++) {
+			loads_case_pair(&x->d->loads, &x->d->veh, &x->d->g, k, &pair);
+			loads_axle(&lp.fm, lp.mir, &pair, 8, &ax);
+			x->sink += ax.wheel[0].member[LM_SPRING];
+		}
+	}
+}
+
+static double ns_per_pose(struct loads_run *x)
+{
+	double best = 1e30;
+	for (int round = 0; round < 5; round++) {
+		double t0 = now(), dt;
+		long reps = 0;
+		do {
+			loads_sweep(x);
+			reps++;
+			dt = now() - t0;
+		} while (dt < 0.2);
+		if (dt / (double)(reps * 161) < best)
+			best = dt / (double)(reps * 161);
+	}
+	return best * 1e9;
+}
+
+/* The loads on top of the pose: the frame (members, factors, the per-N
+ * responses) and one case on both wheels; and each case after it. */
+static void bench_loads(const char *name)
+{
+	struct session s;
+	struct loads_run x = { 0 };
+	double pose, one, all;
+
+	session_init(&s);
+	s.sink.out = s.sink.err = quiet;
+	script_run_text(&s, preset_find(name)->text, name);
+	if (s.d.g.kind == GEOM_WISHBONE)
+		script_run_text(&s, "point S 20 -150 -175; point S0 20 -190 250", "bench");
+	x.r = session_rig(&s);
+	x.d = &s.d;
+	pose = ns_per_pose(&x);
+	x.cases = 1;
+	one = ns_per_pose(&x);
+	x.cases = LOAD_STANDARD;
+	all = ns_per_pose(&x);
+	printf("%-18s %-10s loads: pose %5.0f ns; + frame and one case %5.0f ns; + each further case %4.0f ns\n",
+	       name, kind_name(x.r->g.kind), pose, one - pose, (all - one) / (LOAD_STANDARD - 1));
+	session_free(&s);
+}
+
 static void bench_study(const char *name)
 {
 	struct session s;
@@ -191,6 +263,9 @@ int main(void)
 	bench_preset("sports");
 	bench_preset("suv");
 	bench_preset("suv-optimized");
+	printf("static loads at one pose, on top of its solve (target: about 1 us, issue 25):\n");
+	bench_loads("peugeot405");
+	bench_loads("suv");
 	printf("case studies (target: each converges in under 1 s):\n");
 	bench_study("family-step1");
 	bench_study("family-step2");

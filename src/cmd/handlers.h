@@ -21,6 +21,8 @@ HANDLER(diff);
 HANDLER(compare);
 HANDLER(solve);
 HANDLER(sweep);
+HANDLER(loads);
+HANDLER(case);
 HANDLER(export);
 HANDLER(import);
 HANDLER(target);

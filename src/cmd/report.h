@@ -49,4 +49,12 @@ void report_roll_csv(const struct roll_pose *rows, size_t n, struct strbuf *b);
 /* Statics of the design pose, the mechanism and its links. */
 int report_statics(struct session *s);
 
+/* The load cases (case): every one, or case id alone (id >= 0). */
+void report_cases(struct session *s, const struct design *d, int id);
+/* The loads at the pose of lp (loads.h): one case in full, or a table of
+ * the cases ids[0..n). */
+void report_loads_case(struct session *s, const struct design *d, const struct load_pose *lp, int id);
+void report_loads_table(struct session *s, const struct design *d, const struct load_pose *lp,
+                        const int *ids, int n);
+
 #endif

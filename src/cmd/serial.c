@@ -2,8 +2,8 @@
  * rebuild it.
  *
  * The one place that knows what a design file holds: the topology, every
- * registered setting (param-registry.c), the hard points, then the cost
- * and the optimizer's problem.  Writing the bytes to a file is save.c's. */
+ * registered setting (param-registry.c), the hard points, the user's load
+ * cases, then the cost and the optimizer's problem.  Writing the bytes to a file is save.c's. */
 #include "serial.h"
 
 #include "engine.h"
@@ -97,6 +97,22 @@ static void write_problem(const struct design *d, struct strbuf *b)
 	}
 }
 
+void design_write_case(const struct load_case *c, struct strbuf *b)
+{
+	sb_printf(b, "case %s ", c->name);
+	sb_num(b, c->w.fx);
+	sb_add(b, " ");
+	sb_num(b, c->w.fy);
+	sb_add(b, " ");
+	sb_num(b, c->w.fz);
+	if (c->w.mz != 0) {
+		sb_add(b, " mz ");
+		sb_num(b, c->w.mz);
+	}
+	if (c->w.at == LOAD_AT_CENTRE)
+		sb_add(b, " at wheel-centre");
+}
+
 /* One point line; kind: the topology it is kept for, or NULL (active). */
 static void write_point(int i, vec3 v, const char *kind, struct strbuf *b)
 {
@@ -135,5 +151,9 @@ void design_write(const struct design *d, struct strbuf *b)
 		if (geom_has(&d->g, i))
 			write_point(i, d->g.pt[i], NULL, b);
 	write_kept(&d->topo, b);
+	for (int i = 0; i < d->loads.n; i++) {
+		design_write_case(&d->loads.user[i], b);
+		sb_add(b, "\n");
+	}
 	write_problem(d, b);
 }

@@ -18,5 +18,6 @@ void design_write_desired(int k, const struct desired *w, struct strbuf *b);
 void design_write_constraint(const struct constraint *c, struct strbuf *b);
 /* One operand of a constraint as typed: a number, a static, a metric, POINT.c. */
 void design_write_operand(const struct operand *o, struct strbuf *b);
+void design_write_case(const struct load_case *c, struct strbuf *b);
 
 #endif

@@ -78,6 +78,8 @@ def expect_unsolvable(d, travel, rack, what):
 # --- block parsers -------------------------------------------------------
 
 POSE = re.compile(r"pose at travel (\S+) mm, rack (\S+) mm: (.*)")
+LOADS_FULL = re.compile(r"loads under (\S+) at travel (\S+) mm, rack (\S+) mm")
+LOADS_TABLE = re.compile(r"loads at travel (\S+) mm, rack (\S+) mm")
 TABLE_COLS = ["travel", "rack", "camber", "toe", "steer", "track", "caster",
               "kpi", "scrub", "trail", "strut"]
 
@@ -132,6 +134,27 @@ def blocks(lines):
                 rows.append(lines[i].split(","))
                 i += 1
             yield "csv", (head, rows)
+            continue
+        m = LOADS_FULL.match(line)
+        if m:
+            j = i + 1
+            while j < len(lines) and not lines[j].startswith("loads "):
+                j += 1
+            yield "loads", (m.group(1), float(m.group(2)), float(m.group(3)), lines[i:j])
+            i = j
+            continue
+        m = LOADS_TABLE.match(line)
+        if m:
+            j, blks = i + 2, []
+            while j < len(lines) and lines[j].startswith("   ") and not lines[j].startswith("loads"):
+                names, rows, j = lines[j].split(), [], j + 1
+                while j < len(lines) and lines[j].startswith("  ") and not lines[j].startswith("   "):
+                    parts = re.split(r"\s{2,}", lines[j].strip())
+                    rows.append((parts[0], parts[1:]))
+                    j += 1
+                blks.append((names, rows))
+            yield "loads-table", (float(m.group(1)), float(m.group(2)), blks)
+            i = j
             continue
         if line.startswith("grid sweep:"):
             yield "grid", line
@@ -301,6 +324,224 @@ def check_all_grid_poses(d, spec, where):
                 fail("%s: the model cannot solve %g %g of the grid" % (where, travel, rack))
 
 
+# --- the static loads: the upright's equilibrium, solved here --------------
+
+G = 9.80665
+VEHICLE_DEFAULTS = {"mass": 1400.0, "rear-cg": 1250.0, "wheelbase": 2500.0, "cg-height": 550.0,
+                    "brake-front": 0.7, "load-bump": 3.0, "load-brake": 1.0, "load-drive": 0.5,
+                    "load-corner": 1.0, "load-combined": 0.7, "load-impact-x": 2.0,
+                    "load-impact-z": 3.0}
+
+
+def vset(d, name):
+    return float(d.settings.get(name, VEHICLE_DEFAULTS.get(name, 0.0)))
+
+
+def standard_case(d, name):
+    """(this wheel, other wheel): (fx, fy, fz, mz, at) by help case's formulas."""
+    m, L, h = vset(d, "mass"), vset(d, "wheelbase"), vset(d, "cg-height")
+    w0 = 0.5 * m * G * vset(d, "rear-cg") / L
+    mf = m * vset(d, "rear-cg") / L
+    inward = -1 if d.side == "left" else 1            # ISO y of this wheel's inward
+    driven = d.settings.get("front-driven", "on") == "on"
+
+    def rest(fz): return [0.0, 0.0, max(fz, 0.0), 0.0, "contact"]
+
+    def braked(a):
+        w = rest(w0 + 0.5 * m * G * a * h / L)
+        w[0] = -0.5 * vset(d, "brake-front") * m * G * a
+        return w
+
+    def turn(a, outer, brake):
+        mod, oth = (braked(a), braked(a)) if brake else (rest(w0), rest(w0))
+        dw = mf * G * a * h / d.track_value()
+        sign, way = (1, inward) if outer else (-1, -inward)
+        mod[2] = max(mod[2] + sign * dw, 0.0)
+        oth[2] = max(oth[2] - sign * dw, 0.0)
+        mod[1], oth[1] = way * a * mod[2], way * a * oth[2]
+        return mod, oth
+
+    if name == "static": return rest(w0), rest(w0)
+    if name == "bump": return rest(vset(d, "load-bump") * w0), rest(vset(d, "load-bump") * w0)
+    if name == "braking": return braked(vset(d, "load-brake")), braked(vset(d, "load-brake"))
+    if name == "drive":
+        a = vset(d, "load-drive")
+        w = rest(w0 - 0.5 * m * G * a * h / L)
+        w[0] = 0.5 * m * G * a if driven else 0.0
+        return w, list(w)
+    if name == "corner-outer": return turn(vset(d, "load-corner"), True, False)
+    if name == "corner-inner": return turn(vset(d, "load-corner"), False, False)
+    if name == "brake-turn-outer": return turn(vset(d, "load-combined"), True, True)
+    if name == "brake-turn-inner": return turn(vset(d, "load-combined"), False, True)
+    if name == "pothole":
+        return ([-vset(d, "load-impact-x") * w0, 0.0, vset(d, "load-impact-z") * w0, 0.0, "wheel-centre"],
+                rest(w0))
+    raise KeyError(name)
+
+
+def rotate_about(axis, angle, v):
+    return M.apply(M.rodrigues(M.scale(axis, angle)), v)
+
+
+def statics(d, travel, rack, load, mirror=False):
+    """This wheel's (or, mirror: the other's, as its mirror image at the
+    opposite rack) members and joints under load (fx, fy, fz, mz, at)."""
+    if mirror:
+        rack = -rack
+        load = [load[0], -load[1], load[2], -load[3], load[4]]
+    m, p = model_of(d), d.pt
+    q = m.place(m.solve(travel, rack))
+    A, B, C, P, s = q["A"], q["B"], q["C"], q["P"], q["spin"]
+    T, B0, fwd = m.patch(P, s), M.add(p["B0"], [0, rack, 0]), d.fwd_v()
+    head = M.unit(M.cross([0, 0, 1], s))
+    if M.dot(head, fwd) < 0:
+        head = M.scale(head, -1)
+    left = M.cross([0, 0, 1], head)
+    F = M.add(M.add(M.scale(head, load[0]), M.scale(left, load[1])), [0, 0, load[2]])
+    X = P if load[4] == "wheel-centre" else T
+    Mc = [0, 0, 1000.0 * load[3]]
+    sig = s if M.dot(M.cross(s, M.sub(P, T)), fwd) > 0 else M.scale(s, -1)
+    msig = M.dot(sig, M.add(M.cross(M.sub(X, P), F), Mc))
+    inboard = d.settings.get("brakes") == "inboard"
+    driven = d.settings.get("front-driven", "on") == "on"
+    if (msig > 0 and inboard) or (msig < 0 and (driven or inboard)):
+        Mc = M.sub(Mc, M.scale(sig, msig))
+    uDE = M.unit(M.sub(p["E"], p["D"]))
+    nA = M.cross(uDE, M.sub(A, p["D"]))
+    cols = [("A-D", M.unit(M.sub(p["D"], A)), A), ("A-E", M.unit(M.sub(p["E"], A)), A),
+            ("tie-rod", M.unit(M.sub(B0, B)), B)]
+    if d.kind == "macpherson":
+        u = M.apply(q["R"], m.u0)
+        e1 = M.unit(M.cross(u, [1, 0, 0]))
+        cols += [("rod1", e1, p["C0"]), ("rod2", M.cross(u, e1), p["C0"])]
+    else:
+        foot = M.add(p["C0"], M.scale(uDE, M.dot(M.sub(C, p["C0"]), uDE)))
+        cols += [("up1", uDE, C), ("up2", M.unit(M.sub(C, foot)), C)]
+    S = None
+    if "S" in p:  # on the lower arm: its turn about D-E carries S
+        ang = math.radians(m.charac(travel, rack)["arm"])
+        S = M.add(p["D"], rotate_about(uDE, ang, M.sub(p["S"], p["D"])))
+        g = M.unit(M.sub(p["S0"], S))
+        ms = M.dot(M.cross(M.sub(S, p["D"]), g), uDE)
+        cols.append(("spring", M.scale(nA, ms / M.dot(nA, nA)), A))
+    else:
+        cols.append(("spring", u, C))
+    rows = [[c[1][i] for c in cols] for i in range(3)]
+    rows += [[M.cross(M.sub(c[2], A), c[1])[i] for c in cols] for i in range(3)]
+    mom = M.add(M.cross(M.sub(X, A), F), Mc)
+    x = M.solve_linear(rows, [-F[0], -F[1], -F[2], -mom[0], -mom[1], -mom[2]])
+    f = {c[0]: x[k] for k, c in enumerate(cols)}
+    out = {"A-D": f["A-D"], "A-E": f["A-E"], "tie-rod": f["tie-rod"], "spring": f["spring"]}
+    onA = M.add(M.add(M.scale(cols[0][1], f["A-D"]), M.scale(cols[1][1], f["A-E"])),
+                M.scale(cols[-1][1], f["spring"]) if S else [0, 0, 0])
+    J = {"A": M.scale(onA, -1), "B": M.scale(cols[2][1], -f["tie-rod"])}
+    J["B0"] = J["B"]
+    J["D"], J["E"] = [0, 0, 0], [0, 0, 0]
+    arm_loads = [(A, J["A"])]
+    if S:
+        arm_loads.append((S, M.scale(M.unit(M.sub(p["S0"], S)), f["spring"])))
+        J["S0"] = M.scale(M.unit(M.sub(S, p["S0"])), f["spring"])
+    for pt, g in arm_loads:                # legs in the plane, the rest as a beam
+        e1, e2 = M.unit(M.sub(pt, p["D"])), M.unit(M.sub(pt, p["E"]))
+        nn = M.cross(e1, e2)
+        c12 = M.dot(e1, e2)
+        l1 = (M.dot(g, e1) - c12 * M.dot(g, e2)) / M.dot(nn, nn)
+        l2 = (M.dot(g, e2) - c12 * M.dot(g, e1)) / M.dot(nn, nn)
+        across = M.scale(nn, M.dot(g, nn) / M.dot(nn, nn))
+        t = M.dot(M.sub(pt, p["D"]), uDE) / M.dist(p["E"], p["D"])
+        J["D"] = M.add(J["D"], M.add(M.scale(e1, l1), M.scale(across, 1 - t)))
+        J["E"] = M.add(J["E"], M.add(M.scale(e2, l2), M.scale(across, t)))
+    if d.kind == "macpherson":
+        rod = M.add(M.scale(cols[3][1], f["rod1"]), M.scale(cols[4][1], f["rod2"]))
+        J["C0"] = M.sub(M.scale(rod, -1), M.scale(u, f["spring"]))
+        out["side"] = M.norm(rod)
+        out["bending"] = M.norm(rod) * M.dot(M.sub(p["C0"], C), u) / 1000.0
+    else:
+        J["C"] = M.scale(M.add(M.scale(cols[3][1], f["up1"]), M.scale(cols[4][1], f["up2"])), -1)
+        J["upper-axis"] = J["C"]
+    out["joints"] = J
+    out["rack"] = J["B0"][1] * (-1 if mirror else 1)
+    return out
+
+
+def jack_of(d, travel, rack, mirror=False):
+    """Vertical force on the body through the links per N of the tyre's
+    lateral force (the real wheel's, for mirror)."""
+    z = statics(d, travel, rack, [0, 0, 1, 0, "contact"], mirror)["spring"]
+    y = statics(d, travel, rack, [0, 1, 0, 0, "contact"], mirror)["spring"]
+    return -y / z
+
+
+def check_loads_full(d, data, where):
+    name, travel, rack, lines = data
+    mod, oth = USER.get(name) or standard_case(d, name)
+    for row, want in (("this wheel", mod), ("other wheel", oth)):
+        got = [l for l in lines if l.startswith("  " + row)]
+        if not got:
+            fail(where + ": no '%s' row" % row)
+            continue
+        for k, text in enumerate(got[0].split()[2:6]):
+            close(text, want[k], "%s %s load %d" % (where, row, k))
+    a = statics(d, travel, rack, mod)
+    o = statics(d, travel, rack, oth, mirror=True)
+    section = None
+    seen = set()
+    for l in lines:
+        if l.startswith("members:") or l.startswith("joints:"):
+            section = l.split(":")[0]
+            continue
+        w = l.split()
+        if section == "members" and w and w[0] in a and l.startswith("  "):
+            close(w[1], a[w[0]], "%s member %s" % (where, w[0]))
+            seen.add(w[0])
+        elif section == "joints" and len(w) >= 5 and w[0] in a["joints"]:
+            for k in range(3):
+                close(w[1 + k], a["joints"][w[0]][k], "%s joint %s[%d]" % (where, w[0], k))
+            close(w[4], M.norm(a["joints"][w[0]]), "%s joint |%s|" % (where, w[0]))
+            seen.add(w[0])
+        elif l.startswith("strut: side load"):
+            n = M.NUM.findall(l)
+            close(n[0], a["side"], where + " side load")
+            close(n[1], a["bending"], where + " bending")
+        elif l.startswith("steering: rack force"):
+            close(M.NUM.findall(l)[0], a["rack"] + o["rack"], where + " rack force")
+        elif l.startswith("jacking: this wheel"):
+            n = M.NUM.findall(l)
+            jm, jo = jack_of(d, travel, rack), jack_of(d, travel, rack, True)
+            close(n[0], jm * mod[1], where + " jacking")
+            close(n[1], jm * mod[1] + jo * oth[1], where + " axle jacking")
+            close(n[2], jm, where + " jacking per N")
+    for k in ("A-D", "A-E", "tie-rod", "spring", "A", "B", "D", "E", "B0"):
+        if k not in seen:
+            fail("%s: %s not printed" % (where, k))
+
+
+def check_loads_table(d, data, where):
+    travel, rack, blocks_ = data
+    for names, rows in blocks_:
+        for j, name in enumerate(names):
+            mod, oth = USER.get(name) or standard_case(d, name)
+            a = statics(d, travel, rack, mod)
+            o = statics(d, travel, rack, oth, mirror=True)
+            for label, vals in rows:
+                v = None
+                if label in ("A-D", "A-E", "tie-rod", "spring"):
+                    v = a[label]
+                elif label.startswith("|") and label.strip("|") in a["joints"]:
+                    v = M.norm(a["joints"][label.strip("|")])
+                elif label == "side load":
+                    v = a["side"]
+                elif label == "rack":
+                    v = a["rack"] + o["rack"]
+                elif label.startswith("load F"):
+                    v = mod["xyz".index(label[-1])]
+                if v is not None:
+                    close(vals[j], v, "%s %s %s" % (where, name, label))
+
+
+USER = {}  # the cases of your own the scripts define: name -> (this wheel, other)
+
+
 # --- the cases: which design each block was printed from -------------------
 
 def peugeot(): return preset("peugeot405")
@@ -329,6 +570,13 @@ def settings_designs():
     return [cam, fwd, left, ctr]
 
 
+def loads_designs():
+    USER["kerb"] = ([2000.0, -6000.0, 5000.0, 150.0, "wheel-centre"],) * 2
+    inboard = with_(peugeot(), brakes="inboard")
+    suv_s = with_point(with_point(suv(), "S", (20, -150, -175)), "S0", (20, -190, 250))
+    return [peugeot()] * 3 + [inboard] + [suv_s] * 2
+
+
 CASES = {
     "statics-peugeot": lambda: [peugeot()] * 2,
     "statics-suv": lambda: [suv()],
@@ -340,6 +588,7 @@ CASES = {
     "solve": lambda: [peugeot()] * 3 + [suv()],
     "solve-fail": lambda: [peugeot()] * 6,
     "settings": settings_designs,
+    "loads": loads_designs,
 }
 
 GRIDS = {
@@ -367,7 +616,8 @@ def check_case(name):
             check_pose(d, data[0], where)
             check_mechanism(d, data[1], where)
         else:
-            {"pose": check_pose, "table": check_table, "csv": check_csv}[kind](d, data, where)
+            {"pose": check_pose, "table": check_table, "csv": check_csv, "loads": check_loads_full,
+             "loads-table": check_loads_table}[kind](d, data, where)
         print("checked " + where)
 
 
