@@ -352,7 +352,7 @@ done
 for bad in "plot spring_ratio|spring_ratio is not defined for peugeot405: it needs the spring's points S and S0" \
 	"point L 520 600 250; plot arb_twist|arb_twist is not defined for peugeot405 (modified): it needs the anti-roll bar's L, L0 and K" \
 	"preset suv; plot strut vs roll|strut is not defined for suv: it needs a MacPherson strut" \
-	"plot arm_rc with preset suv|arm_rc is not defined for peugeot405: it needs a double wishbone"; do
+	"plot arm_rc with preset suv|arm_rc_height is not defined for peugeot405: it needs a double wishbone"; do
 	cmd=${bad%%|*} why=${bad#*|}
 	rc=0; hp -c "$cmd" >out 2>err || rc=$?
 	ok "$([ $rc -eq 1 ] && [ "$(lines err)" -eq 1 ] && grep -qF "$why" err; echo $?)" "'$cmd': one line ($(first err))"

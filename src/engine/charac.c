@@ -81,7 +81,7 @@ static const struct charac_info info[CH_COUNT] = {
 		CG_VELOCITY, CF_PLOT, "a double wishbone" },
 	[CH_ARM_FVIC_Z] = { "arm_fvic_z", "mm", "arm_fvic_z_mm", "FVIC by the arm planes (wishbone, classical): z",
 		CG_VELOCITY, CF_PLOT, "a double wishbone" },
-	[CH_ARM_RC_HEIGHT] = { "arm_rc", "mm", "arm_rc_height_mm", "roll-centre height by the arm planes (wishbone, classical)",
+	[CH_ARM_RC_HEIGHT] = { "arm_rc_height", "mm", "arm_rc_height_mm", "roll-centre height by the arm planes (wishbone, classical)",
 		CG_PAIR, CF_PLOT, "a double wishbone" },
 	[CH_ARB_DZ] = { "arb_dz", "mm", "arb_dz_mm", "anti-roll bar attachment L: vertical movement relative to the body (help arb)",
 		CG_ACCESSORY, CF_PLOT, "the anti-roll bar's point L (help arb)" },

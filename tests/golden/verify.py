@@ -255,7 +255,7 @@ ACCESSORY = ("arb_", "spring_", "wheel_rate_")
 # the velocity-derived characteristics (model.py's vehicle), and the lever
 # that scales the model's error in each: the swing-arm lengths
 VEHICLE = ["fvic_y", "fvic_z", "fvsa", "svic_x", "svic_z", "svsa", "rc_height",
-           "rc_lateral", "anti_dive", "anti_lift", "arm_fvic_y", "arm_fvic_z", "arm_rc"]
+           "rc_lateral", "anti_dive", "anti_lift", "arm_fvic_y", "arm_fvic_z", "arm_rc_height"]
 LEVER = {"svic_x": "svsa", "svic_z": "svsa", "svsa": "svsa", "anti_dive": "svsa",
          "anti_lift": "svsa"}
 

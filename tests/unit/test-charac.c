@@ -87,9 +87,61 @@ static void test_lists(void)
 	       "the sweep table starts with its two variables, travel and rack");
 }
 
+/* One name per thing: a characteristic's or metric's CSV column is its
+ * name (a metric's - as _) and its unit (lower case, . left out, / as
+ * _per_, % as pct), derived here from the tables, so that arm_rc and
+ * arm_rc_height_mm cannot be two names of one quantity again. */
+static void column_of(const char *name, const char *unit, char *out, size_t size)
+{
+	size_t n = 0;
+	for (const char *p = name; *p && n + 1 < size; p++)
+		out[n++] = *p == '-' ? '_' : *p;
+	if (*unit && n + 1 < size)
+		out[n++] = '_';
+	for (const char *p = unit; *p && n + 6 < size; p++) {
+		if (*p == '.')
+			continue;
+		if (*p == '/') {
+			memcpy(out + n, "_per_", 5);
+			n += 5;
+		} else if (*p == '%') {
+			memcpy(out + n, "pct", 3);
+			n += 3;
+		} else
+			out[n++] = (char)(*p >= 'A' && *p <= 'Z' ? *p + 32 : *p);
+	}
+	out[n] = '\0';
+}
+
+static void test_one_name(void)
+{
+	char want[96];
+	int bad = 0;
+
+	for (int i = 0; i < CH_COUNT; i++) {
+		const struct charac_info *c = charac_info(i);
+		column_of(c->name, c->unit, want, sizeof want);
+		if (strcmp(want, c->column) != 0) {
+			tap_ok(0, "characteristic %s: column %s, from its name and unit %s", c->name, c->column, want);
+			bad++;
+		}
+	}
+	for (int i = 0; i < MT_COUNT; i++) {
+		const struct metric_info *m = metric_info(i);
+		column_of(m->name, m->unit, want, sizeof want);
+		if (strcmp(want, m->column) != 0) {
+			tap_ok(0, "metric %s: column %s, from its name and unit %s", m->name, m->column, want);
+			bad++;
+		}
+	}
+	tap_ok(bad == 0, "every characteristic's and metric's CSV column is its name and unit (%d of %d)",
+	       CH_COUNT + MT_COUNT - bad, CH_COUNT + MT_COUNT);
+}
+
 int main(void)
 {
 	test_lists();
 	test_constrain();
+	test_one_name();
 	return tap_done();
 }
