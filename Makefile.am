@@ -66,6 +66,7 @@ libcmd_a_SOURCES = \
 	src/cmd/import-table.c src/cmd/import-util.c \
 	src/cmd/loop.c src/cmd/loop.h src/cmd/number.c src/cmd/number.h src/cmd/param-accessory.c \
 	src/cmd/optim-explain.c src/cmd/optim-explain.h \
+	src/cmd/param-ride.c src/cmd/report-ride.c \
 	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c src/cmd/param-loads.c src/cmd/param-pack.c \
 	src/cmd/param-registry.c src/cmd/param.c src/cmd/param.h src/cmd/plot-figure.c \
 	src/cmd/plot-figure.h src/cmd/plot-send.c src/cmd/plot-send.h src/cmd/plot.c \

@@ -22,7 +22,7 @@ cd "$tmp" || exit 1
 "$HARDPOINT" -c 'preset peugeot405; sweep roll -0.01 0.01 0.01 rack 20' >out 2>err
 "$HARDPOINT" --csv -c 'preset peugeot405; sweep roll -0.01 0.01 0.01 rack 20; export csv -' >roll.csv 2>/dev/null
 ok $? "sweep roll at rack 20 runs and exports"
-foot=$(sed -n 's/^at 0 deg, rack 20 mm: roll camber \([-0-9.]*\) (left) \([-0-9.]*\) (right), roll steer \([-0-9.]*\) (left) \([-0-9.]*\) (right) deg\/deg$/\1 \2 \3 \4/p' out)
+foot=$(sed -n 's/^at 0 deg, rack 20 mm: roll camber \([-0-9.]*\) (left) \([-0-9.]*\) (right), roll steer \([-0-9.]*\) (left) \([-0-9.]*\) (right) deg\/deg: .*$/\1 \2 \3 \4/p' out)
 awk -F, -v f="$foot" 'NR == 2 { for (i = 5; i <= 8; i++) lo[i] = $i } NR == 4 { for (i = 5; i <= 8; i++) hi[i] = $i }
 	END { split(f, v, " "); if (v[4] == "") exit 1
 	      for (i = 5; i <= 8; i++) { d = (hi[i] - lo[i]) / 0.02; if ((d - v[i - 4]) ^ 2 > 1e-8) exit 1 } }' roll.csv
@@ -92,6 +92,37 @@ ok $? "bump-steer is toe-range (the help calls it bump steer)"
 ok $? "optimise minimise is optimize minimize, word for word"
 "$HARDPOINT" -c 'help optimse' 2>&1 | grep -q "did you mean 'optimize'"
 ok $? "a help topic too: did you mean"
+# --- the front axle's roll and ride (help roll-ride), from its pieces:
+# the strut's coaxial spring (strut_ratio of the design pose's CSV row),
+# the bar's roll stiffness (metrics arb-roll-k) and the roll centre
+bar='point L 503 610 205; point L0 503 600 325; point K 283 560 325'
+"$HARDPOINT" -c "preset peugeot405; $bar; set tyre-rate 220; set rear-roll-k 650; show statics; metrics arb-roll-k" >out 2>err
+"$HARDPOINT" --csv -c "preset peugeot405; $bar; sweep travel 0 0 1; export csv -" >pose.csv 2>/dev/null
+ok $? "show statics with a bar and the roll and ride settings runs"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i } NR == 2 { print $col["strut_ratio"], $col["rc_height_mm"] }' pose.csv >pose.txt
+awk -v pose="$(cat pose.txt)" 'BEGIN { pi = atan2(0, -1); split(pose, p, " ") }
+	$1 == "arb-roll-k" && $3 == "N.m/deg" { bar = $2 }
+	/^  wheel rate / { wr = $3 } /^  ride rate / { rr = $3 } /^  ride frequency / { f = $3 }
+	/^  front roll stiffness / { kf = $4 } /^  roll gradient / { gr = $3 }
+	/^  lateral load transfer / { lt = $4 }
+	END {
+		t = 1714.5; kw = 25 * p[1] ^ 2; kt = 220                   # spring-rate x strut_ratio^2; tyre-rate
+		ride = kw * kt / (kw + kt); m = 1400 * 1500 / 2500 / 2 - 40  # corner: mass rear-cg / wheelbase / 2 - unsprung
+		freq = sqrt(ride * 1000 / m) / (2 * pi)
+		ks = kw * t ^ 2 / 2 / 1000 * pi / 180; ktr = kt * t ^ 2 / 2 / 1000 * pi / 180
+		k = 1 / (1 / (ks + bar) + 1 / ktr)
+		axis = p[2] + (100 - p[2]) * 1000 / 2500; h1 = (550 - axis) / 1000; ms = 1400 - 160
+		grad = ms * 9.80665 * h1 / (k + 650)
+		front = ms * 9.80665 / (t / 1000) * (h1 * k / (k + 650) + 0.6 * p[2] / 1000)
+		share = 100 * front / (ms * 9.80665 * 0.55 / (t / 1000))
+		printf "%g %g %g %g %g %g | %g %g %g %g %g %g\n", wr, rr, f, kf, gr, lt, kw, ride, freq, k, grad, share > "/dev/stderr"
+		exit !(bar > 0 && (wr - kw) ^ 2 < 1e-6 && (rr - ride) ^ 2 < 1e-6 && (f - freq) ^ 2 < 1e-6 &&
+		       (kf - k) ^ 2 < 0.01 && (gr - grad) ^ 2 < 1e-6 && (lt - share) ^ 2 < 0.01) }' out 2>ride.txt
+ok $? "the ride rate, frequency, roll stiffness, gradient and front load transfer are the hand formulas ($(cat ride.txt))"
+grep -q '^  roll steer  *-0.0448 deg/deg .*: roll understeer$' out
+ok $? "the 405's roll steer is said in words: roll understeer"
+"$HARDPOINT" -c 'preset peugeot405; sweep roll -1 1 1' | grep -q 'deg/deg: roll understeer$'
+ok $? "and so in the roll footer"
 
 echo "1..$n"
 [ "$failed" -eq 0 ]

@@ -112,8 +112,8 @@ void report_roll(struct session *s, const struct steer_rig *sr, const struct rol
 		sb_printf(&b, "%zu of %zu roll angles could not be solved (see the status column)\n", bad, n);
 	if (n > 0 && roll_coefficients(sr, rows[0].rack, cam, st) == SOLVE_OK)
 		sb_printf(&b, "at 0 deg, rack %g mm: roll camber %.4f (left) %.4f (right), roll steer %.4f (left) "
-		          "%.4f (right) deg/deg\n", rows[0].rack, cam[WHEEL_LEFT], cam[WHEEL_RIGHT],
-		          st[WHEEL_LEFT], st[WHEEL_RIGHT]);
+		          "%.4f (right) deg/deg: %s\n", rows[0].rack, cam[WHEEL_LEFT], cam[WHEEL_RIGHT],
+		          st[WHEEL_LEFT], st[WHEEL_RIGHT], ride_roll_steer_words(ride_axle_roll_steer(st)));
 	arb_table(&b, &sr->axle.wheel[sr->axle.mod], rows, n);
 	session_out(s, "%s", sb_str(&b));
 	sb_free(&b);

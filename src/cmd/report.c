@@ -253,6 +253,7 @@ int report_statics(struct session *s)
 	if (p.status == SOLVE_OK) {
 		statics_links(s, r, &p);
 		statics_accessories(s, r, &c);
+		report_ride(s, r, &c);
 	}
 	return 0;
 }

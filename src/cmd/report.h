@@ -48,6 +48,11 @@ void report_roll_csv(const struct roll_pose *rows, size_t n, struct strbuf *b);
 
 /* Statics of the design pose, the mechanism and its links. */
 int report_statics(struct session *s);
+/* The front axle's roll and ride figures at design (report-ride.c) of
+ * rig r with characteristics c; and roll steer at rack in words, the
+ * axle's mean steer per degree of roll into *axle. */
+void report_ride(struct session *s, const struct rig *r, const struct charac *c);
+const char *report_roll_steer_words(const struct steer_rig *sr, double rack, double *axle);
 
 /* The load cases (case): every one, or case id alone (id >= 0). */
 void report_cases(struct session *s, const struct design *d, int id);

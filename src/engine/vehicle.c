@@ -17,6 +17,10 @@ void vehicle_init(struct vehicle *v)
 	v->spring_rate = 25.0; /* typical placeholders (help spring, help arb) */
 	v->arb_rate = 30.0;
 	v->mass = 1400.0; /* a placeholder mid-size car (help loads) */
+	v->tyre_rate = 200.0; /* placeholders too (help roll-ride) */
+	v->unsprung = 40.0;
+	v->rear_roll_k = 500.0;
+	v->rear_rc_height = 100.0;
 }
 
 double vehicle_track(const struct vehicle *v, const struct geom *g)

@@ -22,6 +22,11 @@ struct vehicle {
 	double spring_rate;  /* spring/damper's spring rate, N/mm (spring.h) */
 	double arb_rate;     /* anti-roll bar's torsional rate, N.m per deg of twist (arb.h) */
 	double mass;         /* the car's mass, kg (the load cases, loads.h) */
+	/* roll and ride (ride.h): the tyre's vertical rate, N/mm; the unsprung
+	 * mass of a corner, kg; and the rear axle's roll stiffness (its tyres
+	 * included), N.m/deg, and roll-centre height, mm, until hardpoint
+	 * models a rear axle */
+	double tyre_rate, unsprung, rear_roll_k, rear_rc_height;
 };
 
 void vehicle_init(struct vehicle *v);   /* the defaults of a new design */

@@ -37,7 +37,7 @@
  * is_concept adds them). */
 static const char *const concept_topics[] = {
 	"conventions", "characteristics", "presets",
-	"settings", "files", "statuses", "roll-centre", "numbers", "arb", "spring", "packaging", NULL,
+	"settings", "files", "statuses", "roll-centre", "roll-ride", "numbers", "arb", "spring", "packaging", NULL,
 };
 
 static char srcdir[PATH_MAX];
