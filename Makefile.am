@@ -56,7 +56,7 @@ libcmd_a_SOURCES = \
 	src/cmd/append.c src/cmd/append.h src/cmd/cmd-analysis.c src/cmd/cmd-args.c src/cmd/cmd-check.c src/cmd/cmd-check.h \
 	src/cmd/cmd-cost.c src/cmd/cmd-design.c src/cmd/cmd-dynamics.c src/cmd/cmd-file.c \
 	src/cmd/cmd-loads.c src/cmd/cmd-metric.c src/cmd/cmd-optim.c src/cmd/cmd-plot-req.c src/cmd/cmd-plot-req.h \
-	src/cmd/cmd-import.c src/cmd/cmd-plot.c src/cmd/cmd-session.c src/cmd/cmd-show.c \
+	src/cmd/cmd-import.c src/cmd/cmd-plot.c src/cmd/cmd-report.c src/cmd/plot-build.h src/cmd/cmd-session.c src/cmd/cmd-show.c \
 	src/cmd/cmd-steer.c src/cmd/cmd-study.c src/cmd/cmd-study.h src/cmd/cmd-table.c \
 	src/cmd/cmd-topo-optim.c src/cmd/cmd-topo.c src/cmd/cmd-topo.h src/cmd/cmd-tui.c \
 	src/cmd/cmd.c src/cmd/cmd.h src/cmd/compare.c src/cmd/compare.h src/cmd/cost-cmd.h \
@@ -161,7 +161,7 @@ tests_unit_test_trust_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/bench
 SHELL_TESTS = tests/append.sh tests/check-bad.sh tests/check-golden.sh tests/check.sh tests/compare.sh \
 	tests/constrain.sh tests/csv.sh tests/cycles.sh tests/design-data.sh \
 	tests/dynamics.sh tests/edges.sh tests/files.sh tests/fuzz.sh tests/import.sh tests/install.sh tests/listing.sh \
-	tests/loop.sh tests/man.sh tests/one-reader.sh tests/plot.sh tests/readers.sh tests/readme.sh tests/reliability.sh \
+	tests/loop.sh tests/man.sh tests/one-reader.sh tests/plot.sh tests/readers.sh tests/readme.sh tests/report.sh tests/reliability.sh \
 	tests/repl.sh tests/signals.sh tests/study.sh tests/topology.sh tests/tui.sh \
 	tests/verify.sh
 TESTS = $(check_PROGRAMS) $(SHELL_TESTS)
@@ -176,7 +176,7 @@ EXTRA_DIST += $(SHELL_TESTS) tests/tap.sh tests/numdiff.awk tests/one-reader.awk
 # alone.  `make check-valgrind` runs the command-level
 # suites with every run of the program under valgrind (CI does).
 SLOW_TESTS = tests/repl.sh tests/tui.sh tests/plot.sh tests/unit/test-optim tests/unit/test-trust tests/unit/test-study \
-	tests/study.sh tests/verify.sh tests/install.sh tests/signals.sh tests/fuzz.sh
+	tests/study.sh tests/verify.sh tests/install.sh tests/signals.sh tests/fuzz.sh tests/report.sh
 check-fast: all
 	$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(filter-out $(SLOW_TESTS),$(TESTS))'
 check-slow: all

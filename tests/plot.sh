@@ -141,7 +141,7 @@ for c in $wishbone; do
 done
 names="$names $wishbone"
 rc=0; hp -f cmds >out 2>err || rc=$?
-ok "$([ $rc -eq 0 ] && [ ! -s err ] && [ ! -s out ]; echo $?)" "every characteristic plots quietly ($(first err))"
+ok "$([ $rc -eq 0 ] && [ ! -s err ] && [ -s out ] && ! grep -qv '^plot: wrote [a-z_]*\.\(png\|svg\)$' out; echo $?)" "every characteristic plots, saying only which file it wrote ($(first err))"
 for c in $names; do
 	sig=$(od -An -tx1 -N8 "$c.png" 2>/dev/null | tr -d ' \n')
 	size=$(wc -c < "$c.png" 2>/dev/null || echo 0)
@@ -160,7 +160,7 @@ rc=0; hp -c 'term dumb 79 24; plot camber' >dumb 2>err || rc=$?
 ok "$([ $rc -eq 0 ] && [ ! -s err ]; echo $?)" "plot on the dumb terminal"
 ok "$(t grep -q 'camber vs wheel travel at rack 0 mm: peugeot405' dumb)" "dumb: the title names the plot and the design"
 ok "$(t grep -q 'wheel travel \[mm\], + bump' dumb)" "dumb: the x label with its unit"
-ok "$(t grep -q 'camber \[deg\]' dumb)" "dumb: the y label with its unit"
+ok "$(t grep -q 'camber angle \[deg\]' dumb)" "dumb: the y label in words with its unit"
 ok "$(t grep -qE '^ *-80 +-60 +-40 +-20 +0 +20 +40 +60 +80 *$' dumb)" "dumb: the x tics of the travel range"
 ok "$(t grep -qE '^ *-?[0-9.]+ [+|]-' dumb)" "dumb: y tic numbers on the axis"
 ok "$(t grep -q 'peugeot405 \*\*\*' dumb)" "dumb: the legend"
@@ -242,7 +242,7 @@ w=$(awk '{ if (length > m) m = length } END { print m }' dumb)
 ok "$([ $rc -eq 0 ] && [ "$w" -le 60 ] && grep -q '^ *camber of the sports' dumb && grep -q 'needs a long title *$' dumb; echo $?)" \
 	"a long title wraps on the dumb terminal within its 60 columns ($w)"
 rec 'preset sports; plot strut_ratio'
-ok "$(t grep -q "^set label 1 'strut_ratio \[-\]'" "$tmp/script.log")" "a dimensionless ratio is labelled [-]"
+ok "$(t grep -q "^set label 1 'strut motion ratio \[-\]'" "$tmp/script.log")" "a dimensionless ratio is labelled [-]"
 
 # relative: toe change at each rack position, against an independent sweep.
 rec 'plot toe at rack -40,0,40 relative'
@@ -256,7 +256,7 @@ for r in -40 40; do
 	got=$(awk -v k=$k '$1 == k && ($2 + 0) % 20 == 0 { printf "%g %.6f\n", $2, $3 }' ds)
 	ok "$(t same_pairs "$want" "$got")" "relative at rack $r: the sweep's toe less its toe at travel 0 ($(echo $got | cut -c1-60))"
 done
-ok "$(grep -q "^set label 1 'toe change \[deg\]'" "$tmp/script.log" && grep -q "^set title 'toe change vs wheel travel" "$tmp/script.log"; echo $?)" \
+ok "$(grep -q "^set label 1 'toe angle change \[deg\]'" "$tmp/script.log" && grep -q "^set title 'toe change vs wheel travel" "$tmp/script.log"; echo $?)" \
 	"relative: the title and label say toe change"
 
 # The default steering plot reaches full lock, and marks it.
@@ -278,7 +278,7 @@ datasets > ds
 cp "$tmp/script.log" two.gp
 ok "$([ "$(awk '{ print $1 }' ds | uniq | wc -l)" -eq 2 ] &&
 	grep -q 'index 0 using 1:2 axes x1y1' two.gp && grep -q 'index 1 using 1:2 axes x1y2' two.gp &&
-	grep -q "^set y2label 'toe \[deg\]'" two.gp && grep -q "^set ylabel 'camber \[deg\]'" two.gp &&
+	grep -q "^set y2label 'toe angle \[deg\]'" two.gp && grep -q "^set ylabel 'camber angle \[deg\]'" two.gp &&
 	grep -q '^set y2tics' two.gp; echo $?)" "camber,toe: camber on y1, toe on y2, both labelled"
 for c in camber toe; do
 	k=$( [ $c = camber ] && echo 0 || echo 1 )
@@ -286,11 +286,17 @@ for c in camber toe; do
 	got=$(awk -v k=$k '$1 == k && ($2 + 0) % 40 == 0 { printf "%g %.6f\n", $2, $3 }' ds)
 	ok "$(t same_pairs "$want" "$got")" "camber,toe: the $c curve is the sweep's $c"
 done
+# Two y axes: their zero lines at one height (0 at the same fraction of
+# both ranges), and each range holding its curves.
+awk '/^set y2?range/ { gsub(/[\[\]:]/, " ") } /^set yrange/ { a = $3; b = $4 } /^set y2range/ { c = $3; d = $4 }
+	END { f = -a / (b - a); g = -c / (d - c); e = f - g; if (e < 0) e = -e
+	      exit !(a <= 0 && b > 0 && c <= 0 && d > 0 && e < 1e-8) }' two.gp
+ok $? "camber,toe: both axes' zero lines at the same height"
 rec 'term svg two.svg; plot camber and toe'
 ok "$(diff two.gp "$tmp/script.log" | grep -v HP-DONE | grep -q '^[<>]'; [ $? -ne 0 ]; echo $?)" "'camber and toe' is 'camber,toe' (the same script)"
 rc=0; hp -c 'term png two.png; plot camber,toe with preset sports; term dumb 79 24; replot' >dumb 2>err || rc=$?
 wh=$(od -An -tu1 -j16 -N8 two.png 2>/dev/null | awk '{ print $3 * 256 + $4, $7 * 256 + $8 }')
-ok "$([ $rc -eq 0 ] && [ "$wh" = "900 600" ] && [ "$(wc -c < two.png)" -gt 2048 ] && grep -q 'toe \[deg\] *$' dumb &&
+ok "$([ $rc -eq 0 ] && [ "$wh" = "900 600" ] && [ "$(wc -c < two.png)" -gt 2048 ] && grep -q 'toe angle \[deg\] *$' dumb &&
 	grep -q 'toe (right axis), sports' dumb; echo $?)" "two quantities as PNG and as text, the right axis labelled ($(first err))"
 
 # Overlays are not capped at four.

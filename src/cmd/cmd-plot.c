@@ -17,6 +17,7 @@
 
 #include "cmd.h"
 #include "plot-send.h"
+#include "plot-build.h"
 #include "study-plot.h"
 #include "cmd-plot-req.h"
 #include "cmd-topo.h"
@@ -434,7 +435,7 @@ static void y_label(const struct request *q, int y, char *buf, size_t size)
 {
 	const struct charac_info *in = charac_info(y);
 
-	snprintf(buf, size, "%s%s [%s]", in->name, q->relative ? " change" : "",
+	snprintf(buf, size, "%s%s [%s]", charac_label(y), q->relative ? " change" : "",
 	         *in->unit ? in->unit : "-");
 }
 
@@ -446,10 +447,10 @@ static void labels(const struct request *q, const struct subject *sj, struct fig
 
 	snprintf(f->xlabel, sizeof f->xlabel, "%s", x_axes[q->x].label);
 	if (q->y == Y_STEERING) {
-		snprintf(f->ylabel, sizeof f->ylabel, "outer road-wheel angle [deg]");
+		snprintf(f->ylabel, sizeof f->ylabel, "outer road-wheel angle [deg], + toward the turn");
 		snprintf(f->title, sizeof f->title, "steering: outer vs inner wheel angle");
 	} else if (q->y == Y_ERROR) {
-		snprintf(f->ylabel, sizeof f->ylabel, "steering error [deg], outer - target");
+		snprintf(f->ylabel, sizeof f->ylabel, "steering error [deg], outer - target, + outer steers more");
 		snprintf(f->title, sizeof f->title, "steering error vs inner wheel angle");
 	} else {
 		y_label(q, q->y, f->ylabel, sizeof f->ylabel);
@@ -471,7 +472,7 @@ static void labels(const struct request *q, const struct subject *sj, struct fig
 		         x_axes[q->x].zero, q->x == X_ROLL ? "; camber to the ground, the rest to the body" : "");
 	else if (in && q->x == X_ROLL)
 		snprintf(f->subtitle, sizeof f->subtitle, "body roll about the contact patches, both wheels"
-		         " (eq. 3-27): camber to the ground, the rest to the body");
+		         " (eq. 3-27): camber to the ground, the rest to the body; %s", in->summary);
 	else if (in && q->y2 < 0)
 		snprintf(f->subtitle, sizeof f->subtitle, "%s", in->summary);
 	else if (in)
@@ -513,6 +514,21 @@ static int build_figure(struct session *s, const struct request *q, struct figur
 		labels(q, sj, f);
 	free(sj);
 	return rc;
+}
+
+int plot_build(struct session *s, int argc, char **argv, struct figure *f)
+{
+	struct request q;
+	int y;
+
+	memset(f, 0, sizeof *f);
+	if (argc < 2 || (!strchr(argv[1], ',') && (y = plot_quantity(s, argv[1], 1)) < 0))
+		return -1;
+	if (!strchr(argv[1], ',') && y >= Y_STUDY)
+		return session_err(s, "a report figure is a characteristic or the steering curve");
+	if (plot_parse_request(s, argc, argv, &q) < 0)
+		return -1;
+	return build_figure(s, &q, f);
 }
 
 /* ---- the commands ---- */

@@ -25,6 +25,7 @@ HANDLER(loads);
 HANDLER(case);
 HANDLER(export);
 HANDLER(import);
+HANDLER(report);
 HANDLER(target);
 HANDLER(steer);
 HANDLER(dynamics);

@@ -134,6 +134,10 @@ static int terminal_lines(const struct plot_term *t, struct strbuf *b, const cha
 	else
 		sb_printf(b, "set terminal svg size %d,%d noenhanced font 'Sans,11' linewidth 1.2 "
 		          "background '#ffffff'\n", w, h);
+	if (!t->file) { /* standard output: the text comes back through the pipe */
+		sb_add(b, "set output\n");
+		return 0;
+	}
 	sb_add(b, "set output ");
 	if (plot_quote_path(b, t->file, why) < 0)
 		return -1;
@@ -266,7 +270,7 @@ static void data_block(const struct figure *f, struct strbuf *b)
 	sb_add(b, "EOD\n");
 }
 
-static void plot_line(const struct figure *f, int dumb, struct strbuf *b)
+static void plot_line(const struct figure *f, int dumb, struct strbuf *b, int close)
 {
 	size_t k = 0;
 
@@ -286,7 +290,41 @@ static void plot_line(const struct figure *f, int dumb, struct strbuf *b)
 		sb_add(b, " title ");
 		plot_quote(b, c->title);
 	}
-	sb_add(b, "\nset output\nundefine $HP\n");
+	sb_add(b, close ? "\nset output\nundefine $HP\n" : "\nundefine $HP\n");
+}
+
+/* Both y axes' ranges with 0 at the same height, when curves use both:
+ * each axis's data range with 0 in it, the lower ends stretched so that
+ * 0 sits at the same fraction of both (5 % margins). */
+static void align_zero(const struct figure *f, struct strbuf *b)
+{
+	double lo[2] = { 0, 0 }, hi[2] = { 0, 0 }, z;
+	int have[2] = { 0, 0 };
+
+	for (size_t i = 0; i < f->nc; i++)
+		for (size_t j = 0; j < f->c[i].n; j++) {
+			double y = f->c[i].y[j];
+			int a = f->c[i].y2 != 0;
+			if (!isfinite(y) || !isfinite(f->c[i].x[j]))
+				continue;
+			have[a] = 1;
+			lo[a] = y < lo[a] ? y : lo[a];
+			hi[a] = y > hi[a] ? y : hi[a];
+		}
+	if (!have[0] || !have[1] || f->logy)
+		return;
+	for (int a = 0; a < 2; a++) {
+		double m = 0.05 * (hi[a] - lo[a] > 0 ? hi[a] - lo[a] : 1);
+		lo[a] = lo[a] < 0 ? lo[a] - m : lo[a];
+		hi[a] = hi[a] > 0 ? hi[a] + m : (lo[a] < 0 ? 0.05 * -lo[a] : 1);
+	}
+	z = -lo[0] / (hi[0] - lo[0]); /* where 0 sits, as a fraction: the larger wins */
+	if (-lo[1] / (hi[1] - lo[1]) > z)
+		z = -lo[1] / (hi[1] - lo[1]);
+	for (int a = 0; a < 2 && z > 0 && z < 1; a++) /* z 0 or 1: both axes end at 0 already */
+		if (-lo[a] / (hi[a] - lo[a]) < z) /* stretch down: -lo = z (hi - lo) */
+			lo[a] = -z * hi[a] / (1 - z);
+	sb_printf(b, "set yrange [%.10g:%.10g]\nset y2range [%.10g:%.10g]\n", lo[0], hi[0], lo[1], hi[1]);
 }
 
 int figure_preamble(const struct figure *f, const struct plot_term *t, struct strbuf *b,
@@ -304,7 +342,19 @@ int figure_script(const struct figure *f, const struct plot_term *t, struct strb
 {
 	if (figure_preamble(f, t, b, why) < 0)
 		return -1;
+	if (*f->y2label)
+		align_zero(f, b);
 	data_block(f, b);
-	plot_line(f, t->kind == PLOT_DUMB, b);
+	plot_line(f, t->kind == PLOT_DUMB, b, 1);
 	return 0;
+}
+
+void figure_page(const struct figure *f, const struct plot_term *t, struct strbuf *b)
+{
+	sb_add(b, "reset\nset encoding utf8\n");
+	look_lines(f, t, b);
+	if (*f->y2label)
+		align_zero(f, b);
+	data_block(f, b);
+	plot_line(f, t->kind == PLOT_DUMB, b, 0);
 }

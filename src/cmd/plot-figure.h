@@ -62,6 +62,10 @@ int figure_script(const struct figure *f, const struct plot_term *t, struct strb
 /* Only its beginning: reset, the terminal and the looks (titles, labels,
  * grid, key), for plots that are not curves (bars, histograms, maps):
  * their caller adds the data and the plot command, then "set output". */
+/* The figure as one page of a document whose terminal and output are
+ * already set (a multi-page PDF): everything but those, and the output
+ * left open for the next page. */
+void figure_page(const struct figure *f, const struct plot_term *t, struct strbuf *b);
 int figure_preamble(const struct figure *f, const struct plot_term *t, struct strbuf *b,
                     const char **why);
 

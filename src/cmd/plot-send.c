@@ -60,8 +60,8 @@ int plot_send(struct session *s, const char *script)
 		     : session_err(s, "%s", sb_str(&why));
 	else if (rc == 0 && ps->term.kind == PLOT_DUMB)
 		show_text(s, sb_str(&out));
-	else if (rc == 0 && s->interactive)
-		session_out(s, "wrote %s\n", ps->term.file);
+	else if (rc == 0)
+		session_out(s, "plot: wrote %s\n", ps->term.file);
 	sb_free(&out);
 	sb_free(&why);
 	return rc;
