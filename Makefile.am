@@ -28,16 +28,17 @@ libengine_a_SOURCES = \
 	src/engine/column.c src/engine/column.h src/engine/cost.c src/engine/cost.h src/engine/dense.h \
 	src/engine/design.c src/engine/design.h src/engine/distance.c src/engine/distance.h src/engine/engine.h src/engine/equiv.c \
 	src/engine/equiv.h src/engine/evaluate.c src/engine/evaluate.h src/engine/geom.c \
-	src/engine/geom.h src/engine/joint.c src/engine/joint.h src/engine/kind-list.h src/engine/kind-macpherson.c \
-	src/engine/kind-wishbone.c src/engine/kind.c src/engine/kind.h src/engine/lookup.c \
+	src/engine/geom.h src/engine/joint.c src/engine/joint.h src/engine/kind-list.h src/engine/kind-fivelink.c \
+	src/engine/kind-macpherson.c src/engine/kind-semitrailing.c src/engine/kind-trailing.c \
+	src/engine/kind-wishbone.c src/engine/kind.c src/engine/kind.h src/engine/lin.h src/engine/lookup.c \
 	src/engine/loads-axle.c src/engine/loads-case.c src/engine/loads-metric.c src/engine/loads.c src/engine/loads.h \
 	src/engine/lookup.h src/engine/metric.c src/engine/metric.h src/engine/mount.c \
-	src/engine/mount.h src/engine/problem.c src/engine/problem.h src/engine/rig.h \
+	src/engine/mount.h src/engine/patch.h src/engine/problem.c src/engine/problem.h src/engine/rig.h \
 	src/engine/ride.c src/engine/ride.h \
 	src/engine/rng.c src/engine/rng.h src/engine/roll.c src/engine/roll.h src/engine/sanity.c \
 	src/engine/sanity.h src/engine/solve.c src/engine/solve.h src/engine/spring.c \
 	src/engine/spring.h src/engine/steer.c src/engine/steer.h src/engine/study.c \
-	src/engine/study.h src/engine/sweep.c src/engine/sweep.h src/engine/topo.c \
+	src/engine/study.h src/engine/sweep.c src/engine/sweep.h src/engine/swing.c src/engine/swing.h src/engine/topo.c \
 	src/engine/topo.h src/engine/vec3.h src/engine/vehicle.c src/engine/vehicle.h \
 	src/engine/velocity.c src/engine/velocity.h src/engine/xalloc.c src/engine/xalloc.h
 
@@ -150,8 +151,9 @@ EXTRA_DIST = bootstrap presets/embed.sh README.md HACKING NEWS LICENSE .ci/run d
 # drive the program.  A new unit test is a file and a word in check_PROGRAMS.
 check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost \
 	tests/unit/test-design-data tests/unit/test-distance tests/unit/test-dynamics tests/unit/test-equiv \
-	tests/unit/test-help tests/unit/test-joint tests/unit/test-loads tests/unit/test-mask tests/unit/test-metric tests/unit/test-optim \
-	tests/unit/test-ratio tests/unit/test-reader tests/unit/test-roundtrip tests/unit/test-sanity \
+	tests/unit/test-fivelink tests/unit/test-help tests/unit/test-joint tests/unit/test-loads \
+	tests/unit/test-mask tests/unit/test-metric tests/unit/test-optim tests/unit/test-ratio \
+	tests/unit/test-reader tests/unit/test-rear tests/unit/test-roundtrip tests/unit/test-sanity \
 	tests/unit/test-ride tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
 	tests/unit/test-trust tests/unit/test-vehicle
 LDADD = $(LIB_LAYERS)

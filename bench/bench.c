@@ -3,6 +3,7 @@
  * A pose is one solved (travel, rack) state with all its characteristics.
  * Figures only; nothing here passes or fails.  Uses the compiled-in
  * presets through the command layer, so it measures what users run. */
+#include <math.h>
 #include <stdio.h>
 #include <time.h>
 
@@ -149,6 +150,67 @@ static void bench_loads(const char *name)
 	session_free(&s);
 }
 
+/* The rig of a preset with extra commands run on it, in s. */
+static const struct rig *rig_of(struct session *s, const char *name, const char *extra)
+{
+	session_init(s);
+	s->sink.out = s->sink.err = quiet;
+	script_run_text(s, preset_find(name)->text, name);
+	if (extra)
+		cmd_run_line(s, extra);
+	return session_rig(s);
+}
+
+/* The pose time of each kind on one design: the SUV as a double wishbone,
+ * as a five-link (paired, the same mechanism) and with its links split,
+ * timed side by side (target: a five-link pose at most twice the
+ * wishbone's). */
+static void bench_kinds(void)
+{
+	static const char *const split = "point A2 -40.2 -2 -181; point C2 -51 -71.77 206";
+	struct { const char *label, *preset, *extra; } k[] = {
+		{ "suv (wishbone)", "suv", NULL },
+		{ "suv-fivelink", "suv-fivelink", NULL },
+		{ "split five-link", "suv-fivelink", split },
+	};
+	struct sweep_spec sweeps[2] = {
+		{ SWEEP_TRAVEL, { -80, 80, 1 }, { 0, 0, 1 } },
+		{ SWEEP_GRID, { -80, 80, 2 }, { -60, 60, 2 } },
+	};
+	struct session s[3];
+	const struct rig *r[3];
+	double ns[3][2];
+	struct table t;
+
+	table_init(&t);
+	for (size_t i = 0; i < 3; i++) {
+		r[i] = rig_of(&s[i], k[i].preset, k[i].extra);
+		ns[i][0] = ns[i][1] = INFINITY;
+	}
+	/* rounds of each kind in turn, the best of each: load from other
+	 * processes slows them alike */
+	for (int round = 0; round < 9; round++)
+		for (size_t i = 0; i < 3; i++)
+			for (int j = 0; j < 2 && r[i]; j++) {
+				double t0 = now(), dt;
+				int reps = 0;
+				const char *why;
+				do {
+					sweep_run(r[i], &sweeps[j], CM_ALL, &t, &why);
+					reps++;
+					dt = now() - t0;
+				} while (dt < 0.1);
+				ns[i][j] = fmin(ns[i][j], 1e9 * dt / ((double)t.n * reps));
+			}
+	for (size_t i = 0; i < 3; i++)
+		session_free(&s[i]);
+	table_free(&t);
+	for (size_t i = 0; i < 3; i++)
+		printf("%-18s travel sweep %6.0f ns/pose (%.2f x wishbone), grid %6.0f ns/pose (%.2f x)%s\n",
+		       k[i].label, ns[i][0], ns[i][0] / ns[0][0], ns[i][1], ns[i][1] / ns[0][1],
+		       i > 0 && fmax(ns[i][0] / ns[0][0], ns[i][1] / ns[0][1]) > 2 ? "  above the target" : "");
+}
+
 static void bench_study(const char *name)
 {
 	struct session s;
@@ -266,6 +328,8 @@ int main(void)
 	printf("static loads at one pose, on top of its solve (target: about 1 us, issue 25):\n");
 	bench_loads("peugeot405");
 	bench_loads("suv");
+	printf("topologies (target: a five-link pose in at most twice the wishbone's time):\n");
+	bench_kinds();
 	printf("case studies (target: each converges in under 1 s):\n");
 	bench_study("family-step1");
 	bench_study("family-step2");

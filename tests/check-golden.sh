@@ -86,9 +86,10 @@ diag "$tmp/bad"
 
 # --- statics in closed form, from the preset files -----------------------
 # Design pose, no static camber/toe: spin axis = outward, patch T = P - R z,
-# steering axis k from A to C0 (MacPherson) or C (wishbone); caster and KPI
-# are its side- and front-view angles, scrub and trail the ground offsets of
-# T from where the axis meets z = T.z, across and along the wheel.
+# steering axis k from A to C0 (MacPherson) or C (wishbone, and a five-link
+# whose links pair at A and C); caster and KPI are its side- and front-view
+# angles, scrub and trail the ground offsets of T from where the axis meets
+# z = T.z, across and along the wheel.  A swing arm has no steering axis.
 hand='
 $1 == "type" { kind = $2 }
 $1 == "set" && $2 == "forward" { fwd = ($3 == "+x") ? 1 : -1 }
@@ -97,7 +98,12 @@ $1 == "set" && $2 == "radius" { R = $3 }
 $1 == "point" { X[$2] = $3; Y[$2] = $4; Z[$2] = $5 }
 function d(a, b) { return sqrt((X[a]-X[b])^2 + (Y[a]-Y[b])^2 + (Z[a]-Z[b])^2) }
 END {
-	q = kind == "wishbone" ? "C" : "C0"
+	if (kind == "semitrailing" || kind == "trailing") {
+		printf "patchz %.9f\n", Z["P"] - R
+		for (v = 0; v < 4; v++) printf "zero%d 0\n", v
+		exit
+	}
+	q = kind == "macpherson" ? "C0" : "C"
 	kx = X[q] - X["A"]; ky = Y[q] - Y["A"]; kz = Z[q] - Z["A"]
 	pi = atan2(0, -1)
 	printf "caster %.9f\n", atan2(-fwd * kx, kz) * 180 / pi
@@ -107,8 +113,9 @@ END {
 	dx = X["P"] - (X["A"] + t * kx); dy = Y["P"] - (Y["A"] + t * ky)
 	printf "scrub %.9f\n", out * dy
 	printf "trail %.9f\n", -fwd * dx
-	if (kind != "wishbone") printf "strut %.9f\n", d("C0", "C")
-	printf "tie %.9f\nAD %.9f\nAE %.9f\npatchz %.9f\n", d("B", "B0"), d("A", "D"), d("A", "E"), tz
+	if (kind == "macpherson") printf "strut %.9f\n", d("C0", "C")
+	a2 = ("A2" in X) ? "A2" : "A"
+	printf "tie %.9f\nAD %.9f\nAE %.9f\npatchz %.9f\n", d("B", "B0"), d("A", "D"), d(a2, "E"), tz
 	for (v = 0; v < 4; v++) printf "zero%d 0\n", v
 }'
 got='
@@ -116,6 +123,8 @@ got='
 	if ($1 ~ /camber|toe|steer|^track/) { print "zero" nz++, $2 } else print $1, $2 }
 /tie-rod length/ { print "tie", $3 }
 /lower arm A-D, A-E/ { v = $5; sub(",", "", v); print "AD", v; print "AE", $6 }
+/^  links / { for (i = 2; i < NF; i += 2) { v = $(i + 1); sub(",", "", v)
+	if ($i == "D-A") print "AD", v; if ($i == "E-A2") print "AE", v; if ($i == "B0-B") print "tie", v } }
 /^  contact patch/ { v = $5; sub("\\)", "", v); print "patchz", v }'
 # name value (printed with its decimals) vs name value (exact): within half
 # a unit of the last printed digit.

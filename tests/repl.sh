@@ -137,13 +137,13 @@ fresh s1; keys s1 'ech' Tab 'done-a' Enter
 check s1 "the completed command runs: ech<Tab>done-a prints done-a" line s1 'done-a'
 
 fresh s1; keys s1 'point C' Tab Tab
-check s1 "point C<Tab><Tab> lists C and C0" re s1 '^C +C0$'
+check s1 "point C<Tab><Tab> lists C, C0 and C2" re s1 '^C +C0 +C2$'
 keys s1 C-u
 
 fresh s1; keys s1 'preset su' Tab
 check s1 "preset su<Tab> completes to the common prefix suv" cursor s1 "$PROMPT preset suv"
 keys s1 Tab Tab
-check s1 "then <Tab><Tab> lists suv and suv-optimized" re s1 '^suv +suv-optimized( |$)'
+check s1 "then <Tab><Tab> lists suv, suv-fivelink and suv-optimized" re s1 '^suv +suv-fivelink +suv-optimized( |$)'
 keys s1 C-u
 
 fresh s1; keys s1 'echo one;sho' Tab

@@ -162,7 +162,8 @@ keys u
 wait_for 'nothing to undo'
 ok $? "u with nothing to undo says so"
 
-# --- t toggles the topology: the equivalent wishbone, both shown, and back ---
+# --- t cycles the topologies: the equivalent wishbone, both shown, the
+# five-link, and back ---
 keys t
 wait_for 'wishbone: C C0 F G built as the equivalent design'
 ok $? "t builds the equivalent double wishbone"
@@ -175,11 +176,17 @@ ok $? "t switches to the double wishbone"
 ! grep -q 'not solved' "$tmp/screen"
 ok $? "the built wishbone reaches every pose of the sweep (none counted unsolved)"
 keys t
+wait_for 'fivelink: C F G built as the equivalent design'
+ok $? "t again builds the five-link"
+keys q
+wait_for '^ hardpoint .*\| fivelink \|'
+ok $? "t again switches to the five-link"
+keys t
 wait_for 'macpherson: C C0 restored as kept'
-ok $? "t again restores the strut's own points"
+ok $? "t a third time restores the strut's own points"
 keys q
 wait_for '^ hardpoint .*\| macpherson \|'
-ok $? "t again switches back to MacPherson"
+ok $? "t a third time switches back to MacPherson"
 
 # --- key help ---
 keys '?'

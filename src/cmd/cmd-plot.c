@@ -60,7 +60,7 @@ static int load_with(struct session *s, const struct with *w, const char *base, 
 		return 0;
 	}
 	if (w->kind == WITH_TOPOLOGY) { /* the other topology: kept or built (cmd-topo.h) */
-		enum geom_kind k = (enum geom_kind)((s->d.g.kind + 1) % GEOM_NKINDS);
+		enum geom_kind k = kind_other(s->d.g.kind);
 		enum topo_done done;
 		if (topo_other(s, k, &sj->d, &done) < 0)
 			return -1;

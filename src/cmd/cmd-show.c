@@ -49,8 +49,9 @@ static int show_points(struct session *s)
 				point_line(s, i, geom_has(g, i), g->pt[i], kind_point_summary(g->kind, i));
 		}
 	}
-	for (int k = 0; k < GEOM_NKINDS; k++)
-		if (k != (int)g->kind)
+	for (int k = 0; k < GEOM_NKINDS; k++) /* the other topologies of the axle with points of their own */
+		if (k != (int)g->kind && kind_fits((enum geom_kind)k, g->kind) && kind_get((enum geom_kind)k)->own &&
+		    (s->d.topo.has[k] || kind_get((enum geom_kind)k)->equiv))
 			kept_points(s, (enum geom_kind)k);
 	return 0;
 }

@@ -27,7 +27,7 @@ static const struct cmd table[] = {
 	{ .name = "save", .usage = "save [FILE]", .min_args = 0, .max_args = 1,
 	  .summary = "write the design as the commands that rebuild it (atomic)",
 	  .run = cmd_save, .complete = CMPL_FILE },
-	{ .name = "type", .usage = "type [macpherson|wishbone [build|keep]]", .min_args = 0, .max_args = 2,
+	{ .name = "type", .usage = "type [macpherson|wishbone|fivelink|semitrailing|trailing [build|keep]]", .min_args = 0, .max_args = 2,
 	  .summary = "show or switch the topology: kept points, or the equivalent design built", .flags = CMD_CHANGES | CMD_DATA,
 	  .run = cmd_type, .complete = CMPL_KIND },
 	{ .name = "point", .usage = "point NAME [X Y Z | none] [TOPOLOGY]", .min_args = 1, .max_args = 5,

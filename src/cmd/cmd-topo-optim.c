@@ -122,17 +122,21 @@ static void curves(struct session *s, const struct outcome *x)
 int optimize_topologies(struct session *s, const struct optim_opts *o, const struct optim_cb *cb)
 {
 	static struct outcome x[GEOM_NKINDS];
-	int best = -1;
+	int best = -1, fits[GEOM_NKINDS];
 
 	for (int k = 0; k < GEOM_NKINDS; k++) {
 		enum topo_done done;
 		x[k].why = NULL;
-		if (k == (int)s->d.g.kind)
+		if (!(fits[k] = kind_fits((enum geom_kind)k, s->d.g.kind)))
+			continue;
+		if (k == (int)s->d.g.kind) {
 			x[k].start = s->d;
-		else if (topo_other(s, (enum geom_kind)k, &x[k].start, &done) < 0)
-			return -1;
-		else
+		} else if ((x[k].why = topo_other_why(s, (enum geom_kind)k, &x[k].start, &done)) != NULL) {
+			x[k].start.g.kind = (enum geom_kind)k;
+			continue;
+		} else {
 			map_problem(&s->d, &x[k].start);
+		}
 		if (optim_run(&x[k].start, o, cb, &x[k].r, &x[k].why) < 0)
 			continue;
 		if (x[k].r.feasible && (best < 0 || x[k].r.cost < x[best].r.cost))
@@ -141,9 +145,11 @@ int optimize_topologies(struct session *s, const struct optim_opts *o, const str
 	if (s->sink.progress)
 		s->sink.progress(s->sink.ctx, NULL);
 	for (int k = 0; k < GEOM_NKINDS; k++)
-		report_run(s, &x[k]);
+		if (fits[k])
+			report_run(s, &x[k]);
 	for (int k = 0; k < GEOM_NKINDS; k++)
-		curves(s, &x[k]);
+		if (fits[k])
+			curves(s, &x[k]);
 	if (best < 0)
 		session_out(s, "no topology reached a feasible design\n");
 	else

@@ -175,27 +175,41 @@ int cmd_type(struct session *s, int argc, char **argv)
 	return 0;
 }
 
-int topo_other(struct session *s, enum geom_kind k, struct design *out, enum topo_done *done)
+const char *topo_other_why(struct session *s, enum geom_kind k, struct design *out,
+                           enum topo_done *done)
 {
+	static char msg[200];
 	const char *why;
 
 	*out = s->d;
+	if (k == s->d.g.kind)
+		return "the design is that topology already";
 	warn_stale(s, k);
 	why = topo_view(&s->d.g, &s->d.topo, &s->d.equiv, k, &out->g, done);
-	if (why)
-		return session_err(s, "cannot build the %s: %s", kind_name(k), why);
-	if (*done == TOPO_LITERAL)
-		return session_err(s, "the design has none of its own points to build the %s from",
-		                   kind_name(k));
+	if (why) {
+		snprintf(msg, sizeof msg, "cannot build the %s: %s", kind_name(k), why);
+		return msg;
+	}
+	if (*done == TOPO_LITERAL) {
+		snprintf(msg, sizeof msg, "the design has none of its own points to build the %s from",
+		         kind_name(k));
+		return msg;
+	}
 	topo_store_init(&out->topo);
-	return 0;
+	return NULL;
+}
+
+int topo_other(struct session *s, enum geom_kind k, struct design *out, enum topo_done *done)
+{
+	const char *why = topo_other_why(s, k, out, done);
+	return why ? session_err(s, "%s", why) : 0;
 }
 
 int compare_topology(struct session *s, int argc, char **argv)
 {
 	struct design other;
 	enum topo_done done;
-	enum geom_kind k = (enum geom_kind)((s->d.g.kind + 1) % GEOM_NKINDS);
+	enum geom_kind k = kind_other(s->d.g.kind);
 	struct strbuf b;
 	int rc;
 

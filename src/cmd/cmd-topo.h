@@ -16,6 +16,9 @@ void topo_table(struct strbuf *b, const struct geom *a, const struct geom *g,
 /* The design as kind k (its kept points, or built), for the commands
  * that set the topologies side by side: 0, or -1 after one error line. */
 int topo_other(struct session *s, enum geom_kind k, struct design *out, enum topo_done *done);
+/* The same, quiet: NULL, or why not (a static line). */
+const char *topo_other_why(struct session *s, enum geom_kind k, struct design *out,
+                           enum topo_done *done);
 
 /* compare topology [KIND]: the live design beside itself as KIND (the
  * next topology by default), then topo_table.  argv[0] is "topology". */

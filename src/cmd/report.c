@@ -177,6 +177,43 @@ void report_csv(const struct table *t, struct strbuf *b)
 		csv_row(&t->row[i], b);
 }
 
+/* The kind's rods and their lengths, where its entry lists them. */
+static void statics_rods(struct session *s, const struct rig *r)
+{
+	const struct kind_link *l = r->kind->links;
+	struct strbuf b;
+
+	sb_init(&b);
+	sb_add(&b, "  links                  ");
+	for (int i = 0; l[i].name; i++)
+		sb_printf(&b, "%s %s %.3f", i ? "," : "", l[i].name, kind_link_length(&r->g, &l[i]));
+	session_out(s, "%s mm\n", sb_str(&b));
+	sb_free(&b);
+}
+
+/* The steering axis at design: A to the axis top, the five-link's
+ * instant screw axis through its points nearest the virtual joints, or
+ * the swing arm's pivot axis (the arm without a steering axis). */
+static void statics_axis(struct session *s, const struct rig *r, const struct pose *p)
+{
+	const struct kind *k = r->kind;
+	const struct chain *c = &p->c;
+
+	if (k->axis_top == KIND_NO_AXIS) {
+		session_out(s, "  arm axis                through (%.3f %.3f %.3f) along (%.4f %.4f %.4f)\n",
+		            r->a0.x, r->a0.y, r->a0.z, r->uDE.x, r->uDE.y, r->uDE.z);
+		return;
+	}
+	if (k->links) {
+		session_out(s, "  steering axis (instant) (%.3f %.3f %.3f) to (%.3f %.3f %.3f)\n", c->ax.x,
+		            c->ax.y, c->ax.z, c->Q.x, c->Q.y, c->Q.z);
+		return;
+	}
+	session_out(s, "  steering axis           A (%.3f %.3f %.3f) to %s (%.3f %.3f %.3f)\n",
+	            r->g.pt[PT_A].x, r->g.pt[PT_A].y, r->g.pt[PT_A].z,
+	            geom_point_name((int)k->axis_top), c->Q.x, c->Q.y, c->Q.z);
+}
+
 static void statics_links(struct session *s, const struct rig *r, const struct pose *p)
 {
 	const struct geom *g = &r->g;
@@ -185,13 +222,16 @@ static void statics_links(struct session *s, const struct rig *r, const struct p
 	session_out(s, "mechanism: %s\n", k->summary);
 	session_out(s, "  DOF (Grubler, eq. 3-2)  %d = 6*%d - (5*%d + 4*%d + 3*%d)\n",
 	            kind_dof(k), k->bodies, k->revolute + k->prismatic, k->universal, k->spherical);
-	session_out(s, "  tie-rod length          %.3f mm\n", r->l_tie);
-	session_out(s, "  lower arm A-D, A-E      %.3f, %.3f mm\n", r->dAD, r->dAE);
-	session_out(s, "  steering axis           A (%.3f %.3f %.3f) to %s (%.3f %.3f %.3f)\n",
-	            g->pt[PT_A].x, g->pt[PT_A].y, g->pt[PT_A].z,
-	            geom_point_name((int)k->axis_top), p->c.Q.x, p->c.Q.y, p->c.Q.z);
+	if (k->links) {
+		statics_rods(s, r);
+	} else if (kind_requires(g->kind, PT_B0)) {
+		session_out(s, "  tie-rod length          %.3f mm\n", r->l_tie);
+		session_out(s, "  lower arm A-D, A-E      %.3f, %.3f mm\n", r->dAD, r->dAE);
+	}
+	statics_axis(s, r, p);
 	session_out(s, "  contact patch           (%.3f %.3f %.3f)\n", r->T0.x, r->T0.y, r->T0.z);
-	session_out(s, "  patch rise per arm turn %.3f mm/rad\n", r->k0);
+	if (isfinite(r->k0))
+		session_out(s, "  patch rise per arm turn %.3f mm/rad\n", r->k0);
 	session_out(s, "vehicle: track %.1f mm, wheelbase %.1f mm, turning radius %.1f mm, rear axle to CG %.1f mm\n",
 	            vehicle_track(&r->veh, g), r->veh.wheelbase, r->veh.turn_radius, r->veh.rear_to_cg);
 }

@@ -10,6 +10,8 @@
 
 #include <string.h>
 
+#include "patch.h"
+
 int solve_cos_sin(double a, double b, double c, int sig, double *co, double *si)
 {
 	double rho2 = a * a + b * b, disc = rho2 - c * c, sq;
@@ -55,18 +57,6 @@ static enum solve_status close_tie_rod(const struct rig *r, struct chain *c)
 	return SOLVE_OK;
 }
 
-/* Contact patch: the lowest point of the tyre circle. */
-static int place_patch(const struct rig *r, struct chain *c)
-{
-	vec3 m = v3_axpy(v3(0, 0, -1), c->spin.z, c->spin);
-	c->mlen = v3_norm(m);
-	if (!(c->mlen > 1e-9))
-		return 0;
-	c->n = v3_scale(m, 1.0 / c->mlen);
-	c->T = v3_axpy(c->P, r->g.radius, c->n);
-	return 1;
-}
-
 /* Upright angular velocity per unit theta from three constraint rows. */
 static int solve_omega(const struct rig *r, struct chain *c)
 {
@@ -86,23 +76,11 @@ static int solve_omega(const struct rig *r, struct chain *c)
 	return 1;
 }
 
-static void patch_rate(const struct rig *r, struct chain *c)
-{
-	vec3 n = c->n;
-	double mlen = c->mlen;
-	vec3 dP = v3_add(c->dA, v3_cross(c->omega, v3_sub(c->P, c->A)));
-	vec3 ds = v3_cross(c->omega, c->spin);
-	vec3 dm = v3_add(v3_scale(c->spin, ds.z), v3_scale(ds, c->spin.z));
-	vec3 dn = v3_scale(v3_axpy(dm, -v3_dot(n, dm), n), 1.0 / mlen);
-	c->dT = v3_axpy(dP, r->g.radius, dn);
-	c->dTz = c->dT.z;
-}
-
 int arm_rates(const struct rig *r, struct chain *c)
 {
 	if (!solve_omega(r, c))
 		return 0;
-	patch_rate(r, c);
+	patch_rate(r->g.radius, c);
 	return 1;
 }
 
@@ -162,12 +140,13 @@ enum solve_status arm_close(const struct rig *r, double theta, double rack, stru
 	c->st = st;
 	c->A = theta == 0 ? r->g.pt[PT_A]
 	                  : v3_add(r->A0, v3_add(v3_scale(r->rA1, ct), v3_scale(r->rA2, st)));
+	c->ax = c->A;
 	c->dA = v3_sub(v3_scale(r->rA2, ct), v3_scale(r->rA1, st));
 	c->B0 = rack == 0 ? r->g.pt[PT_B0] : v3_axpy(r->g.pt[PT_B0], rack, v3(0, 1, 0));
 	if ((s = close_chain(r, rack, c)) != SOLVE_OK)
 		return s;
 	c->dstrut = strut_rate(r, c);
-	return place_patch(r, c) ? SOLVE_OK : SOLVE_SINGULAR;
+	return patch_place(r->g.radius, c) ? SOLVE_OK : SOLVE_SINGULAR;
 }
 
 enum solve_status arm_chain(const struct rig *r, double theta, double rack,
@@ -199,6 +178,7 @@ void arm_move(const struct rig *r, struct chain *c, double d, vec3 w)
 	c->ct = ct;
 	c->st = st;
 	c->A = v3_add(r->A0, v3_add(v3_scale(r->rA1, ct), v3_scale(r->rA2, st)));
+	c->ax = c->A;
 	c->dA = v3_sub(v3_scale(r->rA2, ct), v3_scale(r->rA1, st));
 #define MOVE(X) (X) = v3_add(v3_add((X), v3_sub(c->A, a0)), v3_cross(w, v3_sub((X), a0)))
 	MOVE(c->B);
@@ -214,15 +194,7 @@ void arm_move(const struct rig *r, struct chain *c, double d, vec3 w)
 	c->strut += d * c->dstrut;
 	c->dstrut = strut_rate(r, c);
 	c->k = v3_unit(v3_sub(c->Q, c->A));
-	place_patch(r, c);
-}
-
-/* Spin axis at design: outward, turned by static toe (in) and camber. */
-static vec3 design_spin(const struct geom *g)
-{
-	double t = g->toe0 * M_PI / 180, cam = g->camber0 * M_PI / 180;
-	vec3 h = v3_add(v3_scale(geom_out(g), cos(t)), v3_scale(geom_fwd(g), sin(t)));
-	return v3_axpy(v3_scale(h, cos(cam)), -sin(cam), v3(0, 0, 1));
+	patch_place(r->g.radius, c);
 }
 
 static enum solve_status setup_arm(struct rig *r, const char **why)
@@ -237,6 +209,8 @@ static enum solve_status setup_arm(struct rig *r, const char **why)
 		return SOLVE_BAD_GEOM;
 	}
 	r->rA2 = v3_cross(r->uDE, r->rA1);
+	r->a0 = p[PT_A];
+	r->arm = 1;
 	r->bB = v3_sub(p[PT_B], p[PT_A]);
 	r->bC = v3_sub(p[PT_C], p[PT_A]);
 	r->bP = v3_sub(p[PT_P], p[PT_A]);
@@ -277,7 +251,7 @@ enum solve_status arm_prepare(struct rig *r, const char **why)
 
 	if ((s = setup_arm(r, why)) != SOLVE_OK)
 		return s;
-	r->spin0 = design_spin(&r->g);
+	r->spin0 = patch_design_spin(&r->g);
 	if (r->kind->setup(r, why) != SOLVE_OK)
 		return SOLVE_BAD_GEOM;
 	if ((s = pick_branch(r, why)) != SOLVE_OK)

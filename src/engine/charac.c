@@ -229,8 +229,8 @@ static void axis_terms(const struct rig *r, const struct pose *p, struct charac 
 	if (v3_dot(h, r->fwd) < 0)
 		h = v3_scale(h, -1);
 	l = v3(s.x * ih, s.y * ih, 0);
-	t = (c->T.z - c->A.z) / k.z;
-	g = v3_axpy(c->A, t, k);
+	t = (c->T.z - c->ax.z) / k.z;
+	g = v3_axpy(c->ax, t, k);
 	d = v3_sub(c->T, g);
 	v[CH_SCRUB] = v3_dot(d, l);
 	v[CH_TRAIL] = -v3_dot(d, h);
@@ -303,7 +303,7 @@ void charac_pair(const struct rig *r, struct charac *c, const struct charac *oth
 	b = other ? other->rc : vline_mirror(mirror_of->rc, r->veh.centre_y);
 	barm = other ? other->rc_arm : vline_mirror(mirror_of->rc_arm, r->veh.centre_y);
 	vel_roll_centre(c->rc, b, r->veh.centre_y, left, &c->v[CH_RC_HEIGHT], &c->v[CH_RC_LATERAL]);
-	if (r->kind->upper_plane) /* the arm construction exists */
+	if (c->rc_arm.du != 0 || c->rc_arm.dv != 0) /* the arm construction exists */
 		vel_roll_centre(c->rc_arm, barm, r->veh.centre_y, left, &c->v[CH_ARM_RC_HEIGHT], &lat);
 }
 

@@ -58,8 +58,8 @@ const char *equiv_compare(const struct geom *a, const struct geom *b, struct equ
 	/* An upright that barely turns: w relative to |vP| per metre. */
 	chk->w_rel = rel(vb.w, va.w, dmax(v3_norm(va.w), v3_norm(va.vP) / 1000.0));
 	chk->v_rel = rel(vb.vP, va.vP, v3_norm(va.vP));
-	chk->axis_mm = dmax(line_dist(pb.c.A, pa.c.A, pa.c.k),
-	                    line_dist(v3_axpy(pb.c.A, AXIS_SPAN, pb.c.k), pa.c.A, pa.c.k));
+	chk->axis_mm = dmax(line_dist(pb.c.ax, pa.c.ax, pa.c.k),
+	                    line_dist(v3_axpy(pb.c.ax, AXIS_SPAN, pb.c.k), pa.c.ax, pa.c.k));
 	return NULL;
 }
 
@@ -81,19 +81,69 @@ const char *equiv_axis_at(const struct equiv_ctx *x, double z, vec3 *at, vec3 *d
 	return NULL;
 }
 
+static const char no_share[] =
+	"the design has no lower arm D-E-A and tie rod B-B0 to share with another topology";
+
+/* The design has the parts every built kind shares: a lower arm D-E-A
+ * (the arm kinds, the five-link with its lower links paired) and a tie
+ * rod B0-B. */
+static int shares(const struct geom *g)
+{
+	unsigned need = (1u << PT_A) | (1u << PT_B) | (1u << PT_B0) | (1u << PT_D) | (1u << PT_E);
+	return (kind_get(g->kind)->required & need) == need && !geom_has(g, PT_A2);
+}
+
+/* The unit direction of the upper arm's pivot axis in the plane normal to
+ * unit v: the lower arm's D-E projected into it, turned by spec->sweep
+ * about v.  NULL, or why there is none. */
+static const char *upper_axis(const struct equiv_ctx *x, vec3 v, vec3 *e)
+{
+	const struct geom *g = x->src;
+	double a = x->spec->sweep * M_PI / 180.0;
+	vec3 d = v3_unit(v3_sub(g->pt[PT_E], g->pt[PT_D]));
+
+	d = v3_sub(d, v3_scale(v, v3_dot(d, v)));
+	if (!(v3_norm(d) > 0.1))
+		return "the lower arm axis is along the upper ball joint's velocity";
+	d = v3_unit(d);
+	*e = v3_add(v3_scale(d, cos(a)), v3_scale(v3_cross(v, d), sin(a)));
+	return NULL;
+}
+
+const char *equiv_upper_arm(const struct equiv_ctx *x, vec3 *C, vec3 *C0, vec3 *F, vec3 *G)
+{
+	const struct geom *g = x->src;
+	const struct equiv_spec *sp = x->spec;
+	double h = sp->upper > 0 ? sp->upper : g->pt[PT_C].z - g->pt[PT_P].z;
+	double len = sp->arm > 0 ? sp->arm : EQUIV_ARM_SHARE * x->lower;
+	double half = 0.5 * v3_dist(g->pt[PT_D], g->pt[PT_E]);
+	vec3 v, e, r;
+	const char *why = equiv_axis_at(x, g->pt[PT_P].z + h, C, &v);
+
+	if (why || (why = upper_axis(x, v, &e)) != NULL)
+		return why;
+	r = v3_cross(v, e);
+	if (v3_dot(r, geom_out(g)) > 0)
+		r = v3_scale(r, -1);
+	*C0 = v3_axpy(*C, len, r);
+	*F = v3_axpy(*C0, -half, e);
+	*G = v3_axpy(*C0, half, e);
+	return NULL;
+}
+
 /* The source's steering axis and velocity state at design. */
 static const char *context(const struct geom *src, const struct equiv_spec *sp,
                            struct equiv_ctx *x)
 {
 	struct pose p;
-	const char *why = at_design(src, &p, &x->vs);
+	const char *why = shares(src) ? at_design(src, &p, &x->vs) : no_share;
 	vec3 d = src->pt[PT_D], u;
 
 	if (why)
 		return why;
 	x->src = src;
 	x->spec = sp;
-	x->A = p.c.A;
+	x->A = p.c.ax;
 	x->k = p.c.k.z < 0 ? v3_scale(p.c.k, -1) : p.c.k;
 	u = v3_unit(v3_sub(src->pt[PT_E], d));
 	x->lower = line_dist(src->pt[PT_A], d, u);

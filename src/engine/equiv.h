@@ -60,6 +60,15 @@ struct equiv_ctx {
  * none (the axis too flat, z not above A, the point at rest). */
 const char *equiv_axis_at(const struct equiv_ctx *x, double z, vec3 *at, vec3 *dir);
 
+/* The double wishbone's upper arm built on the source's axis: the upper
+ * ball joint C on the steering axis, spec->upper above the wheel centre
+ * (default: the height of the source's C, the top of its upright); the
+ * pivot axis F-G in the plane through C normal to C's velocity, spec->arm
+ * inboard of C (default 70 % of the lower arm), as long as D-E, centred
+ * on C0.  For the kinds with an upper arm or links paired at C.  NULL,
+ * or why it cannot be placed. */
+const char *equiv_upper_arm(const struct equiv_ctx *x, vec3 *C, vec3 *C0, vec3 *F, vec3 *G);
+
 /* How well the built design reproduces the source at design. */
 struct equiv_check {
 	double w_rel;     /* |w' - w| / |w|: angular velocity per mm of travel */

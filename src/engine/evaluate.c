@@ -52,7 +52,8 @@ static double value_at(const struct design *d, const struct steer_rig *sr,
 {
 	switch (o->kind) {
 	case OPD_NUMBER: return o->value;
-	case OPD_COORD: return v3_get(d->g.pt[o->pt], o->axis);
+	case OPD_COORD: /* a point the design does not have (another topology's): undefined */
+		return geom_has(&d->g, o->pt) ? v3_get(d->g.pt[o->pt], o->axis) : NAN;
 	case OPD_STATIC: return st[o->id];
 	case OPD_METRIC: return metric_value(d, sr, o->metric);
 	}

@@ -12,6 +12,7 @@ static const char *const pt_names[PT_COUNT] = {
 	[PT_A] = "A", [PT_B] = "B", [PT_C] = "C", [PT_C0] = "C0", [PT_D] = "D",
 	[PT_E] = "E", [PT_F] = "F", [PT_G] = "G", [PT_B0] = "B0", [PT_P] = "P",
 	[PT_L] = "L", [PT_L0] = "L0", [PT_K] = "K", [PT_S] = "S", [PT_S0] = "S0",
+	[PT_A2] = "A2", [PT_C2] = "C2",
 };
 
 int geom_point_find(const char *name)

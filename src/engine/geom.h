@@ -24,11 +24,15 @@ enum geom_kind {
  * drop-link attachment L on the suspension, the end L0 of its lever (the
  * link's other end) and a point K of the bar's axis on the body (thesis
  * 3.6, help arb), and the spring/damper's ends S (on the suspension) and
- * S0 (on the body, help spring). */
+ * S0 (on the body, help spring); then the upright ends of the five-link's
+ * second lower and second upper link, A2 (the link from E) and C2 (from
+ * G), which a double wishbone pairs with A and C (help fivelink).  New
+ * points go last: a saved file lists points in this order. */
 enum geom_pt {
 	PT_A, PT_B, PT_C, PT_C0, PT_D, PT_E, PT_F, PT_G, PT_B0, PT_P,
-	PT_L, PT_L0, PT_K, PT_S, PT_S0, PT_COUNT
+	PT_L, PT_L0, PT_K, PT_S, PT_S0, PT_A2, PT_C2, PT_COUNT
 };
+_Static_assert(PT_COUNT <= 32, "point masks are unsigned bit sets");
 
 enum geom_side { SIDE_LEFT, SIDE_RIGHT };
 

@@ -103,7 +103,8 @@ const char *joint_prepare(struct rig *r)
 		if (!(v3_norm(link) > 1e-9))
 			continue; /* a link of no length (A on D-E): no angle */
 		if (s.x == 0 && s.y == 0 && s.z == 0)
-			s = info[j].on_axis ? v3_sub(g->pt[r->kind->axis_top], g->pt[PT_A]) : link;
+			s = info[j].on_axis && r->kind->axis_top != KIND_NO_AXIS
+			    ? v3_sub(g->pt[r->kind->axis_top], g->pt[PT_A]) : link;
 		if (!v3_finite(s) || !(v3_norm(s) > 1e-12))
 			return "a stud axis is not a direction (set stud-NAME auto or DX DY DZ)";
 		jt->s0[j] = v3_unit(s);

@@ -4,3 +4,6 @@
  * kinds.  An X-macro list, included with KIND defined: no include guard. */
 KIND(GEOM_MACPHERSON, kind_macpherson)
 KIND(GEOM_WISHBONE, kind_wishbone)
+KIND(GEOM_FIVELINK, kind_fivelink)
+KIND(GEOM_SEMITRAILING, kind_semitrailing)
+KIND(GEOM_TRAILING, kind_trailing)

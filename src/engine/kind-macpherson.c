@@ -183,6 +183,7 @@ const struct kind kind_macpherson = {
 		[PT_P] = "wheel centre",
 	},
 	.axis_top = PT_C0,
+	.steers = 1,
 	.check = mac_check,
 	ARM_FAMILY,
 	/* lower arm, upright, strut rod, tie rod, rack; D-E revolute, strut and

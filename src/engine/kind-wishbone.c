@@ -104,11 +104,12 @@ static void dw_upper_axis(const struct rig *r, vec3 *o, vec3 *n)
 	*n = r->u.dw.n;
 }
 
-static void dw_upper_plane(const struct rig *r, const struct chain *c, vec3 *n, vec3 *q)
+static int dw_upper_plane(const struct rig *r, const struct chain *c, vec3 *n, vec3 *q)
 {
 	const struct rig_dw *w = &r->u.dw;
 	*n = v3_cross(w->n, v3_sub(c->C, w->Cc));
 	*q = c->C;
+	return 1;
 }
 
 /* The upper arm (loads.h): its two legs C-F and C-G, or, on a single
@@ -164,48 +165,18 @@ static const char *dw_check(const struct geom *g)
 	return NULL;
 }
 
-/* The unit direction of the upper arm's pivot axis in the plane normal to
- * unit v: the lower arm's D-E projected into it, turned by spec->sweep
- * about v.  NULL, or why there is none. */
-static const char *dw_equiv_axis(const struct equiv_ctx *x, vec3 v, vec3 *e)
-{
-	const struct geom *g = x->src;
-	double a = x->spec->sweep * M_PI / 180.0;
-	vec3 d = v3_unit(v3_sub(g->pt[PT_E], g->pt[PT_D]));
-
-	d = v3_sub(d, v3_scale(v, v3_dot(d, v)));
-	if (!(v3_norm(d) > 0.1))
-		return "the lower arm axis is along the upper ball joint's velocity";
-	d = v3_unit(d);
-	*e = v3_add(v3_scale(d, cos(a)), v3_scale(v3_cross(v, d), sin(a)));
-	return NULL;
-}
-
-/* Built from another kind (equiv.h): the upper ball joint C on the
- * steering axis, spec->upper above the wheel centre (default: the height
- * of the source's C, the top of its upright); the pivot axis F-G in the
- * plane through C normal to C's velocity, spec->arm inboard of C (default
- * 70 % of the lower arm), as long as D-E, centred on C0. */
+/* Built from another kind (equiv.h): the upper arm of equiv_upper_arm. */
 static const char *dw_equiv(const struct equiv_ctx *x, struct geom *dst)
 {
-	const struct geom *g = x->src;
-	const struct equiv_spec *sp = x->spec;
-	double h = sp->upper > 0 ? sp->upper : g->pt[PT_C].z - g->pt[PT_P].z;
-	double len = sp->arm > 0 ? sp->arm : EQUIV_ARM_SHARE * x->lower;
-	double half = 0.5 * v3_dist(g->pt[PT_D], g->pt[PT_E]);
-	vec3 c, v, e, r, o;
-	const char *why = equiv_axis_at(x, g->pt[PT_P].z + h, &c, &v);
+	vec3 c, o, f, g;
+	const char *why = equiv_upper_arm(x, &c, &o, &f, &g);
 
-	if (why || (why = dw_equiv_axis(x, v, &e)) != NULL)
+	if (why)
 		return why;
-	r = v3_cross(v, e);
-	if (v3_dot(r, geom_out(g)) > 0)
-		r = v3_scale(r, -1);
-	o = v3_axpy(c, len, r);
 	geom_set_point(dst, PT_C, c);
 	geom_set_point(dst, PT_C0, o);
-	geom_set_point(dst, PT_F, v3_axpy(o, -half, e));
-	geom_set_point(dst, PT_G, v3_axpy(o, half, e));
+	geom_set_point(dst, PT_F, f);
+	geom_set_point(dst, PT_G, g);
 	return NULL;
 }
 
@@ -237,6 +208,7 @@ const struct kind kind_wishbone = {
 		[PT_P] = "wheel centre",
 	},
 	.axis_top = PT_C,
+	.steers = 1,
 	.check = dw_check,
 	ARM_FAMILY,
 	.top_on_upright = 1,

@@ -95,7 +95,7 @@ const char *kind_optional_list(enum geom_kind k)
 	const char *names[PT_COUNT];
 	int n = 0;
 	for (int i = 0; i < PT_COUNT; i++)
-		if (!kind_requires(k, i))
+		if (kind_uses(k, i) && !kind_requires(k, i))
 			names[n++] = geom_point_name(i);
 	join(buf, sizeof buf, names, n, " and ");
 	return buf;
@@ -124,6 +124,42 @@ const char *kind_check(const struct geom *g)
 	if (!(g->radius > 0) || !isfinite(g->radius))
 		return "wheel radius must be positive";
 	return k->check ? k->check(g) : NULL;
+}
+
+int kind_fits(enum geom_kind k, enum geom_kind of)
+{
+	return !kind_get(of)->steers || kind_get(k)->steers;
+}
+
+/* The first kind from k + from on, cyclically, that fits k's axle and
+ * can be built. */
+static enum geom_kind buildable_from(enum geom_kind k, int from)
+{
+	for (int n = 0; n < GEOM_NKINDS - 1; n++) {
+		int i = ((int)k + from + n) % GEOM_NKINDS;
+		if (i != (int)k && kind_fits((enum geom_kind)i, k) && registry[i]->equiv)
+			return (enum geom_kind)i;
+	}
+	return k;
+}
+
+enum geom_kind kind_other(enum geom_kind k)
+{
+	return buildable_from(k, GEOM_NKINDS - (int)k);
+}
+
+enum geom_kind kind_next(enum geom_kind k)
+{
+	return buildable_from(k, 1);
+}
+
+double kind_link_length(const struct geom *g, const struct kind_link *l)
+{
+	int a = (int)l->a, b = geom_has(g, (int)l->b) ? (int)l->b : (int)l->alt;
+
+	if (!geom_has(g, a) || !geom_has(g, b))
+		return NAN;
+	return v3_dist(g->pt[a], g->pt[b]);
 }
 
 int kind_dof(const struct kind *k)

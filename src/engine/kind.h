@@ -15,6 +15,11 @@ struct equiv_ctx;
 struct load_upper;
 struct loads;
 
+/* A rod of the kind with a ball joint at each end: from hard point a to
+ * b, or to alt where the design does not give b (the five-link's links
+ * paired at A and C).  A list ends with a NULL name. */
+struct kind_link { const char *name; enum geom_pt a, b, alt; };
+
 struct kind {
 	const char *name;              /* "macpherson": type, save files, help topic */
 	const char *const *aliases;    /* other accepted names, NULL-terminated */
@@ -25,7 +30,9 @@ struct kind {
 	unsigned chassis;              /* the pivots on the body, of those used */
 	unsigned own;                  /* its own points; the rest are shared (equiv.h) */
 	const char *point_summary[PT_COUNT]; /* NULL: the common accessory summary */
-	enum geom_pt axis_top;         /* the point reports name as the axis top */
+	enum geom_pt axis_top;         /* the point reports name as the axis top; KIND_NO_AXIS: none */
+	int steers;                    /* 1: a tie rod on the rack, so it can steer (a front axle) */
+	const struct kind_link *links; /* its rods, for statics; NULL: the arm family's lines */
 	/* Checks beyond "required points defined, finite, radius > 0":
 	 * NULL if fine, else a static one-line reason. */
 	const char *(*check)(const struct geom *g);
@@ -51,8 +58,9 @@ struct kind {
 	int top_on_upright;            /* c->Q moves with the upright */
 	/* The plane (normal n through q) the upper link holds its joint on
 	 * the upright in at pose c: the second FVIC construction of
-	 * velocity.c.  NULL if the kind has no such link. */
-	void (*upper_plane)(const struct rig *r, const struct chain *c, vec3 *n, vec3 *q);
+	 * velocity.c, with the lower arm D-E-A.  0 (or NULL) if the design
+	 * has no such arms. */
+	int (*upper_plane)(const struct rig *r, const struct chain *c, vec3 *n, vec3 *q);
 
 	/* The ball joints it has (bit per enum joint_id, joint.h), besides
 	 * the accessories'; and its upper arm's pivot axis (a point and the
@@ -81,6 +89,9 @@ struct kind {
  * when defined.  Their summaries are common to the kinds (kind.c). */
 #define KIND_ACCESSORY_POINTS ((1u << PT_L) | (1u << PT_L0) | (1u << PT_K) | (1u << PT_S) | \
                                (1u << PT_S0))
+/* axis_top of a kind with no steering axis (an arm rigid with the wheel). */
+#define KIND_NO_AXIS PT_COUNT
+
 /* The body-side accessory points, for a kind's chassis mask. */
 #define KIND_ACCESSORY_CHASSIS ((1u << PT_K) | (1u << PT_S0))
 
@@ -101,13 +112,28 @@ int kind_requires(enum geom_kind k, int pt);
 /* 1 if pt is one of the accessories' points (KIND_ACCESSORY_POINTS). */
 int kind_accessory(int pt);
 const char *kind_point_summary(enum geom_kind k, int pt);
-/* The points kind k can do without, as "F and G" (for messages). */
+/* The points kind k uses and can do without, as "F and G" (for messages). */
 const char *kind_optional_list(enum geom_kind k);
 
 /* Check the design can be solved at all: the points its kind needs,
  * finite values, a wheel, and the kind's own checks.  NULL if fine, else
  * a static one-line reason. */
 const char *kind_check(const struct geom *g);
+
+/* Kind k fits the axle of a design of kind `of`: every kind fits a rear
+ * axle (an axle of a kind that does not steer); a front axle needs a
+ * rack (kind.h, .steers). */
+int kind_fits(enum geom_kind k, enum geom_kind of);
+
+/* The topology `compare topology` and `plot ... with topology` set
+ * beside kind k: the first other one in registry order that fits its
+ * axle and can be built as an equivalent; k itself when there is none.
+ * kind_next: the same after k in cyclic order (the TUI's t key). */
+enum geom_kind kind_other(enum geom_kind k);
+enum geom_kind kind_next(enum geom_kind k);
+
+/* The length of link l at design (mm); NaN where an end is missing. */
+double kind_link_length(const struct geom *g, const struct kind_link *l);
 
 /* Mechanism degrees of freedom by Grubler's count (thesis eq. 3-2). */
 int kind_dof(const struct kind *k);

@@ -8,7 +8,7 @@ mat3 mount_turn(const struct rig *r, const struct chain *c, enum geom_carrier on
 
 vec3 mount_place(const struct rig *r, const struct chain *c, enum geom_carrier on, vec3 x0)
 {
-	vec3 o = on == CARRIER_ARM ? r->g.pt[PT_D] : c->A, o0 = on == CARRIER_ARM ? o : r->g.pt[PT_A];
+	vec3 o = on == CARRIER_ARM ? r->g.pt[PT_D] : c->A, o0 = on == CARRIER_ARM ? o : r->a0;
 
 	if (on == CARRIER_ARM && c->theta == 0)
 		return x0;
@@ -21,7 +21,7 @@ int mount_point(const struct rig *r, const struct chain *c, enum geom_carrier on
 	const vec3 *p = r->g.pt;
 	double per_mm;
 
-	if (!(fabs(c->dTz) > 1e-12))
+	if (!(fabs(c->dTz) > 1e-12) || (on == CARRIER_ARM && !r->arm))
 		return 0;
 	per_mm = 1.0 / c->dTz;
 	if (on == CARRIER_ARM) { /* a rotation by theta about D-E, as A's (arm.c) */
@@ -31,7 +31,7 @@ int mount_point(const struct rig *r, const struct chain *c, enum geom_carrier on
 		                                        v3_sub(x0, d)));
 		*v = v3_scale(v3_cross(r->uDE, v3_sub(*x, d)), per_mm);
 	} else { /* rigid with the upright: follows A and turns by M (omega) */
-		*x = v3_add(c->A, m3_apply(c->M, v3_sub(x0, p[PT_A])));
+		*x = v3_add(c->A, m3_apply(c->M, v3_sub(x0, r->a0)));
 		*v = v3_scale(v3_add(c->dA, v3_cross(c->omega, v3_sub(*x, c->A))), per_mm);
 	}
 	return 1;

@@ -6,7 +6,9 @@
  * fixed rack, from the chain's own velocity state (the lower arm turns
  * about D-E by theta; the upright moves with A and turns with omega; both
  * per unit theta, divided by the contact patch's rise dTz): exact, no
- * finite differences.  For the arm + upright family (arm.h).  No I/O. */
+ * finite differences.  The lower arm is the arm family's (arm.h), the
+ * five-link's when its lower links pair at A, the swing arm's (rigid with
+ * the upright).  No I/O. */
 #ifndef HP_MOUNT_H
 #define HP_MOUNT_H
 
@@ -15,7 +17,8 @@
 /* Where the design point x0 (hard-point frame) carried by body `on` is at
  * chain c of rig r (*x), and its velocity per mm of travel (*v).  At the
  * design pose *x is x0 exactly.  Returns 0 (and leaves *x, *v) when the
- * contact patch does not rise with the lower arm there. */
+ * contact patch does not rise with the lower arm there, or `on` is the
+ * lower arm of a kind without one (a five-link with split lower links). */
 int mount_point(const struct rig *r, const struct chain *c, enum geom_carrier on, vec3 x0,
                 vec3 *x, vec3 *v);
 

@@ -60,7 +60,7 @@ static int joint_ground(const struct ctx *c, const struct sanity_info *in, struc
 	           : g->pt[PT_P].z - g->radius * cos(g->camber0 * M_PI / 180);
 
 	(void)in;
-	if (z >= ground)
+	if (!geom_has(g, PT_A) || z >= ground)
 		return 0;
 	w->points = BIT(PT_A) | BIT(PT_P);
 	w->value = ground - z;
@@ -147,7 +147,7 @@ static int tie_rod_axis(const struct ctx *c, const struct sanity_info *in, struc
 	vec3 rod = v3_sub(pt[PT_B], pt[PT_B0]), axis;
 	double len = v3_norm(rod), lever;
 
-	if (c->upper < 0 || !(len > 0))
+	if (c->upper < 0 || !(len > 0) || !geom_has(c->g, PT_B) || !geom_has(c->g, PT_B0))
 		return 0;
 	axis = v3_unit(v3_sub(pt[c->upper], pt[PT_A]));
 	lever = fabs(v3_dot(axis, v3_cross(v3_sub(pt[PT_B], pt[PT_A]), v3_scale(rod, 1 / len))));
@@ -191,7 +191,9 @@ const struct sanity_info *sanity_info(int id)
  * the solver's Q. */
 int sanity_axis_top(enum geom_kind kind)
 {
-	return kind >= 0 && kind < GEOM_NKINDS ? (int)kind_get(kind)->axis_top : -1;
+	enum geom_pt top = kind_get(kind)->axis_top;
+
+	return kind >= 0 && kind < GEOM_NKINDS && top != KIND_NO_AXIS ? (int)top : -1;
 }
 
 /* The rig and, when it solves, the design pose.  The checks look at the

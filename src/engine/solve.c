@@ -23,6 +23,7 @@ static const struct { const char *code, *reason; } status_text[SOLVE_NSTATUS] = 
 	[SOLVE_CHECK] = { "check", "the solved pose failed its own constraint check" },
 	[SOLVE_STROKE] = { "stroke", "the strut or the spring/damper is past its length limit (a bump or rebound stop)" },
 	[SOLVE_JOINT] = { "joint-angle", "a ball joint is past its working-angle limit" },
+	[SOLVE_NO_RACK] = { "no-rack", "this axle has no rack: rack travel must be 0" },
 };
 
 const char *solve_reason(enum solve_status s)
@@ -49,6 +50,7 @@ enum solve_status solve_setup(struct rig *r, const struct geom *g, const struct 
 	r->kind = kind_get(g->kind);
 	r->fwd = geom_fwd(g);
 	r->out = geom_out(g);
+	r->steers = r->kind->steers;
 	if ((*why = kind_check(g)) != NULL)
 		return SOLVE_BAD_GEOM;
 	if ((s = r->kind->prepare(r, why)) != SOLVE_OK) {
@@ -71,6 +73,8 @@ enum solve_status solve_pose(const struct rig *r, double travel, double rack,
 	if (!isfinite(travel) || !isfinite(rack) || fabs(travel) > MAX_INPUT ||
 	    fabs(rack) > MAX_INPUT)
 		return out->status = SOLVE_BAD_INPUT;
+	if (rack != 0 && !r->steers)
+		return out->status = SOLVE_NO_RACK;
 	out->status = r->kind->solve(r, travel, rack, warm, out);
 	if (out->status == SOLVE_OK && r->jt.limited)
 		out->status = limit_check(r, &out->c, &out->hit);

@@ -68,9 +68,8 @@ int vel_arm_fvic(const struct rig *r, const struct chain *c, struct vpt *out)
 	double lo[3], up[3];
 	vec3 n, q;
 
-	if (!r->kind->upper_plane)
+	if (!r->kind->upper_plane || !r->kind->upper_plane(r, c, &n, &q))
 		return 0;
-	r->kind->upper_plane(r, c, &n, &q);
 	trace(v3_cross(v3_sub(p[PT_E], p[PT_D]), v3_sub(c->A, p[PT_D])), c->A, c->T.x, lo);
 	trace(n, q, c->T.x, up);
 	*out = meet3(lo, up);

@@ -158,8 +158,7 @@ static unsigned remove_point(struct tui *t)
 static unsigned toggle_type(struct tui *t)
 {
 	char line[64];
-	snprintf(line, sizeof line, "type %s",
-	         kind_name((enum geom_kind)((t->s->d.g.kind + 1) % GEOM_NKINDS)));
+	snprintf(line, sizeof line, "type %s", kind_name(kind_next(t->s->d.g.kind)));
 	return tui_command(t, line);
 }
 

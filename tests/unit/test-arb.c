@@ -67,6 +67,7 @@ static void lifted(const struct geom *g, double dz, struct rig *r, struct chain 
 	memset(c, 0, sizeof *c);
 	r->g = *g;
 	r->fwd = geom_fwd(g);
+	r->a0 = g->pt[PT_A]; /* the chain's reference point at design */
 	c->A = v3_add(g->pt[PT_A], v3(0, 0, dz));
 	c->M = m3_identity();
 	c->dA = v3(0, 0, 1);

@@ -83,11 +83,29 @@ static double mac_joint(const struct geom *b, const struct chain *c)
 	return line_dist(p[PT_C0], c->C, u);
 }
 
+/* A five-link built paired: C's velocity is normal to both upper rods. */
+static double ml_moves(const struct geom *b, const struct vstate *s)
+{
+	const vec3 *p = b->pt;
+	vec3 v = vel_point(s, p[PT_C]);
+	return fmax(fabs(v3_dot(v, v3_unit(v3_sub(p[PT_C], p[PT_F])))),
+	            fabs(v3_dot(v, v3_unit(v3_sub(p[PT_C], p[PT_G]))))) / v3_norm(v);
+}
+
+/* A five-link: the upper rods keep their lengths. */
+static double ml_joint(const struct geom *b, const struct chain *c)
+{
+	const vec3 *p = b->pt;
+	return fmax(fabs(v3_dist(c->C, p[PT_F]) - v3_dist(p[PT_C], p[PT_F])),
+	            fabs(v3_dist(c->C, p[PT_G]) - v3_dist(p[PT_C], p[PT_G])));
+}
+
 /* A kind that can be built (.equiv) needs its check here; test_equiv_tests
  * says so. */
 static const struct equiv_test equiv_tests[GEOM_NKINDS] = {
 	[GEOM_MACPHERSON] = { mac_moves, mac_joint },
 	[GEOM_WISHBONE] = { dw_moves, dw_joint },
+	[GEOM_FIVELINK] = { ml_moves, ml_joint },
 };
 
 static int buildable(int k) { return kind_get((enum geom_kind)k)->equiv != NULL; }
@@ -165,11 +183,31 @@ static void check_pair(const char *label, const struct geom *a, const struct geo
 	       label, n, e, worst >= 0 ? ", worst " : "", worst >= 0 ? charac_info(worst)->name : "");
 }
 
-/* Camber at +-80 mm: second order, so the construction is no copy. */
+/* b's built points, where a has them too (three at least), are a's: the
+ * construction came back to the source's own (a design it built itself,
+ * of a kind whose points mean the same: the wishbone and the paired
+ * five-link, both with the upper arm C, F, G). */
+static int same_points(const struct geom *a, const struct geom *b)
+{
+	unsigned built = kind_get(b->kind)->own;
+	int n = 0;
+	for (int i = 0; i < PT_COUNT; i++)
+		if ((built & (1u << i)) && geom_has(b, i) && geom_has(a, i)) {
+			if (v3_dist(a->pt[i], b->pt[i]) > 1e-9)
+				return 0;
+			n++;
+		}
+	return n >= 3;
+}
+
+/* Camber at +-80 mm: second order, so the construction is no copy; or,
+ * where it came back to the source's own points, the same mechanism,
+ * so the same camber. */
 static void check_second_order(const char *label, const struct geom *a, const struct geom *b)
 {
 	struct rig ra, rb;
 	double d = 0;
+	int same = same_points(a, b);
 
 	solve_setup(&ra, a, &veh, NULL);
 	solve_setup(&rb, b, &veh, NULL);
@@ -181,7 +219,11 @@ static void check_second_order(const char *label, const struct geom *a, const st
 			continue;
 		d = fmax(d, fabs(ca.v[CH_CAMBER] - cb.v[CH_CAMBER]));
 	}
-	tap_ok(d > 1e-3, "%s: camber at +-80 mm differs (%.4f deg)", label, d);
+	if (same)
+		tap_ok(d <= 1e-9, "%s: the source's own points again, the same camber at +-80 mm (%.1e deg)",
+		       label, d);
+	else
+		tap_ok(d > 1e-3, "%s: camber at +-80 mm differs (%.4f deg)", label, d);
 }
 
 /* Joints of the built design over its travel x rack grid, from the link
@@ -237,6 +279,36 @@ static int one_way(const char *label, const struct geom *a, enum geom_kind to, s
 	return 1;
 }
 
+/* The parts the built kinds share, as the test reads a design: a tie
+ * rod B0-B and a lower arm D-E-A (no split lower link to A2). */
+static int has_lower_arm(const struct geom *g)
+{
+	const int need[] = { PT_A, PT_B, PT_B0, PT_D, PT_E };
+	for (size_t i = 0; i < sizeof need / sizeof need[0]; i++)
+		if (!kind_requires(g->kind, need[i]))
+			return 0;
+	return !geom_has(g, PT_A2);
+}
+
+/* A design without them: every build is refused, with that reason. */
+static void refused(const char *name, const struct geom *a)
+{
+	struct equiv_spec sp;
+	struct equiv_check chk;
+	struct geom b;
+	int ok = 1;
+
+	equiv_spec_init(&sp);
+	for (int to = 0; to < GEOM_NKINDS; to++) {
+		const char *why;
+		if (to == (int)a->kind || !buildable(to))
+			continue;
+		why = equiv_build(a, (enum geom_kind)to, &sp, &b, &chk);
+		ok = ok && why && strstr(why, "no lower arm");
+	}
+	tap_ok(ok, "%s: no lower arm and tie rod to share: every build is refused, saying so", name);
+}
+
 /* Every preset to every other kind that can be built, and back to the
  * preset's own kind when it can be built too; every buildable kind is
  * built from some preset. */
@@ -251,6 +323,10 @@ static void test_presets(void)
 		char label[128];
 		if (load_geom(t[i].name, &a) != 0 || kind_check(&a)) {
 			tap_ok(0, "%s loads", t[i].name);
+			continue;
+		}
+		if (!has_lower_arm(&a)) {
+			refused(t[i].name, &a);
 			continue;
 		}
 		for (int to = 0; to < GEOM_NKINDS; to++) {

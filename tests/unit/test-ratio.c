@@ -97,9 +97,18 @@ static void test_centre(const char *name, double r)
 	         "straight ahead the rate is defined: (1 / r_p) / d mean angle / d rack");
 }
 
+/* The preset's axle has a rack (the steering is its). */
+static int steers(const char *name)
+{
+	struct design d;
+	return preset_load(name, &d) == 0 && kind_get(d.g.kind)->steers;
+}
+
 int main(void)
 {
 	for (size_t i = 0; preset_name(i); i++) {
+		if (!steers(preset_name(i)))
+			continue;
 		test_lock(preset_name(i), 8);
 		test_lock(preset_name(i), 6.5);
 		test_centre(preset_name(i), 8);

@@ -78,58 +78,111 @@ static void upper_axis(const struct geom *g, vec3 *o, vec3 *n)
 }
 
 /* Each kind's own joints, checked here independently of the solver: the
- * largest violation at a solved pose (rot: the upright's rotation from
- * design), and the Gauss-Newton residuals on the points x = A, B, C, P. */
-struct gn;
+ * largest violation of every joint at a solved pose, rebuilt from its
+ * points, and an independent solve of a pose (Gauss-Newton on point
+ * coordinates: a general least squares on the joints), as the largest
+ * distance of its upright points from the solver's. */
 struct kind_test {
-	double (*violation)(const struct geom *g, mat3 rot, const struct chain *c);
-	int (*residuals)(const struct gn *s, const vec3 *x, double *f);
+	double (*violation)(const struct geom *g, const struct rig *r, const struct pose *p);
+	double (*independent)(const struct geom *g, const struct rig *r, double travel, double rack,
+	                      const struct pose *p);
 };
 static const struct kind_test kind_tests[GEOM_NKINDS];
 
-static double mac_violation(const struct geom *g, mat3 rot, const struct chain *c)
+/* Rack travel where the kind has a rack, else 0. */
+static double rack_of(const struct rig *r, double q) { return r->steers ? q : 0; }
+
+/* The rotation of the upright from design, from the solved A, B, P. */
+static mat3 upright_rot(const struct geom *g, const struct chain *c)
 {
 	const vec3 *d = g->pt;
-	vec3 u = m3_apply(rot, v3_unit(v3_sub(d[PT_C0], d[PT_C])));
-	return v3_norm(v3_cross(v3_sub(d[PT_C0], c->C), u));
+	return m3_mul(frame_of(c->A, c->B, c->P), transpose(frame_of(d[PT_A], d[PT_B], d[PT_P])));
 }
 
-static double dw_violation(const struct geom *g, mat3 rot, const struct chain *c)
+/* An upright point of the design where the solved upright has it. */
+static vec3 carried(const struct geom *g, const struct chain *c, mat3 rot, int pt)
+{
+	return v3_add(c->A, m3_apply(rot, v3_sub(g->pt[pt], g->pt[PT_A])));
+}
+
+/* The contact patch under a wheel centre P with spin axis spin. */
+static vec3 patch_of(vec3 P, vec3 spin, double radius)
+{
+	vec3 m = v3_axpy(v3(0, 0, -1), spin.z, spin);
+	return v3_axpy(P, radius / v3_norm(m), m);
+}
+
+static double link_err(vec3 a, vec3 b, const struct geom *g, int pa, int pb)
+{
+	return fabs(v3_dist(a, b) - v3_dist(g->pt[pa], g->pt[pb]));
+}
+
+/* The joints every kind with an upright A, B, C, P has: the upright
+ * rigid, the tie rod, the travel. */
+static double upright_violation(const struct geom *g, const struct rig *r, const struct pose *p)
 {
 	const vec3 *d = g->pt;
+	const struct chain *c = &p->c;
+	mat3 rot = upright_rot(g, c);
+	double e = 0;
+
+	for (int i = 0; i < 4; i++)
+		for (int j = i + 1; j < 4; j++)
+			e = fmax(e, link_err(point_of(c, body[i]), point_of(c, body[j]), g, body[i], body[j]));
+	e = fmax(e, fabs(v3_dist(c->B, v3_axpy(d[PT_B0], p->rack, v3(0, 1, 0))) -
+	                 v3_dist(d[PT_B], d[PT_B0])));
+	e = fmax(e, fabs(patch_of(c->P, m3_apply(rot, r->spin0), g->radius).z - r->T0.z - p->travel));
+	return e;
+}
+
+static double lower_arm_violation(const struct geom *g, const struct chain *c)
+{
+	return fmax(link_err(c->A, g->pt[PT_D], g, PT_A, PT_D), link_err(c->A, g->pt[PT_E], g, PT_A, PT_E));
+}
+
+static double mac_violation(const struct geom *g, const struct rig *r, const struct pose *p)
+{
+	const vec3 *d = g->pt;
+	const struct chain *c = &p->c;
+	vec3 u = m3_apply(upright_rot(g, c), v3_unit(v3_sub(d[PT_C0], d[PT_C])));
+	double e = fmax(upright_violation(g, r, p), lower_arm_violation(g, c));
+	return fmax(e, v3_norm(v3_cross(v3_sub(d[PT_C0], c->C), u)));
+}
+
+static double dw_violation(const struct geom *g, const struct rig *r, const struct pose *p)
+{
+	const vec3 *d = g->pt;
+	const struct chain *c = &p->c;
 	vec3 o, n, w0, w1;
-	double r0, r1;
-	(void)rot;
+	double r0, r1, e = fmax(upright_violation(g, r, p), lower_arm_violation(g, c));
 	upper_axis(g, &o, &n);
 	w0 = v3_sub(d[PT_C], o);
 	w1 = v3_sub(c->C, o);
 	r0 = v3_norm(v3_cross(w0, n));
 	r1 = v3_norm(v3_cross(w1, n));
-	return fmax(fabs(r1 - r0), fabs(v3_dot(v3_sub(c->C, d[PT_C]), n)));
+	e = fmax(e, fabs(r1 - r0));
+	return fmax(e, fabs(v3_dot(v3_sub(c->C, d[PT_C]), n)));
 }
 
-/* The largest violation of every constraint, rebuilt from the points. */
-static double violation(const struct geom *g, const struct rig *r, const struct pose *p)
+/* The five-link's rods: D-A, E-A2, F-C, G-C2 (A2, C2 where given, else
+ * A and C), each of its design length. */
+static double ml_violation(const struct geom *g, const struct rig *r, const struct pose *p)
 {
 	const vec3 *d = g->pt;
 	const struct chain *c = &p->c;
-	mat3 rot = m3_mul(frame_of(c->A, c->B, c->P), transpose(frame_of(d[PT_A], d[PT_B], d[PT_P])));
-	vec3 spin = m3_apply(rot, r->spin0), m, T;
-	double e = 0;
+	mat3 rot = upright_rot(g, c);
+	int a2 = geom_has(g, PT_A2) ? PT_A2 : PT_A, c2 = geom_has(g, PT_C2) ? PT_C2 : PT_C;
+	double e = upright_violation(g, r, p);
+	e = fmax(e, link_err(c->A, d[PT_D], g, PT_A, PT_D));
+	e = fmax(e, link_err(carried(g, c, rot, a2), d[PT_E], g, a2, PT_E));
+	e = fmax(e, link_err(c->C, d[PT_F], g, PT_C, PT_F));
+	return fmax(e, link_err(carried(g, c, rot, c2), d[PT_G], g, c2, PT_G));
+}
 
-	for (int i = 0; i < 4; i++)
-		for (int j = i + 1; j < 4; j++)
-			e = fmax(e, fabs(v3_dist(point_of(c, body[i]), point_of(c, body[j])) -
-			                 v3_dist(d[body[i]], d[body[j]])));
-	e = fmax(e, fabs(v3_dist(c->A, d[PT_D]) - v3_dist(d[PT_A], d[PT_D])));
-	e = fmax(e, fabs(v3_dist(c->A, d[PT_E]) - v3_dist(d[PT_A], d[PT_E])));
-	e = fmax(e, fabs(v3_dist(c->B, v3_axpy(d[PT_B0], p->rack, v3(0, 1, 0))) -
-	                 v3_dist(d[PT_B], d[PT_B0])));
-	e = fmax(e, kind_tests[g->kind].violation(g, rot, c));
-	m = v3_axpy(v3(0, 0, -1), spin.z, spin);
-	T = v3_axpy(c->P, g->radius / v3_norm(m), m);
-	e = fmax(e, fabs(T.z - r->T0.z - p->travel));
-	return e;
+/* The whole check of a pose: the kind's. */
+static double violation(const struct geom *g, const struct rig *r, const struct pose *p)
+{
+	return kind_tests[g->kind].violation(g, r, p);
 }
 
 static void test_random_poses(void)
@@ -141,7 +194,8 @@ static void test_random_poses(void)
 		int solved = 0, n = 400;
 		for (int i = 0; i < n; i++) {
 			struct pose p;
-			if (solve_pose(&r, urand(-80, 80), urand(-40, 40), NULL, &p) != SOLVE_OK)
+			double t = urand(-80, 80), q = rack_of(&r, urand(-40, 40));
+			if (solve_pose(&r, t, q, NULL, &p) != SOLVE_OK)
 				continue;
 			solved++;
 			worst = fmax(worst, violation(&g, &r, &p));
@@ -163,6 +217,8 @@ static void test_warm_sweep(void)
 		int bad = 0;
 		for (double q = -40; q <= 40; q += 20) {
 			struct solve_warm w = { 0 };
+			if (!r.steers && q != 0)
+				continue;
 			for (double t = -80; t <= 80; t += 0.5) {
 				struct pose p;
 				if (solve_pose(&r, t, q, &w, &p) != SOLVE_OK) {
@@ -186,7 +242,8 @@ static void test_design_pose(void)
 		double e = 0;
 		solve_pose(&r, 0, 0, NULL, &p);
 		for (int i = 0; i < 4; i++)
-			e = fmax(e, v3_dist(point_of(&p.c, body[i]), g.pt[body[i]]));
+			if (geom_has(&g, body[i]) && kind_uses(g.kind, body[i]))
+				e = fmax(e, v3_dist(point_of(&p.c, body[i]), g.pt[body[i]]));
 		tap_ok(p.status == SOLVE_OK && e <= 1e-10, "%s: (0, 0) is the design pose (%.2e mm)",
 		       preset_name(k), e);
 	}
@@ -202,7 +259,7 @@ static void test_mirror(void)
 		geom_mirror(&g, veh.centre_y, &m);
 		solve_setup(&rm, &m, &veh, NULL);
 		for (int i = 0; i < 50; i++) {
-			double t = urand(-80, 80), q = urand(-40, 40);
+			double t = urand(-80, 80), q = rack_of(&r, urand(-40, 40));
 			struct pose p, pm;
 			struct charac c, cm;
 			solve_pose(&r, t, q, NULL, &p);
@@ -210,7 +267,7 @@ static void test_mirror(void)
 			charac_compute(&r, &p, CM_ALL, &c);
 			charac_compute(&rm, &pm, CM_ALL, &cm);
 			for (size_t j = 0; j < sizeof ids / sizeof ids[0]; j++)
-				if (!isnan(c.v[ids[j]]))
+				if (!isnan(c.v[ids[j]]) || !isnan(cm.v[ids[j]]))
 					e = fmax(e, fabs(c.v[ids[j]] - cm.v[ids[j]]));
 			e = fmax(e, fabs(c.v[CH_STEER] + cm.v[CH_STEER]));
 			e = fmax(e, fabs(p.c.P.y - (2 * veh.centre_y - pm.c.P.y)));
@@ -221,7 +278,18 @@ static void test_mirror(void)
 
 /* ---- an independent solve: Gauss-Newton on point coordinates ---- */
 
-struct gn { const struct geom *g; const struct rig *r; double travel, rack; double cs[3], cu[3]; };
+/* The unknowns x[0..n) are upright points; the residuals are the kind's
+ * joints (and the travel).  A kind's solve fills a struct gn. */
+#define GN_MAXX 4
+#define GN_MAXF 14
+struct gn {
+	const struct geom *g;
+	const struct rig *r;
+	double travel, rack;
+	double cs[3], cu[3], ca2[3], cc2[3]; /* body vectors in the basis B-A, C-A, P-A */
+	int nx;
+	int (*res)(const struct gn *s, const vec3 *x, double *f);
+};
 
 /* Coefficients of a body vector in the basis B-A, C-A, P-A at design. */
 static void body_coeffs(const vec3 *d, vec3 v, double out[3])
@@ -240,86 +308,91 @@ static vec3 combine(const vec3 *x, const double c[3])
 	return v3_axpy(v, c[2], v3_sub(x[3], x[0]));
 }
 
-static int residuals(const struct gn *s, const vec3 *x, double *f)
+/* The upright A, B, C, P rigid, the tie rod and the travel: 8 rows. */
+static int upright_residuals(const struct gn *s, const vec3 *x, double *f)
 {
 	const vec3 *d = s->g->pt;
-	vec3 spin = v3_unit(combine(x, s->cs)), m, T;
+	vec3 spin = v3_unit(combine(x, s->cs));
 	int n = 0;
 
-	f[n++] = v3_dist(x[0], d[PT_D]) - v3_dist(d[PT_A], d[PT_D]);
-	f[n++] = v3_dist(x[0], d[PT_E]) - v3_dist(d[PT_A], d[PT_E]);
 	for (int i = 0; i < 4; i++)
 		for (int j = i + 1; j < 4; j++)
 			f[n++] = v3_dist(x[i], x[j]) - v3_dist(d[body[i]], d[body[j]]);
 	f[n++] = v3_dist(x[1], v3_axpy(d[PT_B0], s->rack, v3(0, 1, 0))) - v3_dist(d[PT_B], d[PT_B0]);
-	m = v3_axpy(v3(0, 0, -1), spin.z, spin);
-	T = v3_axpy(x[3], s->g->radius / v3_norm(m), m);
-	f[n++] = T.z - s->r->T0.z - s->travel;
-	return n + kind_tests[s->g->kind].residuals(s, x, f + n);
+	f[n++] = patch_of(x[3], spin, s->g->radius).z - s->r->T0.z - s->travel;
+	return n;
 }
 
 static int mac_residuals(const struct gn *s, const vec3 *x, double *f)
 {
 	const vec3 *d = s->g->pt;
+	int n = upright_residuals(s, x, f);
 	vec3 u = v3_unit(combine(x, s->cu)), e = v3_cross(v3_sub(d[PT_C0], x[2]), u);
-	f[0] = e.x; f[1] = e.y; f[2] = e.z;
-	return 3;
+	f[n++] = v3_dist(x[0], d[PT_D]) - v3_dist(d[PT_A], d[PT_D]);
+	f[n++] = v3_dist(x[0], d[PT_E]) - v3_dist(d[PT_A], d[PT_E]);
+	f[n++] = e.x; f[n++] = e.y; f[n++] = e.z;
+	return n;
 }
 
 static int dw_residuals(const struct gn *s, const vec3 *x, double *f)
 {
 	const vec3 *d = s->g->pt;
+	int n = upright_residuals(s, x, f);
 	vec3 o, ax;
 	upper_axis(s->g, &o, &ax);
-	f[0] = v3_norm(v3_cross(v3_sub(x[2], o), ax)) - v3_norm(v3_cross(v3_sub(d[PT_C], o), ax));
-	f[1] = v3_dot(v3_sub(x[2], d[PT_C]), ax);
-	return 2;
+	f[n++] = v3_dist(x[0], d[PT_D]) - v3_dist(d[PT_A], d[PT_D]);
+	f[n++] = v3_dist(x[0], d[PT_E]) - v3_dist(d[PT_A], d[PT_E]);
+	f[n++] = v3_norm(v3_cross(v3_sub(x[2], o), ax)) - v3_norm(v3_cross(v3_sub(d[PT_C], o), ax));
+	f[n++] = v3_dot(v3_sub(x[2], d[PT_C]), ax);
+	return n;
 }
 
-/* A new kind needs its independent check here; test_kind_tests says so. */
-static const struct kind_test kind_tests[GEOM_NKINDS] = {
-	[GEOM_MACPHERSON] = { mac_violation, mac_residuals },
-	[GEOM_WISHBONE] = { dw_violation, dw_residuals },
-};
-
-static void test_kind_tests(void)
+/* The five rods, their upright ends A2 and C2 as natural coordinates
+ * of the basis (A, B, C, P). */
+static int ml_residuals(const struct gn *s, const vec3 *x, double *f)
 {
-	for (int k = 0; k < GEOM_NKINDS; k++)
-		tap_ok(kind_tests[k].violation && kind_tests[k].residuals,
-		       "%s: the test has an independent check of its joints", kind_name((enum geom_kind)k));
+	const struct geom *g = s->g;
+	const vec3 *d = g->pt;
+	int n = upright_residuals(s, x, f);
+	int a2 = geom_has(g, PT_A2) ? PT_A2 : PT_A, c2 = geom_has(g, PT_C2) ? PT_C2 : PT_C;
+	f[n++] = v3_dist(x[0], d[PT_D]) - v3_dist(d[PT_A], d[PT_D]);
+	f[n++] = v3_dist(v3_add(x[0], combine(x, s->ca2)), d[PT_E]) - v3_dist(d[a2], d[PT_E]);
+	f[n++] = v3_dist(x[2], d[PT_F]) - v3_dist(d[PT_C], d[PT_F]);
+	f[n++] = v3_dist(v3_add(x[0], combine(x, s->cc2)), d[PT_G]) - v3_dist(d[c2], d[PT_G]);
+	return n;
 }
 
 /* Solve (J^T J) dx = -J^T f by Gaussian elimination with pivoting. */
-static void normal_step(double J[13][12], const double *f, int m, double *dx)
+static void normal_step(double J[GN_MAXF][3 * GN_MAXX], const double *f, int m, int nu, double *dx)
 {
-	double a[12][13];
-	for (int i = 0; i < 12; i++) {
-		for (int j = 0; j < 12; j++) {
+	double a[3 * GN_MAXX][3 * GN_MAXX + 1];
+	for (int i = 0; i < nu; i++) {
+		for (int j = 0; j < nu; j++) {
 			a[i][j] = 0;
 			for (int k = 0; k < m; k++)
 				a[i][j] += J[k][i] * J[k][j];
 		}
-		a[i][12] = 0;
+		a[i][nu] = 0;
 		for (int k = 0; k < m; k++)
-			a[i][12] -= J[k][i] * f[k];
+			a[i][nu] -= J[k][i] * f[k];
 	}
-	for (int c = 0; c < 12; c++) {
+	for (int c = 0; c < nu; c++) {
 		int piv = c;
-		for (int i = c + 1; i < 12; i++)
+		for (int i = c + 1; i < nu; i++)
 			if (fabs(a[i][c]) > fabs(a[piv][c]))
 				piv = i;
-		for (int j = 0; j < 13; j++) {
+		for (int j = 0; j <= nu; j++) {
 			double t = a[c][j]; a[c][j] = a[piv][j]; a[piv][j] = t;
 		}
-		for (int i = c + 1; i < 12; i++) {
+		for (int i = c + 1; i < nu; i++) {
 			double q = a[i][c] / a[c][c];
-			for (int j = c; j < 13; j++)
+			for (int j = c; j <= nu; j++)
 				a[i][j] -= q * a[c][j];
 		}
 	}
-	for (int i = 11; i >= 0; i--) {
-		double v = a[i][12];
-		for (int j = i + 1; j < 12; j++)
+	for (int i = nu - 1; i >= 0; i--) {
+		double v = a[i][nu];
+		for (int j = i + 1; j < nu; j++)
 			v -= a[i][j] * dx[j];
 		dx[i] = v / a[i][i];
 	}
@@ -327,19 +400,21 @@ static void normal_step(double J[13][12], const double *f, int m, double *dx)
 
 static void gauss_newton(const struct gn *s, vec3 *x)
 {
+	int nu = 3 * s->nx;
 	for (int it = 0; it < 60; it++) {
-		double f[13], fp[13], fm[13], J[13][12], dx[12], step = 0, *xs = (double *)x;
-		int m = residuals(s, x, f);
-		for (int j = 0; j < 12; j++) {
+		double f[GN_MAXF], fp[GN_MAXF], fm[GN_MAXF], J[GN_MAXF][3 * GN_MAXX], dx[3 * GN_MAXX];
+		double step = 0, *xs = (double *)x;
+		int m = s->res(s, x, f);
+		for (int j = 0; j < nu; j++) {
 			double keep = xs[j], h = 1e-6;
-			xs[j] = keep + h; residuals(s, x, fp);
-			xs[j] = keep - h; residuals(s, x, fm);
+			xs[j] = keep + h; s->res(s, x, fp);
+			xs[j] = keep - h; s->res(s, x, fm);
 			xs[j] = keep;
 			for (int i = 0; i < m; i++)
 				J[i][j] = (fp[i] - fm[i]) / (2 * h);
 		}
-		normal_step(J, f, m, dx);
-		for (int j = 0; j < 12; j++) {
+		normal_step(J, f, m, nu, dx);
+		for (int j = 0; j < nu; j++) {
 			xs[j] += dx[j];
 			step = fmax(step, fabs(dx[j]));
 		}
@@ -348,27 +423,149 @@ static void gauss_newton(const struct gn *s, vec3 *x)
 	}
 }
 
+/* Continuation from the design in eight steps, then the largest distance
+ * of the points from the solver's. */
+static double gn_solve(struct gn *s, vec3 *x, const vec3 *solved, double travel, double rack)
+{
+	double e = 0;
+	for (int step = 1; step <= 8; step++) {
+		s->travel = travel * step / 8;
+		s->rack = rack * step / 8;
+		gauss_newton(s, x);
+	}
+	for (int j = 0; j < s->nx; j++)
+		e = fmax(e, v3_dist(x[j], solved[j]));
+	return e;
+}
+
+/* The kinds with an upright A, B, C, P: its four points. */
+static double upright_independent(const struct geom *g, const struct rig *r, double travel,
+                                  double rack, const struct pose *p,
+                                  int (*res)(const struct gn *, const vec3 *, double *))
+{
+	const vec3 *d = g->pt;
+	struct gn s = { .g = g, .r = r, .nx = 4, .res = res };
+	vec3 x[4] = { d[PT_A], d[PT_B], d[PT_C], d[PT_P] };
+	vec3 solved[4] = { p->c.A, p->c.B, p->c.C, p->c.P };
+
+	body_coeffs(d, r->spin0, s.cs);
+	if (geom_has(g, PT_C0))
+		body_coeffs(d, v3_unit(v3_sub(d[PT_C0], d[PT_C])), s.cu);
+	body_coeffs(d, v3_sub(d[geom_has(g, PT_A2) ? PT_A2 : PT_A], d[PT_A]), s.ca2);
+	body_coeffs(d, v3_sub(d[geom_has(g, PT_C2) ? PT_C2 : PT_C], d[PT_A]), s.cc2);
+	return gn_solve(&s, x, solved, travel, rack);
+}
+
+static double mac_independent(const struct geom *g, const struct rig *r, double t, double q,
+                              const struct pose *p)
+{
+	return upright_independent(g, r, t, q, p, mac_residuals);
+}
+
+static double dw_independent(const struct geom *g, const struct rig *r, double t, double q,
+                             const struct pose *p)
+{
+	return upright_independent(g, r, t, q, p, dw_residuals);
+}
+
+static double ml_independent(const struct geom *g, const struct rig *r, double t, double q,
+                             const struct pose *p)
+{
+	return upright_independent(g, r, t, q, p, ml_residuals);
+}
+
+/* ---- the swing arms: the arm turns about a body axis ---- */
+
+/* Two points of the arm's axis: D-E, or D and D + 1000 y (trailing). */
+static void swing_axis(const struct geom *g, vec3 *a, vec3 *b)
+{
+	*a = g->pt[PT_D];
+	*b = g->kind == GEOM_TRAILING ? v3_axpy(g->pt[PT_D], 1000, v3(0, 1, 0)) : g->pt[PT_E];
+}
+
+/* Three points of the arm: P, and 100 mm from it along the spin axis and
+ * along forward (at design).  Each keeps its distances from both axis
+ * points, and from the others; and the travel. */
+static void swing_points(const struct geom *g, vec3 P, mat3 M, vec3 spin0, vec3 x[3])
+{
+	x[0] = P;
+	x[1] = v3_axpy(P, 100, m3_apply(M, spin0));
+	x[2] = v3_axpy(P, 100, m3_apply(M, geom_fwd(g)));
+}
+
+static double swing_violation(const struct geom *g, const struct rig *r, const struct pose *p)
+{
+	const struct chain *c = &p->c;
+	vec3 a, b, x[3], x0[3];
+	double e = 0;
+	swing_axis(g, &a, &b);
+	swing_points(g, c->P, c->M, r->spin0, x);
+	swing_points(g, g->pt[PT_P], m3_identity(), r->spin0, x0);
+	for (int i = 0; i < 3; i++) {
+		e = fmax(e, fabs(v3_dist(x[i], a) - v3_dist(x0[i], a)));
+		e = fmax(e, fabs(v3_dist(x[i], b) - v3_dist(x0[i], b)));
+		e = fmax(e, fabs(v3_dist(x[i], x[(i + 1) % 3]) - v3_dist(x0[i], x0[(i + 1) % 3])));
+	}
+	e = fmax(e, v3_dist(v3_axpy(c->P, 100, c->spin), x[1]));
+	return fmax(e, fabs(patch_of(c->P, c->spin, g->radius).z - r->T0.z - p->travel));
+}
+
+static int swing_residuals(const struct gn *s, const vec3 *x, double *f)
+{
+	const struct geom *g = s->g;
+	vec3 a, b, x0[3];
+	int n = 0;
+	swing_axis(g, &a, &b);
+	swing_points(g, g->pt[PT_P], m3_identity(), s->r->spin0, x0);
+	for (int i = 0; i < 3; i++) {
+		f[n++] = v3_dist(x[i], a) - v3_dist(x0[i], a);
+		f[n++] = v3_dist(x[i], b) - v3_dist(x0[i], b);
+		f[n++] = v3_dist(x[i], x[(i + 1) % 3]) - v3_dist(x0[i], x0[(i + 1) % 3]);
+	}
+	f[n++] = patch_of(x[0], v3_scale(v3_sub(x[1], x[0]), 0.01), g->radius).z - s->r->T0.z - s->travel;
+	return n;
+}
+
+static double swing_independent(const struct geom *g, const struct rig *r, double travel,
+                                double rack, const struct pose *p)
+{
+	struct gn s = { .g = g, .r = r, .nx = 3, .res = swing_residuals };
+	vec3 x[3], solved[3];
+	swing_points(g, g->pt[PT_P], m3_identity(), r->spin0, x);
+	swing_points(g, p->c.P, p->c.M, r->spin0, solved);
+	return gn_solve(&s, x, solved, travel, rack);
+}
+
+/* A new kind needs its independent check here; test_kind_tests says so. */
+static const struct kind_test kind_tests[GEOM_NKINDS] = {
+	[GEOM_MACPHERSON] = { mac_violation, mac_independent },
+	[GEOM_WISHBONE] = { dw_violation, dw_independent },
+	[GEOM_FIVELINK] = { ml_violation, ml_independent },
+	[GEOM_SEMITRAILING] = { swing_violation, swing_independent },
+	[GEOM_TRAILING] = { swing_violation, swing_independent },
+};
+
+static void test_kind_tests(void)
+{
+	for (int k = 0; k < GEOM_NKINDS; k++)
+		tap_ok(kind_tests[k].violation && kind_tests[k].independent,
+		       "%s: the test has an independent check of its joints", kind_name((enum geom_kind)k));
+}
+
 static void test_independent_solve(void)
 {
 	for (size_t k = 0; preset_name(k); k++) {
 		struct geom g;
 		struct rig r = load_rig(preset_name(k), &g);
-		struct gn s = { &g, &r, 0, 0, { 0 }, { 0 } };
 		double e = 0;
-		body_coeffs(g.pt, r.spin0, s.cs);
-		body_coeffs(g.pt, v3_unit(v3_sub(g.pt[PT_C0], g.pt[PT_C])), s.cu);
 		for (int i = 0; i < 12; i++) {
-			double t = urand(-80, 80), q = urand(-40, 40);
-			vec3 x[4] = { g.pt[PT_A], g.pt[PT_B], g.pt[PT_C], g.pt[PT_P] };
+			double t = urand(-80, 80), q = rack_of(&r, urand(-40, 40));
 			struct pose p;
-			for (int step = 1; step <= 8; step++) { /* continuation from design */
-				s.travel = t * step / 8;
-				s.rack = q * step / 8;
-				gauss_newton(&s, x);
+			if (solve_pose(&r, t, q, NULL, &p) != SOLVE_OK) {
+				e = INFINITY;
+				continue;
 			}
-			solve_pose(&r, t, q, NULL, &p);
-			for (int j = 0; j < 4; j++)
-				e = fmax(e, v3_dist(x[j], point_of(&p.c, body[j])));
+			e = fmax(e, kind_tests[g.kind].independent(&g, &r, t, q, &p));
 		}
 		tap_ok(e <= 1e-9, "%s: Gauss-Newton on point coordinates agrees (%.2e mm)",
 		       preset_name(k), e);
@@ -409,18 +606,9 @@ static void test_upper_axis(void)
 	}
 	tap_ok(v <= 1e-9, "an inclined F-G axis: every joint holds (%.1e mm)", v);
 	{
-		struct gn s = { &h, &rh, 0, 0, { 0 }, { 0 } };
-		vec3 x[4] = { h.pt[PT_A], h.pt[PT_B], h.pt[PT_C], h.pt[PT_P] };
 		struct pose p;
-		body_coeffs(h.pt, rh.spin0, s.cs);
-		for (int step = 1; step <= 8; step++) {
-			s.travel = 60.0 * step / 8;
-			s.rack = -25.0 * step / 8;
-			gauss_newton(&s, x);
-		}
 		solve_pose(&rh, 60, -25, NULL, &p);
-		for (int j = 0; j < 4; j++)
-			gn = fmax(gn, v3_dist(x[j], point_of(&p.c, body[j])));
+		gn = dw_independent(&h, &rh, 60, -25, &p);
 	}
 	tap_ok(gn <= 1e-9, "and the independent solve agrees (%.1e mm)", gn);
 }

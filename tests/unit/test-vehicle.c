@@ -234,14 +234,17 @@ static void test_central_differences(void)
 		struct geom g = load_geom(preset_name(k));
 		struct rig r;
 		double ev = 0, ew = 0, efv = 0, esv = 0;
-		int n = 0;
+		int n = 0, want;
 		solve_setup(&r, &g, &veh, NULL);
+		want = r.steers ? 15 : 5; /* an axle without a rack: rack 0 alone */
 		for (double q = -30; q <= 30; q += 30)
 			for (double t = -60; t <= 60; t += 30) {
 				struct pose p;
 				struct vstate s;
 				struct fd d;
 				vec3 xf, xs;
+				if (!r.steers && q != 0)
+					continue;
 				if (solve_pose(&r, t, q, NULL, &p) != SOLVE_OK || !vel_state(&p.c, &s) ||
 				    !central(&r, t, q, &p.c, s.T, &d))
 					continue;
@@ -257,7 +260,7 @@ static void test_central_differences(void)
 				if (central(&r, t, q, &p.c, xs, &d))
 					esv = fmax(esv, hypot(d.v.x, d.v.z) / v3_norm(s.vT));
 			}
-		tap_ok(n == 15, "%s: 15 poses solved", preset_name(k));
+		tap_ok(n == want, "%s: %d poses solved", preset_name(k), want);
 		tap_ok(ev < 1e-7, "%s: contact-patch point velocity matches central differences (%.1e)", preset_name(k), ev);
 		tap_ok(ew < 1e-6, "%s: angular velocity matches central differences (rel %.1e)", preset_name(k), ew);
 		tap_ok(efv < 1e-5, "%s: the point at the FVIC has no front-view velocity (rel %.1e)", preset_name(k), efv);
@@ -331,27 +334,34 @@ static void test_anti_dive_side_view(void)
 }
 
 /* Poses a warm sweep reaches by its first-order last step carry the
- * velocity state of the pose itself, as a fresh chain there has it. */
+ * velocity state of the pose itself, as a fresh chain there has it (the
+ * arm family's chain at the pose's angle; for the other kinds, the pose
+ * solved cold, which Newton puts within 1e-11 mm of it). */
 static void test_warm_rates(void)
 {
 	for (size_t k = 0; preset_name(k); k++) {
 		struct geom g = load_geom(preset_name(k));
 		struct rig r;
 		struct solve_warm w = { 0 };
-		double e = 0;
+		double e = 0, q, tol;
 		solve_setup(&r, &g, &veh, NULL);
+		q = r.steers ? 10 : 0;
+		tol = r.kind->upright ? 1e-12 : 1e-9;
 		for (double t = -80; t <= 80; t += 0.5) {
-			struct pose p;
+			struct pose p, cold;
 			struct chain c;
-			if (solve_pose(&r, t, 10, &w, &p) != SOLVE_OK ||
-			    arm_chain(&r, p.c.theta, 10, &c) != SOLVE_OK) {
+			if (solve_pose(&r, t, q, &w, &p) != SOLVE_OK ||
+			    (r.kind->upright ? arm_chain(&r, p.c.theta, q, &c)
+			                     : solve_pose(&r, t, q, NULL, &cold)) != SOLVE_OK) {
 				e = INFINITY;
 				break;
 			}
+			if (!r.kind->upright)
+				c = cold.c;
 			e = fmax(e, v3_norm(v3_sub(p.c.omega, c.omega)) / v3_norm(c.omega));
 			e = fmax(e, v3_norm(v3_sub(p.c.dT, c.dT)) / v3_norm(c.dT));
 		}
-		tap_ok(e < 1e-12, "%s: warm-started poses have the exact velocity state (rel %.1e)",
+		tap_ok(e < tol, "%s: warm-started poses have the exact velocity state (rel %.1e)",
 		       preset_name(k), e);
 	}
 }
@@ -361,6 +371,14 @@ static int roll_rig(const char *name, struct steer_rig *sr)
 	struct geom g = load_geom(name);
 	struct steer_spec spec = { .target = TARGET_ACKERMANN };
 	return steer_setup(sr, &g, &veh, &spec, NULL) == SOLVE_OK;
+}
+
+/* |a - b|, 0 for two infinities: parallel roll-centre lines (the
+ * trailing arm's, horizontal through both patches when the body rolls)
+ * meet at infinity, on a side that horizontal lines do not define. */
+static double gap(double a, double b)
+{
+	return isinf(a) && isinf(b) ? 0 : fabs(a - b);
 }
 
 /* Rolling the other way swaps the wheels and mirrors the roll centre. */
@@ -384,8 +402,8 @@ static void test_roll_mirror(void)
 				e = fmax(e, fabs(a.travel[i] + a.travel[1 - i]));
 			}
 			e = fmax(e, fabs(a.track - b.track));
-			e = fmax(e, fabs(a.rc_height - b.rc_height));
-			e = fmax(e, fabs(a.rc_lateral + b.rc_lateral));
+			e = fmax(e, gap(a.rc_height, b.rc_height));
+			e = fmax(e, gap(a.rc_lateral, -b.rc_lateral));
 		}
 		tap_ok(e < 1e-7, "%s: a mirrored roll gives mirrored results (%.1e)", preset_name(k), e);
 	}
