@@ -57,14 +57,22 @@ design_row() {
 		END { exit bad || rows != 1 }' "$1"
 }
 for p in $("$HARDPOINT" -c preset | awk '{ print $1 }'); do
+	# an axle without a rack (a swing arm) has its travel sweeps alone
+	racks="sweep rack -60 60 10|sweep grid -20 20 10 -30 30 10"
+	"$HARDPOINT" -c "preset $p; sweep rack 0 0 1" 2>&1 | grep -q 'needs a rack' && racks=
 	for st in "0 0" "-1.3 0.123456789" "3.14159 -1.41421"; do
 		set -- $st
 		pre="preset $p; set static-camber $1; set static-toe $2"
 		good=0
-		for sw in "sweep travel -80 80 10" "sweep travel -7.5 7.5 2.5" "sweep rack -60 60 10" \
-		          "sweep grid -20 20 10 -30 30 10"; do
+		IFS='|'
+		set -f
+		sweeps="sweep travel -80 80 10|sweep travel -7.5 7.5 2.5${racks:+|$racks}"
+		set +f
+		for sw in $sweeps; do
+			unset IFS
 			"$HARDPOINT" --csv -c "$pre; $sw; export csv -" >pose 2>/dev/null && design_row pose "$1" "$2" || good=1
 		done
+		unset IFS
 		ok $good "$p, static camber $1, toe $2: every sweep's design pose is the design exactly"
 	done
 done

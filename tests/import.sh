@@ -200,6 +200,12 @@ for p in $("$HARDPOINT" -c preset | awk '{ print $1 }'); do
 	kind=$("$HARDPOINT" -c "preset $p; type" 2>/dev/null | awk '{ print $1; exit }')
 	for f in adams lsa optimumk; do
 		[ $f = optimumk ] && [ "$kind" != wishbone ] && continue
+		# a format without this topology refuses it in one line
+		if ! "$HARDPOINT" -c "preset $p; export $f x.out" >/dev/null 2>err; then
+			[ "$(wc -l <err)" -eq 1 ] && grep -q 'has no \(template\|type\) for this topology' err
+			ok $? "preset $p ($kind): $f has no such topology, and export says so in one line"
+			continue
+		fi
 		# In the tool's frame the points are others; the mechanism is the same.
 		"$HARDPOINT" --csv -c "preset $p; set track auto; sweep travel -60 60 30; export csv -" >a.csv 2>/dev/null &&
 			"$HARDPOINT" --csv -c "preset $p; export $f x.out; import x.out; sweep travel -60 60 30; export csv -" >b.csv 2>err

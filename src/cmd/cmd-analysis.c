@@ -107,6 +107,8 @@ static int sweep_roll(struct session *s, int argc, char **argv)
 		return -1;
 	if (!((n = sweep_count(&rg)) > 0 && n <= 10001) || fabs(rg.from) > 45 || fabs(rg.to) > 45)
 		return session_err(s, "the roll range must be within -45 to 45 deg, at most 10001 angles");
+	if (rack != 0 && session_need_rack(s, "a roll sweep at a rack travel") < 0)
+		return -1;
 	if (steer_setup(&sr, &s->d.g, &s->d.veh, &s->d.steer, &why) != SOLVE_OK)
 		return session_err(s, "the design cannot be solved: %s", why ? why : "?");
 	rows = xmalloc(n * sizeof *rows);
@@ -131,6 +133,8 @@ int cmd_sweep(struct session *s, int argc, char **argv)
 	if (k == SWEEP_ROLL)
 		return sweep_roll(s, argc - 2, argv + 2);
 	if (k < 0 || !(r = session_rig(s)))
+		return -1;
+	if (sp.kind != SWEEP_TRAVEL && session_need_rack(s, sp.kind == SWEEP_RACK ? "sweep rack" : "sweep grid") < 0)
 		return -1;
 	if ((sp.kind == SWEEP_RACK ? 1 : sweep_count(&sp.travel)) *
 	    (sp.kind == SWEEP_TRAVEL ? 1 : sweep_count(&sp.rack)) > s->limits.rows)

@@ -467,9 +467,13 @@ int cmd_cost(struct session *s, int argc, char **argv)
 	session_out(s, "cost %.6g = wheel travel %.6g + steering %.6g", r.total, r.travel_part, r.steer_part);
 	if (r.failed)
 		session_out(s, " + penalty %.6g (%zu of %zu grid poses cannot be solved)", r.penalty, r.failed, r.poses);
-	session_out(s, "\n  form %s; %zu poses over travel %g..%g step %g mm x %d rack nodes from right to left full lock (%+.3f..%+.3f mm)\n",
-	            c->form == FORM_LITERAL ? "literal" : "squares", r.poses, c->bounds[0], c->bounds[3],
-	            c->step, c->nodes, -r.lock, r.lock);
+	session_out(s, "\n  form %s; %zu poses over travel %g..%g step %g mm", c->form == FORM_LITERAL ? "literal" : "squares",
+	            r.poses, c->bounds[0], c->bounds[3], c->step);
+	if (isnan(r.lock))
+		session_out(s, " at rack 0 (the axle has no rack: no steering part)\n");
+	else
+		session_out(s, " x %d rack nodes from right to left full lock (%+.3f..%+.3f mm)\n", c->nodes,
+		            -r.lock, r.lock);
 	session_out(s, "  by characteristic%s:", c->form == FORM_LITERAL ? " (each alone)" : "");
 	for (int k = 0; k < CC_COUNT; k++)
 		session_out(s, " %s %.6g", cost_char_name(k), r.by_char[k]);

@@ -345,6 +345,8 @@ int cmd_dynamics(struct session *s, int argc, char **argv)
 		return argc <= 2 ? print_model(s) : session_err(s, "usage: dynamics [model]");
 	if (sub == SUB_PLOT)
 		return dyn_plot(s, argc - 1, argv + 1);
+	if (session_need_rack(s, "dynamics") < 0)
+		return -1;
 	memset(&r, 0, sizeof r);
 	r.hydraulic = s->d.column.hydraulic;
 	rc = sub == SUB_BODE ? parse_bode(s, argc, argv, &r) : parse_input(s, sub, argc, argv, &r);

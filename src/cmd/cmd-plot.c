@@ -547,6 +547,16 @@ static void remember(struct plot_state *ps, int argc, char **argv)
 	ps->nlast = argc;
 }
 
+/* A plot against rack travel or steering, or at a rack travel not 0,
+ * needs a rack. */
+static int plot_needs_rack(struct session *s, const struct request *q)
+{
+	int rack = q->x == X_RACK || q->x == X_STEER || q->x == X_INNER;
+	for (int a = 0; a < q->nat && !q->at_travel; a++)
+		rack |= q->at[a] != 0;
+	return rack ? session_need_rack(s, "this plot") : 0;
+}
+
 int cmd_plot(struct session *s, int argc, char **argv)
 {
 	struct request q;
@@ -560,7 +570,7 @@ int cmd_plot(struct session *s, int argc, char **argv)
 		remember(plot_session_state(s), argc, argv);
 		return rc;
 	}
-	if (plot_parse_request(s, argc, argv, &q) < 0)
+	if (plot_parse_request(s, argc, argv, &q) < 0 || plot_needs_rack(s, &q) < 0)
 		return -1;
 	rc = build_figure(s, &q, &f);
 	if (rc == 0)

@@ -235,7 +235,7 @@ int cmd_steer(struct session *s, int argc, char **argv)
 	/* "steer -60 60 10" is a table: a number is no sub-command. */
 	if (argc > 1 && !arg_is_number(argv[1]) && arg_choice(s, "sub-command", subs, argv[1], &sub) < 0)
 		return -1;
-	if (steer_rig(s, &sr) < 0)
+	if (session_need_rack(s, "steer") < 0 || steer_rig(s, &sr) < 0)
 		return -1;
 	if (sub == SUB_LOCK)
 		return argc == 2 ? steer_lock(s, &sr) : cmd_usage_error(s, "wrong number of arguments", "lock");

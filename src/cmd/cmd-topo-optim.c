@@ -72,6 +72,7 @@ struct outcome {
 	struct design start;
 	struct optim_result r;
 	const char *why;       /* the run could not be made */
+	char whybuf[200];      /* why, when it is a line of its own */
 };
 
 static void report_run(struct session *s, const struct outcome *x)
@@ -132,6 +133,8 @@ int optimize_topologies(struct session *s, const struct optim_opts *o, const str
 		if (k == (int)s->d.g.kind) {
 			x[k].start = s->d;
 		} else if ((x[k].why = topo_other_why(s, (enum geom_kind)k, &x[k].start, &done)) != NULL) {
+			snprintf(x[k].whybuf, sizeof x[k].whybuf, "%s", x[k].why);
+			x[k].why = x[k].whybuf;
 			x[k].start.g.kind = (enum geom_kind)k;
 			continue;
 		} else {

@@ -191,8 +191,10 @@ const char *topo_other_why(struct session *s, enum geom_kind k, struct design *o
 		return msg;
 	}
 	if (*done == TOPO_LITERAL) {
-		snprintf(msg, sizeof msg, "the design has none of its own points to build the %s from",
-		         kind_name(k));
+		snprintf(msg, sizeof msg, "the %s cannot be built from a %s: %s", kind_name(k),
+		         kind_name(s->d.g.kind), kind_get(s->d.g.kind)->own
+		         ? "the design has none of its own points to build it from"
+		         : "it has no points of its own that another topology could be built from");
 		return msg;
 	}
 	topo_store_init(&out->topo);

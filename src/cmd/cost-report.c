@@ -72,12 +72,13 @@ void metrics_print_change(struct session *s, const struct design *before, const 
 	session_out(s, "%-15s %-6s %12s %12s %12s\n", "metric", "unit", "before", "after", "change");
 	for (int i = 0; i < MT_COUNT; i++) {
 		const struct metric_info *m = metric_info(i);
-		if (!(METRIC_BIT(i) & want) || ((METRIC_BIT(i) & ~METRIC_ALL) && isnan(a[i]) && isnan(b[i])))
-			continue; /* not asked for, or the design has no such accessory */
+		if (!(METRIC_BIT(i) & want) || (isnan(a[i]) && isnan(b[i])))
+			continue; /* not asked for, or the design has none (an accessory, a swing arm's axis) */
 		session_out(s, "%-15s %-6s %12.6g %12.6g %+12.6g%s\n", m->name, m->unit, a[i], b[i], b[i] - a[i],
 		            i == mark ? "  (the objective)" : "");
 	}
-	session_out(s, "%-15s %-6s %12.6g %12.6g %+12.6g\n", "tie-rod", "mm",
-	            v3_dist(before->g.pt[PT_B], before->g.pt[PT_B0]), v3_dist(after->g.pt[PT_B], after->g.pt[PT_B0]),
-	            v3_dist(after->g.pt[PT_B], after->g.pt[PT_B0]) - v3_dist(before->g.pt[PT_B], before->g.pt[PT_B0]));
+	if (kind_requires(before->g.kind, PT_B0) && kind_requires(after->g.kind, PT_B0))
+		session_out(s, "%-15s %-6s %12.6g %12.6g %+12.6g\n", "tie-rod", "mm",
+		            v3_dist(before->g.pt[PT_B], before->g.pt[PT_B0]), v3_dist(after->g.pt[PT_B], after->g.pt[PT_B0]),
+		            v3_dist(after->g.pt[PT_B], after->g.pt[PT_B0]) - v3_dist(before->g.pt[PT_B], before->g.pt[PT_B0]));
 }

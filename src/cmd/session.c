@@ -230,6 +230,18 @@ const struct rig *session_rig(struct session *s)
 	return &s->rig;
 }
 
+int session_need_rack(struct session *s, const char *what)
+{
+	const struct rig *r = session_rig(s);
+
+	if (!r)
+		return -1;
+	if (r->steers)
+		return 0;
+	return session_err(s, "%s needs a rack: the %s has none, its axle does not steer "
+	                   "(sweep travel and sweep roll work)", what, kind_name(s->d.g.kind));
+}
+
 int design_equal(const struct design *a, const struct design *b)
 {
 	struct strbuf x, y;

@@ -156,6 +156,9 @@ void session_data(struct session *s, const char *text);
 /* The prepared rig for the live design, rebuilt when the design changed.
  * Returns NULL after reporting the reason as an error. */
 const struct rig *session_rig(struct session *s);
+/* 0 if the design's axle has a rack, else -1 after one error line that
+ * says `what` needs one (an axle that does not steer: a swing arm). */
+int session_need_rack(struct session *s, const char *what);
 
 /* Call after any change to s->d (the dispatcher does it for commands that
  * change the design). */

@@ -124,11 +124,13 @@ double desired_at(const struct desired *w, double t)
 
 #define GRID_MAX COST_GRID_MAX
 
-/* The grid of one evaluation. */
+/* The grid of one evaluation.  On an axle without a rack it is one row
+ * at rack 0 (nr = 1), taken as the one row of cells, of width 1. */
 struct grid {
 	size_t nt, nr;
 	double t[GRID_MAX], r[GRID_MAX];
-	double lock;   /* rack travel of full left lock, mm */
+	double width[GRID_MAX]; /* each row of cells' share of the steering measure */
+	double lock;   /* rack travel of full left lock, mm; NaN without a rack */
 	double sigma;  /* +1: the modelled wheel is inner for positive steer */
 	double umax[2]; /* largest inner (0) and outer (1) steer at zero travel */
 	double u[GRID_MAX]; /* signed inner-ness of each rack node */
@@ -167,12 +169,21 @@ static const char *make_grid(const struct cost_spec *c, const struct steer_rig *
 
 	if (grid_size(c, &g->nt, &g->nr) < 0)
 		return "the cost grid is not valid (cost-bounds, cost-step, cost-nodes)";
-	if ((why = steer_full_lock(sr, 1, &g->lock)) != NULL)
-		return why;
 	for (size_t i = 0; i < g->nt; i++)
 		g->t[i] = sweep_at(&tr, i);
+	if (!sr->axle.wheel[sr->axle.mod].steers) {
+		g->nr = 1;
+		g->r[0] = 0;
+		g->width[0] = 1;
+		g->lock = NAN;
+		return NULL;
+	}
+	if ((why = steer_full_lock(sr, 1, &g->lock)) != NULL)
+		return why;
 	for (size_t j = 0; j < g->nr; j++)
 		g->r[j] = g->lock * (-1.0 + 2.0 * (double)j / (double)(g->nr - 1));
+	for (size_t j = 0; j + 1 < g->nr; j++)
+		g->width[j] = fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock);
 	return NULL;
 }
 
@@ -233,9 +244,12 @@ static int node_errors(const struct cost_spec *c, const struct rig *r, const str
 		charac_compute(r, &p, g->want, &ch);
 	}
 	for (int k = 0; k < CC_COUNT; k++) {
-		double ref = k == CC_TRACK ? 0 : rf->v[j][k];
-		/* a characteristic without weight is not computed: it weighs nothing */
-		e[k] = c->w[k] == 0 ? 0 : (ch.v[cc[k].charac] - ref - desired_at(&c->want[k], t)) * cc[k].si;
+		double ref = k == CC_TRACK ? 0 : rf->v[j][k], v = ch.v[cc[k].charac];
+		/* a characteristic without weight is not computed, and one not
+		 * defined at the reference nor here the kind has not (a swing
+		 * arm's caster and KPI): either weighs nothing */
+		e[k] = c->w[k] == 0 || (isnan(v) && isnan(ref)) ? 0
+		       : (v - ref - desired_at(&c->want[k], t)) * cc[k].si;
 	}
 	return 1;
 }
@@ -254,12 +268,16 @@ static void node_terms(const struct cost_spec *c, int ti, int si, const double e
 	terms[CC_COUNT] = sum * sum;
 }
 
+/* The rows of cells of g, and the rack nodes at the edges of row j. */
+static size_t cell_rows(const struct grid *g) { return g->nr > 1 ? g->nr - 1 : 1; }
+static size_t edge(const struct grid *g, size_t j, int upper) { return g->nr > 1 ? j + (size_t)upper : 0; }
+
 static void add_cell(const struct cost_spec *c, const struct grid *g, size_t i, size_t j,
                      double e[4][CC_COUNT], struct cost_result *out)
 {
-	double area = 1e-3 * (g->t[i + 1] - g->t[i]) * fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock);
+	double area = 1e-3 * (g->t[i + 1] - g->t[i]) * g->width[j];
 	int ti = travel_interval(c, 0.5 * (g->t[i] + g->t[i + 1]));
-	int si = steer_interval(c, g, 0.5 * (g->u[j] + g->u[j + 1]));
+	int si = steer_interval(c, g, 0.5 * (g->u[edge(g, j, 0)] + g->u[edge(g, j, 1)]));
 	double acc[CC_COUNT + 1] = { 0 }, cell;
 
 	for (int q = 0; q < 4; q++) {
@@ -317,15 +335,21 @@ static void travel_cost(const struct cost_spec *c, const struct rig *r, const st
 {
 	double rows[2][GRID_MAX][CC_COUNT];
 	int bad[2][GRID_MAX];
-	size_t nr = g->nr - 1;
+	size_t nr = cell_rows(g);
 	struct solve_warm first = { 0 };
 
 	solve_row(c, r, g, rf, 0, rows[0], bad[0], &first, out);
 	keep_row(g, 0, rows[0], bad[0], errs);
+	if (g->nr == 1) { /* no rack: the one row is both edges of its cells */
+		memcpy(rows[1], rows[0], g->nt * sizeof rows[0][0]);
+		memcpy(bad[1], bad[0], g->nt * sizeof bad[0][0]);
+	}
 	for (size_t j = 0; j < nr; j++) {
 		int a = (int)(j & 1), b = 1 - a;
-		solve_row(c, r, g, rf, j + 1, rows[b], bad[b], &first, out);
-		keep_row(g, j + 1, rows[b], bad[b], errs);
+		if (g->nr > 1) {
+			solve_row(c, r, g, rf, j + 1, rows[b], bad[b], &first, out);
+			keep_row(g, j + 1, rows[b], bad[b], errs);
+		}
 		for (size_t i = 0; i + 1 < g->nt; i++) {
 			double e[4][CC_COUNT];
 			if (bad[a][i] || bad[a][i + 1] || bad[b][i] || bad[b][i + 1])
@@ -345,8 +369,7 @@ static void steer_cost(const struct cost_spec *c, const struct grid *g, const st
 	double J = 0;
 	for (size_t j = 0; j + 1 < g->nr; j++)
 		if (rf->ok[j] && rf->ok[j + 1])
-			J += 0.5 * fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock) *
-			     (rf->err[j] * rf->err[j] + rf->err[j + 1] * rf->err[j + 1]);
+			J += 0.5 * g->width[j] * (rf->err[j] * rf->err[j] + rf->err[j + 1] * rf->err[j + 1]);
 	out->steer_part = c->w_steer * J * RAD_PER_DEG * RAD_PER_DEG;
 }
 
@@ -357,20 +380,20 @@ static void residual_weights(const struct cost_spec *c, const struct grid *g, co
                              double *res)
 {
 	size_t nt = g->nt;
-	for (size_t j = 0; j + 1 < g->nr; j++)
+	for (size_t j = 0; j < cell_rows(g); j++)
 		for (size_t i = 0; i + 1 < nt; i++) {
-			double area = 1e-3 * (g->t[i + 1] - g->t[i]) * fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock);
+			double area = 1e-3 * (g->t[i + 1] - g->t[i]) * g->width[j];
 			int ti = travel_interval(c, 0.5 * (g->t[i] + g->t[i + 1]));
-			int si = steer_interval(c, g, 0.5 * (g->u[j] + g->u[j + 1]));
+			int si = steer_interval(c, g, 0.5 * (g->u[edge(g, j, 0)] + g->u[edge(g, j, 1)]));
 			for (size_t q = 0; q < 4; q++) {
-				size_t node = (j + q / 2) * nt + i + q % 2;
+				size_t node = edge(g, j, q >= 2) * nt + i + q % 2;
 				for (size_t k = 0; k < CC_COUNT; k++)
 					res[node * CC_COUNT + k] += 0.25 * area * c->grid[k][ti][si] * c->w[k];
 			}
 		}
 	res += nt * g->nr * CC_COUNT;
 	for (size_t j = 0; j + 1 < g->nr; j++) {
-		double h = 0.5 * fabs(g->r[j + 1] - g->r[j]) / fabs(g->lock) * c->w_steer * RAD_PER_DEG * RAD_PER_DEG;
+		double h = 0.5 * g->width[j] * c->w_steer * RAD_PER_DEG * RAD_PER_DEG;
 		if (rf->ok[j] && rf->ok[j + 1]) {
 			res[j] += h;
 			res[j + 1] += h;
@@ -378,18 +401,26 @@ static void residual_weights(const struct cost_spec *c, const struct grid *g, co
 	}
 }
 
-/* The residuals: each weight's root times its error. */
+/* The residuals: each weight's root times its error (of the spec's
+ * count, cost_residual_count; a grid without a rack fills fewer and
+ * leaves the rest 0). */
 static void residuals(const struct cost_spec *c, const struct grid *g, const struct refs *rf,
                       const double *errs, double *res)
 {
 	size_t n = g->nt * g->nr * CC_COUNT;
 
-	memset(res, 0, (n + g->nr) * sizeof *res);
+	memset(res, 0, cost_residual_count(c) * sizeof *res);
 	residual_weights(c, g, rf, res);
 	for (size_t i = 0; i < n; i++)
 		res[i] = sqrt(fmax(0, res[i])) * errs[i];
 	for (size_t j = 0; j < g->nr; j++)
 		res[n + j] = sqrt(fmax(0, res[n + j])) * rf->err[j];
+}
+
+/* The tie rod's (or toe link's) length; NaN for a kind without one. */
+static double tie_rod(const struct geom *g)
+{
+	return geom_has(g, PT_B) && geom_has(g, PT_B0) ? v3_dist(g->pt[PT_B], g->pt[PT_B0]) : NAN;
 }
 
 size_t cost_residual_count(const struct cost_spec *c)
@@ -418,7 +449,7 @@ void cost_eval_res(const struct cost_spec *c, const struct steer_rig *sr, struct
 		return;
 	out->lock = g.lock;
 	g.want = cost_mask(c);
-	out->statics[ST_TIE_ROD] = v3_dist(dg->pt[PT_B], dg->pt[PT_B0]);
+	out->statics[ST_TIE_ROD] = tie_rod(dg);
 	out->statics[ST_LOCK_RACK] = fabs(g.lock);
 	g.sigma = mod == WHEEL_LEFT ? 1 : -1;
 	zero_travel(sr, mod, &g, &rf, out);
@@ -445,8 +476,8 @@ void cost_statics_rig(const struct steer_rig *sr, double out[ST_COUNT])
 		for (int i = 0; i < ST_CHARACS; i++)
 			out[i] = c.v[st_charac[i]];
 	}
-	out[ST_TIE_ROD] = v3_dist(r->g.pt[PT_B], r->g.pt[PT_B0]);
-	out[ST_LOCK_RACK] = steer_full_lock(sr, 1, &q) == NULL ? fabs(q) : NAN;
+	out[ST_TIE_ROD] = tie_rod(&r->g);
+	out[ST_LOCK_RACK] = r->steers && steer_full_lock(sr, 1, &q) == NULL ? fabs(q) : NAN;
 }
 
 int cost_sweep_errors(const struct cost_spec *c, const struct steer_rig *sr,

@@ -31,7 +31,8 @@ void cost_statics(const struct design *d, double out[ST_COUNT])
 	}
 	for (int i = 0; i < ST_COUNT; i++)
 		out[i] = NAN;
-	out[ST_TIE_ROD] = v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]);
+	out[ST_TIE_ROD] = geom_has(&d->g, PT_B) && geom_has(&d->g, PT_B0)
+	                  ? v3_dist(d->g.pt[PT_B], d->g.pt[PT_B0]) : NAN;
 }
 
 /* A metric operand: over the rig when there is one. */

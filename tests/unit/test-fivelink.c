@@ -63,8 +63,8 @@ static void test_suv_equal(void)
 		for (double t = -80; t <= 80; t += 5) {
 			struct pose pw, pm;
 			struct charac cw, cm;
-			charac_solve(&rw, t, q, NULL, &pw, &cw);
-			charac_solve(&rm, t, q, NULL, &pm, &cm);
+			charac_solve(&rw, t, q, CM_ALL, NULL, &pw, &cw);
+			charac_solve(&rm, t, q, CM_ALL, NULL, &pm, &cm);
 			if (cw.status != SOLVE_OK || cm.status != SOLVE_OK) {
 				bad++;
 				continue;
@@ -81,8 +81,8 @@ static void test_suv_equal(void)
 		const char *why;
 		table_init(&a);
 		table_init(&b);
-		sweep_run(&rw, &sp, &a, &why);
-		sweep_run(&rm, &sp, &b, &why);
+		sweep_run(&rw, &sp, CM_ALL, &a, &why);
+		sweep_run(&rm, &sp, CM_ALL, &b, &why);
 		for (size_t i = 0; i < a.n && a.n == b.n; i++)
 			for (int j = 0; j < CH_COUNT; j++)
 				et = fmax(et, diff(a.row[i].v[j], b.row[i].v[j]));
@@ -461,11 +461,11 @@ static void test_sweep_cold(void)
 	if (split(&g) || !rig(&g, &r))
 		return;
 	table_init(&t);
-	sweep_run(&r, &sp, &t, &why);
+	sweep_run(&r, &sp, CM_ALL, &t, &why);
 	for (size_t i = 0; i < t.n; i++) {
 		struct pose p;
 		struct charac c;
-		charac_solve(&r, t.row[i].v[CH_TRAVEL], t.row[i].v[CH_RACK], NULL, &p, &c);
+		charac_solve(&r, t.row[i].v[CH_TRAVEL], t.row[i].v[CH_RACK], CM_ALL, NULL, &p, &c);
 		for (int j = 0; j < CH_COUNT; j++)
 			e = fmax(e, diff(c.v[j], t.row[i].v[j]));
 	}
@@ -491,7 +491,7 @@ static void test_statuses(void)
 	tap_ok(p.status != SOLVE_OK && *solve_reason(p.status), "travel +600 mm: %s", solve_reason(p.status));
 	solve_pose(&r, -600, 0, NULL, &p);
 	tap_ok(p.status != SOLVE_OK, "travel -600 mm: %s", solve_reason(p.status));
-	charac_solve(&r, 40, 20, NULL, &p, &c);
+	charac_solve(&r, 40, 20, CM_ALL, NULL, &p, &c);
 	for (int j = 0; j < CH_COUNT; j++)
 		nan += isnan(c.v[j]) && j != CH_STRUT && j != CH_STRUT_RATIO && j != CH_THETA &&
 		       j != CH_ARM_FVIC_Y && j != CH_ARM_FVIC_Z && j != CH_ARM_RC_HEIGHT &&

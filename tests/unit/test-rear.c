@@ -91,7 +91,7 @@ static void test_semitrailing(void)
 		vec3 P, s, T;
 		double th = hand_theta(&h, t);
 		hand_at(&h, th, &P, &s, &T);
-		if (charac_solve(&r, t, 0, NULL, &p, &c) != SOLVE_OK) {
+		if (charac_solve(&r, t, 0, CM_ALL, NULL, &p, &c) != SOLVE_OK) {
 			ec = INFINITY;
 			continue;
 		}
@@ -114,7 +114,7 @@ static void test_semitrailing(void)
 	tap_ok(cg < 0, "semi-trailing arm: the camber goes negative in bump (%.4f deg/mm)", cg);
 	{
 		struct charac c;
-		charac_compute(&r, &p, &c);
+		charac_compute(&r, &p, CM_ALL, &c);
 		tap_ok(isnan(c.v[CH_CASTER]) && isnan(c.v[CH_KPI]) && isnan(c.v[CH_SCRUB]),
 		       "semi-trailing arm: no steering axis, so no caster, KPI or scrub");
 		solve_pose(&r, 10, 5, NULL, &p);
@@ -144,7 +144,7 @@ static void test_trailing(void)
 		 * by the travel (the spin axis stays along the pivot axis, the
 		 * patch under the centre), its x from the circle's radius */
 		double rho = hypot(d.x, d.z), x = copysign(sqrt(rho * rho - (d.z + t) * (d.z + t)), d.x);
-		if (charac_solve(&r, t, 0, NULL, &p, &c) != SOLVE_OK) {
+		if (charac_solve(&r, t, 0, CM_ALL, NULL, &p, &c) != SOLVE_OK) {
 			e = INFINITY;
 			continue;
 		}
@@ -154,7 +154,7 @@ static void test_trailing(void)
 	tap_ok(e <= 1e-12, "trailing arm: camber and toe stay 0 over the travel (%.1e deg)", e);
 	tap_ok(ew <= 1e-9, "trailing arm: the wheelbase change is the side-view circle's (%.1e mm)", ew);
 	solve_pose(&r, 0, 0, NULL, &p);
-	charac_compute(&r, &p, &c);
+	charac_compute(&r, &p, CM_ALL, &c);
 	tap_near(c.v[CH_SVIC_X], g.pt[PT_D].x, 1e-9, "trailing arm: the side-view instant centre is the pivot (x)");
 	tap_near(c.v[CH_SVIC_Z], g.pt[PT_D].z, 1e-9, "trailing arm: the side-view instant centre is the pivot (z)");
 	tap_near(c.v[CH_RC_HEIGHT], 0, 1e-9, "trailing arm: the roll centre is on the ground");
