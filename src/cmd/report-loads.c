@@ -122,6 +122,8 @@ static void joints_full(struct strbuf *b, const struct load_axle *ax)
 	}
 	if (v3_finite(w->upper_moment))
 		sb_printf(b, "  the single upper-arm axis also takes %.1f N.m (about C0)\n", v3_norm(w->upper_moment));
+	if (v3_finite(w->pivot_moment))
+		sb_printf(b, "  the arm's pivot also takes %.1f N.m (about D, across the axis)\n", v3_norm(w->pivot_moment));
 }
 
 static void strut_full(struct strbuf *b, const struct load_pose *lp, const struct load_pair *p,
@@ -154,11 +156,13 @@ static void vehicle_full(struct strbuf *b, const struct design *d, const struct 
 	const struct rig *r = lp->fm.r;
 	double dive, lift;
 
-	sb_add(b, "steering: rack force ");
-	report_num(b, ax->rack, 0, 1);
-	sb_add(b, " N (both tie rods, + along +y), steering-wheel torque ");
-	report_num(b, ax->wheel_torque, 0, 2);
-	sb_add(b, " N.m (no assist)\n");
+	if (r->steers) { /* an axle without a rack has no steering */
+		sb_add(b, "steering: rack force ");
+		report_num(b, ax->rack, 0, 1);
+		sb_add(b, " N (both tie rods, + along +y), steering-wheel torque ");
+		report_num(b, ax->wheel_torque, 0, 2);
+		sb_add(b, " N.m (no assist)\n");
+	}
 	sb_add(b, "jacking: this wheel ");
 	report_num(b, ax->wheel[0].jacking, 0, 1);
 	sb_add(b, " N, both wheels ");

@@ -138,6 +138,7 @@ enum solve_status arm_close(const struct rig *r, double theta, double rack, stru
 	c->theta = theta;
 	c->ct = ct;
 	c->st = st;
+	c->dtheta = 1;
 	c->A = theta == 0 ? r->g.pt[PT_A]
 	                  : v3_add(r->A0, v3_add(v3_scale(r->rA1, ct), v3_scale(r->rA2, st)));
 	c->ax = c->A;

@@ -19,6 +19,7 @@
 #include "equiv.h"
 #include "kind.h"
 #include "lin.h"
+#include "loads.h"
 #include "patch.h"
 
 #include <stddef.h>
@@ -266,7 +267,7 @@ static void arm_angle(const struct rig *r, struct chain *c)
 	double r2;
 
 	if (!r->arm) {
-		c->theta = c->ct = c->st = NAN;
+		c->theta = c->ct = c->st = c->dtheta = NAN;
 		return;
 	}
 	q = v3_sub(c->A, r->A0);
@@ -274,6 +275,8 @@ static void arm_angle(const struct rig *r, struct chain *c)
 	c->ct = v3_dot(q, r->rA1) / r2;
 	c->st = v3_dot(q, r->rA2) / r2;
 	c->theta = geom_atan2(c->st, c->ct);
+	/* A moves at dtheta (uDE x q) per mm: dtheta from its velocity */
+	c->dtheta = v3_dot(c->dA, v3_cross(r->uDE, q)) / r2;
 }
 
 /* Every joint of a solved pose, checked: each link's length (its error
@@ -619,6 +622,54 @@ static int ml_upper_plane(const struct rig *r, const struct chain *c, vec3 *n, v
 	return 1;
 }
 
+/* The upright joint of link i at pose c. */
+static vec3 joint_at(const struct rig *r, const struct chain *c, int i)
+{
+	const struct rig_ml *m = &r->u.ml;
+	return m->at[i] == PT_COUNT ? v3_add(c->A, m3_apply(c->M, m->up[i])) : link_point(r, c, i);
+}
+
+/* The loads (loads.h): each rod's unit pull on the upright, along the rod
+ * towards its body end, where it acts. */
+static void rods_loads(const struct rig *r, const struct chain *c, int a, int b,
+                       struct load_upper *u)
+{
+	const struct rig_ml *m = &r->u.ml;
+	u->at[0] = joint_at(r, c, a);
+	u->at[1] = joint_at(r, c, b);
+	u->dir[0] = v3_unit(v3_sub(m->body[a], u->at[0]));
+	u->dir[1] = v3_unit(v3_sub(m->body[b], u->at[1]));
+	u->has_spring = 0;
+	u->strut = 0;
+}
+
+static void ml_lower_loads(const struct rig *r, const struct chain *c, struct load_upper *u)
+{
+	rods_loads(r, c, L_LOW1, L_LOW2, u);
+}
+
+static void ml_upper_loads(const struct rig *r, const struct chain *c, struct load_upper *u)
+{
+	rods_loads(r, c, L_UP1, L_UP2, u);
+}
+
+/* The upper rods' forces and joints: F-C and G-C2 as the upper arm's legs
+ * C-F and C-G; C the upright on both when they pair there, else on F-C. */
+static void ml_upper_result(const struct rig *r, const struct chain *c, const struct load_upper *u,
+                            const double x[2], double spring, int own_spring, struct loads *out)
+{
+	vec3 f0 = v3_scale(u->dir[0], -x[0]), f1 = v3_scale(u->dir[1], -x[1]);
+
+	(void)c;
+	(void)spring;
+	(void)own_spring;
+	out->member[LM_LEG_CF] = x[0];
+	out->member[LM_LEG_CG] = x[1];
+	out->joint[LJ_C] = r->u.ml.paired_upper ? v3_add(f0, f1) : f0;
+	out->joint[LJ_F] = f0;
+	out->joint[LJ_G] = f1;
+}
+
 /* Built from another kind (equiv.h): the double wishbone's construction
  * (its upper arm's pivot axis through F and G, C on the steering axis),
  * the links paired at A and C. */
@@ -676,6 +727,9 @@ const struct kind kind_fivelink = {
 	.prepare = ml_prepare,
 	.solve = ml_solve,
 	.upper_plane = ml_upper_plane,
+	.upper_loads = ml_upper_loads,
+	.upper_result = ml_upper_result,
+	.lower_loads = ml_lower_loads,
 	/* upright, five rods, rack; B0 prismatic, each rod universal at the
 	 * body (no spin of its own) and spherical at the upright */
 	.bodies = 7, .revolute = 0, .prismatic = 1, .universal = 5, .spherical = 5,

@@ -52,6 +52,7 @@ const struct kind kind_semitrailing = {
 	},
 	.axis_top = KIND_NO_AXIS,
 	.steers = 0,
+	.pivot = 1,
 	.check = st_check,
 	SWING_FAMILY,
 	.setup = st_setup,

@@ -45,6 +45,7 @@ const struct kind kind_trailing = {
 	},
 	.axis_top = KIND_NO_AXIS,
 	.steers = 0,
+	.pivot = 1,
 	.check = ta_check,
 	SWING_FAMILY,
 	.setup = ta_setup,

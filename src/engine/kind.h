@@ -77,6 +77,14 @@ struct kind {
 	void (*upper_loads)(const struct rig *r, const struct chain *c, struct load_upper *u);
 	void (*upper_result)(const struct rig *r, const struct chain *c, const struct load_upper *u,
 	                     const double x[2], double spring, int own_spring, struct loads *out);
+	/* The lower legs' two unit forces on the upright and where they act
+	 * (NULL: A-D and A-E at A, the lower arm's): the five-link's rods
+	 * D-A and E-A2.  Where they act at two points the members' system
+	 * is solved whole (loads.c). */
+	void (*lower_loads)(const struct rig *r, const struct chain *c, struct load_upper *u);
+	/* The wheel carrier is one arm on a body axis (the swing arms): the
+	 * loads go through its bearings, not six members (loads-pivot.c). */
+	int pivot;
 
 	/* Place this kind's own points in dst (which has the shared ones) so
 	 * that its design has the velocity state and steering axis of x

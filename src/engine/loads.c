@@ -109,7 +109,7 @@ static int spring_line(struct load_frame *f)
 	if (spring_defined(&r->g) && mount_point(r, f->c, r->g.spring_carrier, r->g.pt[PT_S], &s, &v)) {
 		f->spring_at = s;
 		f->spring_dir = v3_unit(v3_sub(r->g.pt[PT_S0], s));
-		f->spring_arm = r->g.spring_carrier == CARRIER_ARM;
+		f->spring_arm = r->g.spring_carrier == CARRIER_ARM && !r->kind->pivot; /* a swing arm is one body */
 		f->col[X_SPRING] = f->spring_arm ? via_arm(f, f->spring_dir, s)
 		                                 : wrench_at(f->spring_dir, s, f->c->A);
 		return 1;
@@ -135,19 +135,36 @@ static void link_line(struct load_frame *f)
 	f->L = a.L;
 	f->L0 = a.L0;
 	f->link_dir = v3_unit(v3_sub(a.L0, a.L));
-	f->link_arm = r->g.arb_carrier == CARRIER_ARM;
+	f->link_arm = r->g.arb_carrier == CARRIER_ARM && !r->kind->pivot;
 	f->link_col = f->link_arm ? via_arm(f, f->link_dir, a.L) : wrench_at(f->link_dir, a.L, f->c->A);
 	f->lever = a.lever;
 	f->dtheta = a.dtheta;
 }
 
-static void columns(struct load_frame *f)
+/* The lower legs: the kind's, or A-D and A-E at A. */
+static void lower_legs(struct load_frame *f)
 {
 	const struct chain *c = f->c;
 	const vec3 *p = f->r->g.pt;
+	struct load_upper *u = &f->lower;
 
-	f->col[X_AD] = wrench_at(v3_unit(v3_sub(p[PT_D], c->A)), c->A, c->A);
-	f->col[X_AE] = wrench_at(v3_unit(v3_sub(p[PT_E], c->A)), c->A, c->A);
+	if (f->r->kind->lower_loads) {
+		f->r->kind->lower_loads(f->r, c, u);
+	} else {
+		u->dir[0] = v3_unit(v3_sub(p[PT_D], c->A));
+		u->dir[1] = v3_unit(v3_sub(p[PT_E], c->A));
+		u->at[0] = u->at[1] = c->A;
+	}
+	f->full = v3_dist(u->at[0], c->A) > 0 || v3_dist(u->at[1], c->A) > 0;
+}
+
+static void columns(struct load_frame *f)
+{
+	const struct chain *c = f->c;
+
+	lower_legs(f);
+	f->col[X_AD] = wrench_at(f->lower.dir[0], f->lower.at[0], c->A);
+	f->col[X_AE] = wrench_at(f->lower.dir[1], f->lower.at[1], c->A);
 	f->col[X_UP0] = wrench_at(f->up.dir[0], f->up.at[0], c->A);
 	f->col[X_UP1] = wrench_at(f->up.dir[1], f->up.at[1], c->A);
 	f->col[X_TIE] = wrench_at(v3_unit(v3_sub(c->B0, c->B)), c->B, c->A);
@@ -172,7 +189,7 @@ static const char *dead_reason(const struct load_frame *f)
 	vec3 ab = v3_sub(c->B, c->A);
 	double lever = v3_dot(f->col[X_TIE].m, c->k);
 
-	if (fabs(f->ratio) < SPRING_DEAD)
+	if (fabs(f->ratio) < SPRING_DEAD || f->r->kind->pivot)
 		return "the spring's length does not change with travel here: it cannot hold the wheel";
 	if (fabs(lever) < TIE_DEAD * v3_norm(ab))
 		return "the tie rod points through the steering axis: it cannot hold the steering";
@@ -192,6 +209,10 @@ static int factor(struct load_frame *f)
 		rows(f, f->col[j], col);
 		for (int i = 0; i < LOAD_N; i++)
 			f->jm[i * LOAD_N + j] = col[i];
+	}
+	if (f->full) { /* legs at two points: no reduction, J whole */
+		memcpy(f->lu6, f->jm, sizeof f->lu6);
+		return dense_lu(f->lu6, LOAD_N, f->piv6, TINY_PIVOT) < 0;
 	}
 	for (int j = 0; j < LOAD_K; j++) {
 		for (int i = 0; i < 3; i++)
@@ -217,6 +238,15 @@ static void solve_x(const struct load_frame *f, struct load_wrench w, double t, 
 	vec3 g = v3_scale(w.f, -1), e1 = f->col[X_AD].f, e2 = f->col[X_AE].f;
 	double c = v3_dot(e1, e2), det = 1 - c * c, g1, g2;
 
+	if (f->full) {
+		rows(f, w, x);
+		for (int i = 0; i < LOAD_N; i++)
+			x[i] = -x[i];
+		dense_solve(f->lu6, LOAD_N, f->piv6, x);
+		for (int i = 0; t != 0 && i < LOAD_N; i++)
+			x[i] += t * f->x_link[i];
+		return;
+	}
 	reduced(f, w, x + 2);
 	dense_solve(f->lu, LOAD_K, f->piv, x + 2);
 	for (int j = 2; j < LOAD_N; j++)
@@ -268,8 +298,16 @@ void loads_wrench(const struct load_frame *f, const struct load_wheel *lw, struc
  * spring component is lam . r (one dot product, lam solved once). */
 static double spring_of(const struct load_frame *f, struct load_wrench w)
 {
-	double r[LOAD_K], x = 0;
+	double r[LOAD_N], x = 0;
 
+	if (f->r->kind->pivot) /* the arm's one freedom: the powers balance */
+		return -power(f, w) / power(f, f->col[X_SPRING]);
+	if (f->full) {
+		rows(f, w, r);
+		for (int i = 0; i < LOAD_N; i++)
+			x -= f->lam6[i] * r[i];
+		return x;
+	}
 	reduced(f, w, r);
 	for (int i = 0; i < LOAD_K; i++)
 		x += f->lam[i] * r[i];
@@ -299,7 +337,17 @@ static void responses(struct load_frame *f)
 
 	for (int i = 0; i < LOAD_K; i++)
 		f->lam[i] = i == X_SPRING - 2;
-	dense_solve_t(f->lu, LOAD_K, f->piv, f->lam);
+	for (int i = 0; i < LOAD_N; i++)
+		f->lam6[i] = i == X_SPRING;
+	if (f->r->kind->pivot) {
+		f->spring_per_n = z = per_newton(f, 2, 1);
+		f->jack = -per_newton(f, 1, 1) / z;
+		return;
+	}
+	if (f->full)
+		dense_solve_t(f->lu6, LOAD_N, f->piv6, f->lam6);
+	else
+		dense_solve_t(f->lu, LOAD_K, f->piv, f->lam);
 	f->spring_per_n = z = per_newton(f, 2, 1);
 	f->jack = -per_newton(f, 1, 1) / z;
 	if (f->link) /* the sizes for +1 N of link tension: J x + col = 0 */
@@ -339,6 +387,26 @@ static enum load_status frame_fail(struct load_frame *f, enum load_status s, con
 	return f->status = s;
 }
 
+/* A swing arm (kind.h, pivot): the spring alone holds its one freedom;
+ * the bearings take the rest (pivot_wheel). */
+static enum load_status pivot_frame(struct load_frame *f)
+{
+	memset(&f->up, 0, sizeof f->up);
+	f->full = 0;
+	if (!spring_line(f))
+		return frame_fail(f, LOAD_NO_SPRING,
+		                  "nothing holds the wheel's travel: give the spring's points S and S0 (help spring)");
+	link_line(f);
+	f->ratio = -power(f, f->col[X_SPRING]);
+	f->k_spring = f->r->veh.spring_rate * f->ratio * f->ratio;
+	if (!(fabs(f->ratio) > SPRING_DEAD))
+		return frame_fail(f, LOAD_SINGULAR, dead_reason(f));
+	responses(f);
+	if (f->link)
+		f->x_link[X_SPRING] = spring_of(f, f->link_col);
+	return f->status = LOAD_OK;
+}
+
 enum load_status loads_frame(const struct rig *r, const struct pose *p, struct load_frame *f)
 {
 	struct vstate s;
@@ -355,11 +423,15 @@ enum load_status loads_frame(const struct rig *r, const struct pose *p, struct l
 	f->ls = r->reach;
 	f->nA = v3_cross(r->uDE, v3_sub(p->c.A, r->g.pt[PT_D]));
 	axes(f);
+	if (r->kind->pivot)
+		return pivot_frame(f);
 	r->kind->upper_loads(r, &p->c, &f->up);
 	columns(f);
 	if (!spring_line(f))
-		return frame_fail(f, LOAD_NO_SPRING,
-		                  "nothing holds the wheel's travel: give the spring's points S and S0 (help spring)");
+		return frame_fail(f, LOAD_NO_SPRING, spring_defined(&r->g) && !r->arm
+		                  ? "the spring rides on the lower arm, which split lower links are not: "
+		                    "set spring-carrier upright"
+		                  : "nothing holds the wheel's travel: give the spring's points S and S0 (help spring)");
 	link_line(f);
 	f->leg_a = leg_of(r, p->c.A);
 	if (f->spring_arm)
@@ -399,7 +471,7 @@ static void blank(struct loads *out)
 		out->member[i] = NAN;
 	for (int i = 0; i < LJ_COUNT; i++)
 		out->joint[i] = nan3;
-	out->upper_moment = out->side = nan3;
+	out->upper_moment = out->side = out->pivot_moment = nan3;
 	out->rack = out->wheel_load = out->wheel_torque = out->jacking = NAN;
 	out->side_load = out->bending = NAN;
 	out->shaft = 0;
@@ -411,6 +483,18 @@ static void lower_result(const struct load_frame *f, const double *x, double t, 
 	vec3 onA = v3_add(v3_scale(f->col[X_AD].f, x[X_AD]), v3_scale(f->col[X_AE].f, x[X_AE]));
 	vec3 d = v3(0, 0, 0), e = v3(0, 0, 0), gs = v3_scale(f->spring_dir, -x[X_SPRING]);
 
+	if (f->full) { /* two rods: each joint carries its rod's force */
+		out->joint[LJ_A] = out->joint[LJ_D] = v3_scale(f->col[X_AD].f, -x[X_AD]);
+		out->joint[LJ_E] = v3_scale(f->col[X_AE].f, -x[X_AE]);
+		out->member[LM_LEG_AD] = x[X_AD];
+		out->member[LM_LEG_AE] = x[X_AE];
+		out->member[LM_SPRING] = x[X_SPRING];
+		if (!f->spring_own)
+			out->joint[LJ_S0] = gs;
+		if (f->link)
+			out->member[LM_DROP_LINK] = t;
+		return;
+	}
 	if (f->spring_arm)
 		onA = v3_axpy(onA, x[X_SPRING], f->col[X_SPRING].f);
 	if (f->link && f->link_arm)
@@ -476,6 +560,56 @@ static void solve_wheel(const struct load_frame *f, const struct load_wheel *lw,
 	}
 }
 
+/* A swing arm under lw, its drop link at tension t: the spring's force
+ * from the powers, then the bearings.  With pivots D and E (the axis
+ * D-E) the bearing at E takes the moment about D across the axis and D
+ * the rest of the force, the axial force too; with D alone (the axis
+ * through D) D takes the force and the moment. */
+static enum load_status pivot_wheel(const struct load_frame *f, const struct load_wheel *lw,
+                                    double t, struct loads *out)
+{
+	const struct rig *r = f->r;
+	const vec3 *p = r->g.pt;
+	struct load_wrench w;
+	vec3 FE = v3(0, 0, 0), FD, M;
+	double xs, scale;
+
+	loads_wrench(f, lw, &w, &out->wheel_torque, &out->shaft);
+	if (t != 0) {
+		w.f = v3_axpy(w.f, t, f->link_col.f);
+		w.m = v3_axpy(w.m, t, f->link_col.m);
+	}
+	xs = spring_of(f, w); /* the link's share is in w */
+	w.f = v3_axpy(w.f, xs, f->col[X_SPRING].f);
+	w.m = v3_axpy(w.m, xs, f->col[X_SPRING].m); /* about A, a point of the axis */
+	M = v3_scale(w.m, -1);
+	if (kind_requires(r->g.kind, PT_E)) {
+		vec3 de = v3_sub(p[PT_E], f->c->A);
+		FE = v3_scale(v3_cross(M, de), 1.0 / v3_norm2(de));
+		M = v3_sub(M, v3_cross(de, FE));
+		out->joint[LJ_E] = v3_scale(FE, -1);
+	}
+	FD = v3_sub(v3_scale(w.f, -1), FE);
+	out->joint[LJ_D] = v3_scale(FD, -1);
+	if (!kind_requires(r->g.kind, PT_E))
+		out->pivot_moment = v3_scale(M, -1e-3);
+	scale = dmax(v3_norm(w.f), v3_norm(w.m) / f->ls);
+	if (kind_requires(r->g.kind, PT_E) && !(v3_norm(M) <= CHECK_TOL * f->ls * dmax(scale, 1e-3))) {
+		blank(out);
+		out->status = LOAD_CHECK;
+		out->why = "the equilibrium does not close to 1e-9 of the load (near a dead position)";
+		return out->status;
+	}
+	out->member[LM_SPRING] = xs;
+	if (!f->spring_own)
+		out->joint[LJ_S0] = v3_scale(f->spring_dir, -xs);
+	if (f->link)
+		out->member[LM_DROP_LINK] = t;
+	out->wheel_load = xs / f->spring_per_n;
+	out->jacking = f->jack * lw->fy;
+	return LOAD_OK;
+}
+
 enum load_status loads_wheel(const struct load_frame *f, const struct load_wheel *lw,
                              double link_force, struct loads *out)
 {
@@ -486,6 +620,8 @@ enum load_status loads_wheel(const struct load_frame *f, const struct load_wheel
 	out->why = f->why;
 	if (f->status != LOAD_OK)
 		return out->status;
+	if (f->r->kind->pivot)
+		return pivot_wheel(f, lw, f->link ? link_force : 0, out);
 	solve_wheel(f, lw, f->link ? link_force : 0, out, x);
 	if (out->status != LOAD_OK) {
 		double keep = out->wheel_torque;

@@ -130,6 +130,8 @@ struct loads {
 	int shaft;                  /* 1: the drive shaft holds it (drive, or inboard brakes) */
 	double jacking;             /* N: the body's vertical force through the links from the
 	                             * lateral force alone, + up */
+	vec3 pivot_moment;          /* N.m: a swing arm's bearing moment on the body about D
+	                             * (the trailing arm's one pivot); NaN else */
 	/* The MacPherson strut's rod (NaN for other kinds): */
 	vec3 side;                  /* N: the rod's force on the upright, across the strut axis */
 	double side_load;           /* N: |side|, which the rod guide and piston carry */
@@ -171,6 +173,11 @@ struct load_frame {
 	double lu[LOAD_K * LOAD_K];   /* the factored system without the legs */
 	int piv[LOAD_K];
 	double lam[LOAD_K];           /* its K^-T e_spring: the spring's force is lam . r */
+	int full;                     /* the legs act at two points (the five-link's): the whole J */
+	double lu6[LOAD_N * LOAD_N];  /* J factored, when full */
+	int piv6[LOAD_N];
+	double lam6[LOAD_N];          /* J^-T e_spring, when full */
+	struct load_upper lower;      /* the lower legs' forces and where they act */
 	struct load_upper up;
 	vec3 nA;                      /* D-E axis x (A - D): across the lower arm's plane */
 	struct load_leg {             /* a point x of the lower arm and its legs x-D, x-E */

@@ -29,7 +29,7 @@ int mount_point(const struct rig *r, const struct chain *c, enum geom_carrier on
 		*x = c->theta == 0 ? x0
 		                   : v3_add(d, m3_apply(m3_rot_cs(r->uDE, cos(c->theta), sin(c->theta)),
 		                                        v3_sub(x0, d)));
-		*v = v3_scale(v3_cross(r->uDE, v3_sub(*x, d)), per_mm);
+		*v = v3_scale(v3_cross(r->uDE, v3_sub(*x, d)), c->dtheta * per_mm);
 	} else { /* rigid with the upright: follows A and turns by M (omega) */
 		*x = v3_add(c->A, m3_apply(c->M, v3_sub(x0, r->a0)));
 		*v = v3_scale(v3_add(c->dA, v3_cross(c->omega, v3_sub(*x, c->A))), per_mm);

@@ -37,6 +37,7 @@ struct rig;
  * where the kind has that arm (rig.arm), else NaN. */
 struct chain {
 	double theta, ct, st; /* and its cosine and sine */
+	double dtheta;   /* d theta / d parameter: 1 where theta is the parameter (arm family, swing arms) */
 	vec3 A, dA;      /* the upright's reference point (rig.a0 at design) and d/dparameter */
 	vec3 Q;          /* upper steering-axis point: C0 (strut), C (wishbone), the axis's nearest C2 (five-link) */
 	vec3 ax;         /* a point of the steering axis: A, or the five-link's virtual lower joint's */

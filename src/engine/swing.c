@@ -21,6 +21,7 @@ enum solve_status swing_chain(const struct rig *r, double theta, struct chain *c
 	c->theta = theta;
 	c->ct = ct;
 	c->st = st;
+	c->dtheta = 1;
 	c->M = theta == 0 ? m3_identity() : m3_rot_cs(w->a, ct, st);
 	c->Mc = c->M;
 	c->A = w->o;

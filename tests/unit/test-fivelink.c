@@ -27,6 +27,25 @@ static int load(const char *name, struct geom *g)
 	return 0;
 }
 
+static void quiet(void *ctx, const char *text) { (void)ctx; (void)text; }
+
+/* The design a command text builds (a preset and more). */
+static int preset_text(const char *text, struct design *d)
+{
+	struct session s;
+	int rc;
+
+	session_init(&s);
+	s.sink.out = s.sink.err = quiet;
+	rc = script_run_text(&s, text, "test");
+	*d = s.d;
+	veh = s.d.veh;
+	session_free(&s);
+	if (rc != 0)
+		tap_ok(0, "the design builds: %.60s", text);
+	return rc;
+}
+
 static int rig(const struct geom *g, struct rig *r)
 {
 	const char *why = NULL;
@@ -98,6 +117,46 @@ static double line_dist(vec3 x, vec3 q, vec3 k)
 {
 	vec3 d = v3_sub(x, q);
 	return v3_norm(v3_sub(d, v3_scale(k, v3_dot(d, k))));
+}
+
+/* The accessories ride the same on both: the spring and the bar on the
+ * lower arm, and on the upright. */
+static void test_suv_accessories(void)
+{
+	static const char *const extra[] = {
+		"point S 20 -150 -175; point S0 20 -190 250; set spring-carrier arm; "
+		"point L 40 -120 -180; point L0 40 -130 -30; point K -160 -130 -50; set arb-carrier arm",
+		"point S 20 -60 0; point S0 20 -150 300; set spring-carrier upright; "
+		"point L 40 -60 -100; point L0 40 -70 -230; point K -160 -70 -250; set arb-carrier upright",
+	};
+	double e = 0;
+	int n = 0;
+
+	for (size_t k = 0; k < sizeof extra / sizeof *extra; k++) {
+		struct design dw, dm;
+		struct rig rw, rm;
+		char text[512];
+		snprintf(text, sizeof text, "preset suv; %s", extra[k]);
+		if (preset_text(text, &dw) || !rig(&dw.g, &rw))
+			return;
+		snprintf(text, sizeof text, "preset suv-fivelink; %s", extra[k]);
+		if (preset_text(text, &dm) || !rig(&dm.g, &rm))
+			return;
+		for (double t = -80; t <= 80; t += 10) {
+			struct pose pw, pm;
+			struct charac cw, cm;
+			if (charac_solve(&rw, t, 15, CM_ALL, NULL, &pw, &cw) != SOLVE_OK ||
+			    charac_solve(&rm, t, 15, CM_ALL, NULL, &pm, &cm) != SOLVE_OK) {
+				e = INFINITY;
+				continue;
+			}
+			n++;
+			for (int j = CH_ARB_DZ; j <= CH_WHEEL_RATE; j++)
+				e = fmax(e, diff(cw.v[j], cm.v[j]));
+		}
+	}
+	tap_ok(n == 34 && e <= 1e-9, "suv both ways, spring and bar on the arm and on the upright: "
+	       "the accessories' figures agree (%d poses, %.1e)", n, e);
 }
 
 /* The instant axis of the paired case is the line A-C at every pose. */
@@ -507,6 +566,7 @@ int main(void)
 {
 	vehicle_init(&veh);
 	test_suv_equal();
+	test_suv_accessories();
 	test_axis_paired();
 	test_rods();
 	test_independent();

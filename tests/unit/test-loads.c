@@ -145,6 +145,75 @@ static struct where where_of(const struct rig *r, const struct chain *c)
 	return w;
 }
 
+/* A five-link's upright point, carried by the pose's rotation: the rod
+ * end pt (alt where the design does not give pt). */
+static vec3 rod_end(const struct rig *r, const struct chain *c, int pt, int alt)
+{
+	int q = geom_has(&r->g, pt) ? pt : alt;
+	return v3_add(c->A, m3_apply(c->M, v3_sub(r->g.pt[q], r->g.pt[PT_A])));
+}
+
+/* The five-link's lower rods end at two points (A2 given). */
+static int split_lower(const struct rig *r)
+{
+	return r->g.kind == GEOM_FIVELINK && geom_has(&r->g, PT_A2);
+}
+
+/* The five-link's rods on the upright besides D-A (in LJ_A) and the tie
+ * rod: E-A2, F-C and G-C2, each its tension along itself towards its
+ * body end at its upright end (a rod carries no other force). */
+static void ml_upright(const struct rig *r, const struct chain *c, const struct loads *L, struct sum *up)
+{
+	const vec3 *p = r->g.pt;
+	vec3 a2 = rod_end(r, c, PT_A2, PT_A), c2 = rod_end(r, c, PT_C2, PT_C);
+
+	if (split_lower(r))
+		add(up, v3_scale(v3_unit(v3_sub(p[PT_E], a2)), L->member[LM_LEG_AE]), a2);
+	add(up, v3_scale(v3_unit(v3_sub(p[PT_F], c->C)), L->member[LM_LEG_CF]), c->C);
+	add(up, v3_scale(v3_unit(v3_sub(p[PT_G], c2)), L->member[LM_LEG_CG]), c2);
+}
+
+/* A swing arm: the arm (the upright) under the load, its spring and drop
+ * link and its bearings; the spring on the body; the body takes it all. */
+static double pivot_bodies(const struct rig *r, const struct chain *c, const struct load_wheel *lw,
+                           const struct loads *L, double *worst_body)
+{
+	const vec3 *p = r->g.pt;
+	struct applied a = applied_of(r, c, lw);
+	struct where w = where_of(r, c);
+	double fs = dmax(v3_norm(a.F), 1e-3), len = r->reach, ts = L->member[LM_SPRING];
+	double tl = w.link ? L->member[LM_DROP_LINK] : 0;
+	vec3 on_s = v3_scale(v3_unit(v3_sub(p[PT_S0], w.S)), ts);
+	vec3 on_l = w.link ? v3_scale(v3_unit(v3_sub(w.L0, w.L)), tl) : v3(0, 0, 0);
+	struct sum arm = { 0 }, glob = { 0 }, part = { 0 };
+	int two = geom_has(&r->g, PT_E) && kind_requires(r->g.kind, PT_E);
+
+	add(&arm, a.F, a.X);
+	couple(&arm, a.M);
+	add(&arm, on_s, w.S);
+	if (w.link)
+		add(&arm, on_l, w.L);
+	add(&arm, v3_scale(L->joint[LJ_D], -1), p[PT_D]);
+	if (two)
+		add(&arm, v3_scale(L->joint[LJ_E], -1), p[PT_E]);
+	else
+		couple(&arm, v3_scale(L->pivot_moment, -1000));
+	*worst_body = rel(arm, fs, len);
+	part.f = v3_sub(L->joint[LJ_S0], v3_scale(v3_unit(v3_sub(w.S, p[PT_S0])), ts));
+	*worst_body = dmax(*worst_body, rel(part, fs, len));
+	add(&glob, v3_scale(a.F, -1), a.X);
+	couple(&glob, v3_scale(a.M, -1));
+	add(&glob, L->joint[LJ_D], p[PT_D]);
+	if (two)
+		add(&glob, L->joint[LJ_E], p[PT_E]);
+	else
+		couple(&glob, v3_scale(L->pivot_moment, 1000));
+	add(&glob, L->joint[LJ_S0], p[PT_S0]);
+	if (w.link)
+		add(&glob, v3_scale(on_l, -1), w.L0);
+	return dmax(*worst_body, rel(glob, fs, len));
+}
+
 /* The worst residual of every body under lw, from the reported forces. */
 static double bodies(const struct rig *r, const struct chain *c, const struct load_wheel *lw,
                      const struct loads *L, double *worst_body)
@@ -161,12 +230,16 @@ static double bodies(const struct rig *r, const struct chain *c, const struct lo
 	int l_arm = w.link && r->g.arb_carrier == CARRIER_ARM;
 	struct sum up = { 0 }, arm = { 0 }, tie = { 0 }, glob = { 0 }, part = { 0 };
 
+	if (kind_get(r->g.kind)->pivot)
+		return pivot_bodies(r, c, lw, L, worst_body);
 	/* the upright */
 	add(&up, a.F, a.X);
 	couple(&up, a.M);
 	add(&up, v3_scale(L->joint[LJ_A], -1), c->A);
 	add(&up, v3_scale(L->joint[LJ_B], -1), c->B);
-	if (r->g.kind == GEOM_WISHBONE)
+	if (r->g.kind == GEOM_FIVELINK) /* the rods pull along themselves at their upright ends */
+		ml_upright(r, c, L, &up);
+	else if (r->g.kind == GEOM_WISHBONE)
 		add(&up, v3_scale(L->joint[LJ_C], -1), c->C);
 	else
 		add(&up, L->side, p[PT_C0]);
@@ -178,10 +251,11 @@ static double bodies(const struct rig *r, const struct chain *c, const struct lo
 		add(&up, on_l, w.L);
 	worst = dmax(worst, rel(up, fs, len));
 
-	/* the lower arm */
+	/* the lower arm, or the five-link's rod D-A alone */
 	add(&arm, L->joint[LJ_A], c->A);
 	add(&arm, v3_scale(L->joint[LJ_D], -1), p[PT_D]);
-	add(&arm, v3_scale(L->joint[LJ_E], -1), p[PT_E]);
+	if (!split_lower(r))
+		add(&arm, v3_scale(L->joint[LJ_E], -1), p[PT_E]);
 	if (s_arm)
 		add(&arm, on_s, w.S);
 	if (l_arm)
@@ -191,12 +265,19 @@ static double bodies(const struct rig *r, const struct chain *c, const struct lo
 		part.f = v3_sub(L->joint[LJ_D], v3_scale(v3_unit(v3_sub(c->A, p[PT_D])), L->member[LM_LEG_AD]));
 		part.m = v3(0, 0, 0);
 		worst = dmax(worst, rel(part, fs, len));
-		part.f = v3_sub(L->joint[LJ_E], v3_scale(v3_unit(v3_sub(c->A, p[PT_E])), L->member[LM_LEG_AE]));
+		part.f = v3_sub(L->joint[LJ_E], v3_scale(v3_unit(v3_sub(rod_end(r, c, PT_A2, PT_A), p[PT_E])),
+		                                         L->member[LM_LEG_AE]));
 		worst = dmax(worst, rel(part, fs, len));
 	}
 
 	/* the upper arm */
-	if (r->g.kind == GEOM_WISHBONE) {
+	if (r->g.kind == GEOM_FIVELINK) { /* two rods: each joint along its rod */
+		vec3 c2 = rod_end(r, c, PT_C2, PT_C);
+		part.f = v3_sub(L->joint[LJ_F], v3_scale(v3_unit(v3_sub(c->C, p[PT_F])), L->member[LM_LEG_CF]));
+		worst = dmax(worst, rel(part, fs, len));
+		part.f = v3_sub(L->joint[LJ_G], v3_scale(v3_unit(v3_sub(c2, p[PT_G])), L->member[LM_LEG_CG]));
+		worst = dmax(worst, rel(part, fs, len));
+	} else if (r->g.kind == GEOM_WISHBONE) {
 		struct sum ua = { 0 };
 		add(&ua, L->joint[LJ_C], c->C);
 		if (geom_has(&r->g, PT_F)) {
@@ -241,7 +322,7 @@ static double bodies(const struct rig *r, const struct chain *c, const struct lo
 	add(&glob, L->joint[LJ_D], p[PT_D]);
 	add(&glob, L->joint[LJ_E], p[PT_E]);
 	add(&glob, L->joint[LJ_B0], c->B0);
-	if (r->g.kind == GEOM_WISHBONE && geom_has(&r->g, PT_F)) {
+	if ((r->g.kind == GEOM_WISHBONE && geom_has(&r->g, PT_F)) || r->g.kind == GEOM_FIVELINK) {
 		add(&glob, L->joint[LJ_F], p[PT_F]);
 		add(&glob, L->joint[LJ_G], p[PT_G]);
 	} else if (r->g.kind == GEOM_WISHBONE) {
@@ -304,7 +385,8 @@ static double power_fd(const struct rig *r, const struct chain *c, const struct 
 		vec3 vl = v3_scale(v3_sub(wp.L, wm.L), 1 / (2 * dt));
 		P += L->member[LM_DROP_LINK] * v3_dot(v3_unit(v3_sub(w.L0, w.L)), vl);
 	}
-	P -= L->rack * drack; /* the pinion holds the rack moving at drack mm per mm */
+	if (drack != 0) /* the pinion holds the rack moving at drack mm per mm */
+		P -= L->rack * drack;
 	return fabs(P) / dmax(v3_norm(a.F), 1e-3);
 }
 
@@ -343,6 +425,8 @@ static double power_both(const struct rig *r, double travel, double rack, const 
 	solve_pose(r, travel - h, rack, NULL, &m);
 	solve_pose(r, travel + h, rack, NULL, &p);
 	worst = power_fd(r, c, &m.c, &p.c, h, 0, lw, L);
+	if (!r->steers)
+		return worst; /* no rack to move */
 	solve_pose(r, travel, rack - h, NULL, &m);
 	solve_pose(r, travel, rack + h, NULL, &p);
 	return dmax(worst, power_fd(r, c, &m.c, &p.c, h, 1, lw, L));
@@ -366,6 +450,14 @@ static const char *const wishbone_extras[] = {
 	"point L 40 -120 -180\npoint L0 40 -130 -30\npoint K -160 -130 -50\nset arb-carrier arm\n",
 	"point S 20 -150 -175\npoint S0 20 -190 250\nset spring-carrier arm\npoint F -200 -356.77 160\n"
 	"point G 180 -356.77 160\nset brakes inboard\n",
+};
+
+/* The swing arms (semitrailing, trailing: the arm between about x -420
+ * and 0, y 640 to 720): the spring and the bar on the arm. */
+static const char *const swing_extras[] = {
+	"point S -120 660 310\npoint S0 -120 650 620\n",
+	"point S -120 660 310\npoint S0 -100 640 600\nset spring-carrier upright\n"
+	"point L -200 650 300\npoint L0 -200 640 180\npoint K -350 640 180\nset brakes inboard\n",
 };
 
 static void user_cases(struct load_wheel u[3])
@@ -417,6 +509,8 @@ static void sweep_cases(const struct design *d, const char *what)
 		for (int j = 0; j < 3; j++) {
 			struct load_pose lp;
 			int n = loads_case_count(&d->loads) + 3;
+			if (!r.steers && racks[j] != 0)
+				continue; /* an axle without a rack */
 			if (loads_pose(&r, travels[i], racks[j], NULL, &lp) != LOAD_OK) {
 				t.bad++;
 				continue;
@@ -455,16 +549,31 @@ static void every_design(void)
 		int dw;
 		if (preset_load(preset_name(i), &d) != 0)
 			continue;
-		dw = d.g.kind == GEOM_WISHBONE;
-		size_t n = dw ? sizeof wishbone_extras / sizeof *wishbone_extras : sizeof extras / sizeof *extras;
+		/* the extras fit the preset's geometry: the SUV's, a swing arm's, the 405's */
+		dw = d.g.kind == GEOM_WISHBONE || d.g.kind == GEOM_FIVELINK ? 1 : kind_get(d.g.kind)->pivot ? 2 : 0;
+		size_t n = dw == 1 ? sizeof wishbone_extras / sizeof *wishbone_extras
+		         : dw == 2 ? sizeof swing_extras / sizeof *swing_extras : sizeof extras / sizeof *extras;
 		for (size_t k = 0; k < n; k++) {
-			snprintf(text, sizeof text, "preset %s\n%s", preset_name(i), dw ? wishbone_extras[k] : extras[k]);
+			snprintf(text, sizeof text, "preset %s\n%s", preset_name(i),
+			         dw == 1 ? wishbone_extras[k] : dw == 2 ? swing_extras[k] : extras[k]);
 			if (design_of(text, &d) != 0)
 				continue;
 			snprintf(text, sizeof text, "%s, setup %zu", preset_name(i), k);
 			sweep_cases(&d, text);
 		}
 	}
+}
+
+/* A five-link with its lower and upper rods apart (A2, C2 of their
+ * own): the whole six-member system, its rods each a two-force member. */
+static void split_fivelink(void)
+{
+	struct design d;
+	if (design_of("preset suv-fivelink\npoint A2 -40.2 -2 -181\npoint C2 -51 -71.77 206\n"
+	              "point S 20 -60 0\npoint S0 20 -150 300\nset spring-carrier upright\n"
+	              "point L 40 -60 -100\npoint L0 40 -70 -230\npoint K -160 -70 -250\n"
+	              "set arb-carrier upright\n", &d) == 0)
+		sweep_cases(&d, "split five-link");
 }
 
 /* --- one linear system of every body at once ------------------------- */
@@ -1133,6 +1242,7 @@ static void standard_by_hand(void)
 int main(void)
 {
 	every_design();
+	split_fivelink();
 	second_method();
 	by_hand();
 	against_kinematics();
