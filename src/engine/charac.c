@@ -269,6 +269,8 @@ static void velocity_terms(const struct rig *r, const struct pose *p, struct cha
 	struct vstate s;
 	struct vpt f, sv, arm;
 
+	memset(&out->rc, 0, sizeof out->rc);
+	memset(&out->rc_arm, 0, sizeof out->rc_arm);
 	if (!vel_state(c, &s))
 		return;
 	f = vel_fvic(&s);
@@ -413,8 +415,6 @@ void charac_compute(const struct rig *r, const struct pose *p, charac_mask want,
 	charac_mask m = charac_mask_close(want | r->charac_also);
 
 	charac_blank(out->v);
-	memset(&out->rc, 0, sizeof out->rc);
-	memset(&out->rc_arm, 0, sizeof out->rc_arm);
 	out->v[CH_TRAVEL] = p->travel;
 	out->v[CH_RACK] = p->rack;
 	out->status = p->status;

@@ -52,7 +52,8 @@ struct charac {
 	struct limit_hit hit;     /* SOLVE_STROKE, SOLVE_JOINT: the limit (joint.h) */
 	charac_mask mask;         /* the groups computed (asked, with what they need) */
 	/* front-view roll-centre lines of this wheel (velocity.h): from the
-	 * velocity state, and by the arm planes (wishbone; du = dv = 0 else) */
+	 * velocity state, and by the arm planes (wishbone; du = dv = 0 else);
+	 * set only with CG_VELOCITY in mask */
 	struct vline rc, rc_arm;
 };
 

@@ -396,7 +396,7 @@ static double power_exact(const struct rig *r, const struct chain *c, const stru
 {
 	struct applied a = applied_of(r, c, lw);
 	struct where w = where_of(r, c);
-	struct vstate s;
+	struct vstate s = { 0 }; /* vel_state fills it; zero if it cannot */
 	double P, ratio, len, rate;
 	vec3 x, vl;
 
@@ -833,7 +833,7 @@ static double height_above(double ay, double az, double by, double bz, double u,
  * the spring held).  Mirrored back for the other wheel. */
 static struct vline jack_line(const struct rig *r, const struct chain *c, int other, double *jack)
 {
-	struct vstate s;
+	struct vstate s = { 0 }; /* vel_state fills it; zero if it cannot */
 	vec3 hx, hy;
 	struct vline l;
 
@@ -858,7 +858,7 @@ static struct vline jack_line(const struct rig *r, const struct chain *c, int ot
 static void anti_of(const struct rig *r, const struct chain *c, double *dive, double *lift)
 {
 	const struct vehicle *v = &r->veh;
-	struct vstate s;
+	struct vstate s = { 0 }; /* vel_state fills it; zero if it cannot */
 	vec3 hx, hy;
 
 	vel_state(c, &s);
@@ -999,7 +999,7 @@ static void bar(const char *text, const char *what)
 	for (int id = 0; id < loads_case_count(&d.loads); id++) {
 		struct arb_link lm, lo;
 		struct arb_wheel wm, wo;
-		struct vstate sm, so;
+		struct vstate sm = { 0 }, so = { 0 }; /* zero where vel_state cannot fill them */
 		struct load_wheel om;
 		vec3 K = d.g.pt[PT_K], Kb = v3(K.x, 2 * d.veh.centre_y - K.y, K.z), fm, fo, p0, p1, Rb;
 		double Wm, Wo, len, ratio, rate, km, ko, kbar, S, z, gm, expect;
