@@ -292,6 +292,11 @@ awk '/^set y2?range/ { gsub(/[\[\]:]/, " ") } /^set yrange/ { a = $3; b = $4 } /
 	END { f = -a / (b - a); g = -c / (d - c); e = f - g; if (e < 0) e = -e
 	      exit !(a <= 0 && b > 0 && c <= 0 && d > 0 && e < 1e-8) }' two.gp
 ok $? "camber,toe: both axes' zero lines at the same height"
+# Every plot of a characteristic says its sign convention: relative and
+# roll plots too.
+rec 'term svg rel.svg; plot toe at rack -20,0,20 relative; plot camber vs roll; plot toe vs roll relative'
+[ "$(grep -c "^set title '.*\(+ toe-in\|+ top of the wheel outward\)" "$tmp/script.log")" -eq 3 ]
+ok $? "relative and roll plots carry the sign convention of their quantity"
 rec 'term svg two.svg; plot camber and toe'
 ok "$(diff two.gp "$tmp/script.log" | grep -v HP-DONE | grep -q '^[<>]'; [ $? -ne 0 ]; echo $?)" "'camber and toe' is 'camber,toe' (the same script)"
 rc=0; hp -c 'term png two.png; plot camber,toe with preset sports; term dumb 79 24; replot' >dumb 2>err || rc=$?

@@ -468,8 +468,9 @@ static void labels(const struct request *q, const struct subject *sj, struct fig
 	}
 	title_names(q, sj, f);
 	if (in && q->relative)
-		snprintf(f->subtitle, sizeof f->subtitle, "each curve less its value at %s%s",
-		         x_axes[q->x].zero, q->x == X_ROLL ? "; camber to the ground, the rest to the body" : "");
+		snprintf(f->subtitle, sizeof f->subtitle, "each curve less its value at %s%s; %s",
+		         x_axes[q->x].zero, q->x == X_ROLL ? "; camber to the ground, the rest to the body" : "",
+		         in->summary);
 	else if (in && q->x == X_ROLL)
 		snprintf(f->subtitle, sizeof f->subtitle, "body roll about the contact patches, both wheels"
 		         " (eq. 3-27): camber to the ground, the rest to the body; %s", in->summary);
