@@ -36,11 +36,11 @@ libengine_a_SOURCES = \
 	src/engine/mount.h src/engine/patch.h src/engine/problem.c src/engine/problem.h src/engine/rig.h \
 	src/engine/ride.c src/engine/ride.h \
 	src/engine/rng.c src/engine/rng.h src/engine/roll.c src/engine/roll.h src/engine/sanity.c \
-	src/engine/sanity.h src/engine/solve.c src/engine/solve.h src/engine/spring.c \
+	src/engine/sanity.h src/engine/sketch.c src/engine/sketch.h src/engine/solve.c src/engine/solve.h src/engine/spring.c \
 	src/engine/spring.h src/engine/steer.c src/engine/steer.h src/engine/study.c \
 	src/engine/study.h src/engine/sweep.c src/engine/sweep.h src/engine/swing.c src/engine/swing.h src/engine/topo.c \
 	src/engine/topo.h src/engine/vec3.h src/engine/vehicle.c src/engine/vehicle.h \
-	src/engine/velocity.c src/engine/velocity.h src/engine/xalloc.c src/engine/xalloc.h
+	src/engine/velocity.c src/engine/velocity.h src/engine/view.c src/engine/view.h src/engine/xalloc.c src/engine/xalloc.h
 
 # The numeric layer: NLopt in optim.c, GSL in column-gsl.c; no session.
 libnumeric_a_CPPFLAGS = -D_GNU_SOURCE $(NUMERIC_INC)
@@ -56,7 +56,8 @@ libcmd_a_CFLAGS = $(AM_CFLAGS)
 libcmd_a_SOURCES = \
 	src/cmd/append.c src/cmd/append.h src/cmd/cmd-analysis.c src/cmd/cmd-args.c src/cmd/cmd-check.c src/cmd/cmd-check.h \
 	src/cmd/cmd-cost.c src/cmd/cmd-design.c src/cmd/cmd-dynamics.c src/cmd/cmd-file.c \
-	src/cmd/cmd-loads.c src/cmd/cmd-metric.c src/cmd/cmd-optim.c src/cmd/cmd-plot-req.c src/cmd/cmd-plot-req.h \
+	src/cmd/cmd-loads.c src/cmd/cmd-metric.c src/cmd/cmd-optim.c src/cmd/cmd-plot-geom.c \
+	src/cmd/cmd-plot-geom.h src/cmd/cmd-plot-req.c src/cmd/cmd-plot-req.h \
 	src/cmd/cmd-import.c src/cmd/cmd-plot.c src/cmd/cmd-report.c src/cmd/plot-build.h src/cmd/cmd-session.c src/cmd/cmd-show.c \
 	src/cmd/cmd-steer.c src/cmd/cmd-study.c src/cmd/cmd-study.h src/cmd/cmd-table.c \
 	src/cmd/cmd-topo-optim.c src/cmd/cmd-topo.c src/cmd/cmd-topo.h src/cmd/cmd-tui.c \
@@ -69,14 +70,17 @@ libcmd_a_SOURCES = \
 	src/cmd/optim-explain.c src/cmd/optim-explain.h \
 	src/cmd/param-ride.c src/cmd/report-ride.c \
 	src/cmd/param-base.c src/cmd/param-dynamics.c src/cmd/param-equiv.c src/cmd/param-loads.c src/cmd/param-pack.c \
-	src/cmd/param-registry.c src/cmd/param.c src/cmd/param.h src/cmd/plot-figure.c \
-	src/cmd/plot-figure.h src/cmd/plot-send.c src/cmd/plot-send.h src/cmd/plot.c \
+	src/cmd/param-registry.c src/cmd/param-view.c src/cmd/param.c src/cmd/param.h src/cmd/plot-figure.c \
+	src/cmd/plot-figure.h src/cmd/plot-geom-construct.c src/cmd/plot-geom-construct.h \
+	src/cmd/plot-geom-req.h src/cmd/plot-geom-util.c src/cmd/plot-geom-util.h src/cmd/plot-geom.c \
+	src/cmd/plot-geom.h src/cmd/plot-send.c src/cmd/plot-send.h src/cmd/plot-subject.c \
+	src/cmd/plot-subject.h src/cmd/plot-view.c src/cmd/plot-view.h src/cmd/plot.c \
 	src/cmd/plot.h src/cmd/points-csv.h src/cmd/preset.c src/cmd/preset.h src/cmd/recover.c src/cmd/recover.h \
 	src/cmd/report-loads.c src/cmd/report-roll.c src/cmd/report-steer.c src/cmd/report.c src/cmd/report.h \
 	src/cmd/save.c src/cmd/save.h src/cmd/script.c src/cmd/script.h src/cmd/serial.c \
 	src/cmd/serial.h src/cmd/session.c src/cmd/session.h src/cmd/statefile.c \
 	src/cmd/statefile.h src/cmd/strbuf.c src/cmd/strbuf.h src/cmd/study-plot.c \
-	src/cmd/study-plot.h src/cmd/reader.c src/cmd/reader.h
+	src/cmd/study-plot.h src/cmd/reader.c src/cmd/reader.h src/cmd/view-fig.c src/cmd/view-fig.h
 nodist_libcmd_a_SOURCES = src/cmd/presets-data.c src/cmd/paths.h
 
 # What links the layers below the front ends.
@@ -155,14 +159,15 @@ check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost
 	tests/unit/test-mask tests/unit/test-metric tests/unit/test-optim tests/unit/test-ratio \
 	tests/unit/test-reader tests/unit/test-rear tests/unit/test-roundtrip tests/unit/test-sanity \
 	tests/unit/test-ride tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
-	tests/unit/test-trust tests/unit/test-vehicle
+	tests/unit/test-trust tests/unit/test-vehicle tests/unit/test-view
 LDADD = $(LIB_LAYERS)
 noinst_HEADERS = tests/unit/tap.h tests/unit/preset-load.h
 tests_unit_test_trust_SOURCES = tests/unit/test-trust.c bench/trust-tasks.h bench/trust-tasks.c
 tests_unit_test_trust_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/bench
 SHELL_TESTS = tests/append.sh tests/check-bad.sh tests/check-golden.sh tests/check.sh tests/compare.sh \
 	tests/constrain.sh tests/csv.sh tests/cycles.sh tests/design-data.sh \
-	tests/dynamics.sh tests/edges.sh tests/files.sh tests/fuzz.sh tests/import.sh tests/install.sh tests/listing.sh \
+	tests/dynamics.sh tests/edges.sh tests/files.sh tests/fuzz.sh tests/geometry.sh tests/import.sh \
+	tests/install.sh tests/listing.sh \
 	tests/loop.sh tests/man.sh tests/one-reader.sh tests/plot.sh tests/readers.sh tests/readme.sh tests/report.sh tests/reliability.sh \
 	tests/repl.sh tests/signals.sh tests/study.sh tests/topology.sh tests/tui.sh \
 	tests/verify.sh
@@ -177,7 +182,7 @@ EXTRA_DIST += $(SHELL_TESTS) tests/tap.sh tests/numdiff.awk tests/one-reader.awk
 # which builds itself with sanitizers), which `make check-slow` runs
 # alone.  `make check-valgrind` runs the command-level
 # suites with every run of the program under valgrind (CI does).
-SLOW_TESTS = tests/repl.sh tests/tui.sh tests/plot.sh tests/unit/test-optim tests/unit/test-trust tests/unit/test-study \
+SLOW_TESTS = tests/repl.sh tests/tui.sh tests/plot.sh tests/geometry.sh tests/unit/test-optim tests/unit/test-trust tests/unit/test-study \
 	tests/study.sh tests/verify.sh tests/install.sh tests/signals.sh tests/fuzz.sh tests/report.sh
 check-fast: all
 	$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(filter-out $(SLOW_TESTS),$(TESTS))'

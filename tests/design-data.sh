@@ -23,7 +23,8 @@ hp() { timeout 60 "$HARDPOINT" "$@"; }
 # attack NAME LINE: a design file evil.hp whose second line is LINE
 attack() {
 	printf 'preset peugeot405\n%s\nmove A 0 0 -50\n' "$2" >evil.hp
-	for entry in 'load evil.hp' 'compare evil.hp' 'diff evil.hp' 'plot camber with evil.hp'; do
+	for entry in 'load evil.hp' 'compare evil.hp' 'diff evil.hp' 'plot camber with evil.hp' \
+		'plot geometry side with evil.hp'; do
 		rm -f victim* started
 		hp -q -k -c "term dumb; $entry; show A" >out 2>err
 		rc=$?

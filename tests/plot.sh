@@ -91,7 +91,7 @@ rc=0; hp -c 'term svg "b c.svg" 640 480; term' >out 2>err || rc=$?
 ok "$([ "$(cat out)" = "term svg b c.svg 640 480" ]; echo $?)" "term shows the size: $(cat out)"
 rc=0; hp -c 'term dumb 100 30; term' >out 2>err || rc=$?
 ok "$([ "$(cat out)" = "term dumb 100 30" ]; echo $?)" "term dumb W H: $(cat out)"
-for bad in 'term png' 'term png a.png 10 10' 'term dumb 5 5' 'term gif a.gif' 'replot' \
+for bad in 'term png' 'term png a.png 10 10' 'term dumb 5 5' 'term jpeg a.jpg' 'replot' \
 	'plot nothing' 'plot travel' 'plot camber vs inner' 'plot steering vs travel' \
 	'plot camber at travel 10' 'plot camber -80 80 0' 'plot strut with preset suv' \
 	'plot camber with preset nosuch' 'plot camber at rack 1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17' \

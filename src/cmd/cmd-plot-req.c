@@ -48,6 +48,7 @@ int plot_quantity(struct session *s, const char *w, int first)
 		lookup_name(&l, "steering", Y_STEERING);
 		lookup_alias(&l, "outer", Y_STEERING);
 		lookup_name(&l, "error", Y_ERROR);
+		lookup_name(&l, "geometry", Y_GEOMETRY);
 		for (int k = 0; study_plot_name(k); k++)
 			lookup_name(&l, study_plot_name(k), Y_STUDY + k);
 	}
@@ -82,6 +83,8 @@ static int parse_y(struct session *s, int argc, char **argv, int *i, struct requ
 		return -1;
 	if (q->y >= Y_STUDY)
 		return session_err(s, "'%s' is a plot of its own: plot %s ...", first, study_plot_name(q->y - Y_STUDY));
+	if (q->y == Y_GEOMETRY)
+		return session_err(s, "'%s' is a plot of its own: plot geometry [front|side|top|3d] ...", first);
 	q->x = plot_steering_y(q->y) ? X_INNER : X_TRAVEL;
 	if (!second)
 		return 0;
@@ -152,15 +155,15 @@ static const struct choice with_words[] = {
 	{ "file", WITH_FILE_WORD }, { NULL, 0 },
 };
 
-static int parse_with(struct session *s, int argc, char **argv, int *i, struct request *q)
+int plot_parse_with(struct session *s, int argc, char **argv, int *i, struct with *with, int *nwith)
 {
-	struct with *w = &q->with[q->nwith];
+	struct with *w = &with[*nwith];
 	const char *word = *i < argc ? argv[*i] : NULL;
 	int k;
 
 	if (!word)
 		return session_err(s, "expected 'with loaded', 'with topology', 'with preset NAME' or 'with FILE'");
-	if (q->nwith == MAX_WITH)
+	if (*nwith == MAX_WITH)
 		return session_err(s, "at most %d designs after 'with'", MAX_WITH);
 	(*i)++;
 	if (choice_exact(with_words, word, &k) < 0)
@@ -172,7 +175,7 @@ static int parse_with(struct session *s, int argc, char **argv, int *i, struct r
 			return session_err(s, "expected a name after 'with %s'", word);
 		w->arg = argv[(*i)++];
 	}
-	q->nwith++;
+	(*nwith)++;
 	return 0;
 }
 
@@ -195,7 +198,7 @@ static int parse_keyword(struct session *s, int argc, char **argv, int *i, struc
 		q->x = (enum xaxis)x;
 		return 0;
 	case K_AT: return parse_at(s, argc, argv, i, q);
-	case K_WITH: return parse_with(s, argc, argv, i, q);
+	case K_WITH: return plot_parse_with(s, argc, argv, i, q->with, &q->nwith);
 	case K_TITLE:
 		if (*i >= argc)
 			return session_err(s, "expected the title after 'title'");

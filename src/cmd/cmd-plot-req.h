@@ -14,7 +14,7 @@
 #define MAX_TOTAL 200000    /* per figure: what gnuplot draws in well under its timeout */
 #define DEFAULT_INTERVALS 80 /* a default range is drawn with 81 points or more */
 
-enum { Y_STEERING = CH_COUNT, Y_ERROR, Y_STUDY /* + study_plot_name's index */ };
+enum { Y_STEERING = CH_COUNT, Y_ERROR, Y_GEOMETRY, Y_STUDY /* + study_plot_name's index */ };
 enum xaxis { X_TRAVEL, X_RACK, X_STEER, X_INNER, X_ROLL };
 enum with_kind { WITH_LOADED, WITH_PRESET, WITH_FILE, WITH_TOPOLOGY };
 enum keyword { K_VS, K_AT, K_WITH, K_TITLE, K_POINTS, K_RELATIVE };
@@ -38,7 +38,8 @@ struct request {
 };
 
 /* What a Y word of plot names: a plottable characteristic id, and for the
- * first word also Y_STEERING, Y_ERROR or a study plot (Y_STUDY + k).  -1
+ * first word also Y_STEERING, Y_ERROR, Y_GEOMETRY (the mechanism itself,
+ * plot-geom.h) or a study plot (Y_STUDY + k).  -1
  * after one error line (unknown or ambiguous). */
 int plot_quantity(struct session *s, const char *w, int first);
 
@@ -48,6 +49,11 @@ int plot_at_travel(enum xaxis x);
 
 /* Steering and error: curves of the inner road-wheel angle. */
 int plot_steering_y(int y);
+
+/* The designs after a 'with' at argv[*i] (the word after it) into
+ * with[*nwith], counted; *i is the word after them.  0, or -1 after one
+ * error line. */
+int plot_parse_with(struct session *s, int argc, char **argv, int *i, struct with *with, int *nwith);
 
 /* The words of `plot` (argv[0] is "plot") into *q, checked as a whole.
  * 0, or -1 after one error line. */

@@ -20,13 +20,12 @@
 #include "plot-build.h"
 #include "study-plot.h"
 #include "cmd-plot-req.h"
-#include "cmd-topo.h"
-#include "design-name.h"
 #include "handlers.h"
 #include "engine.h"
 #include "plot.h"
 #include "plot-figure.h"
-#include "preset.h"
+#include "cmd-plot-geom.h"
+#include "plot-subject.h"
 #include "script.h"
 #include "strbuf.h"
 
@@ -42,52 +41,6 @@ static const struct { int id; const char *label, *name, *zero; } x_axes[] = {
 	[X_INNER] = { -1, "inner road-wheel angle [deg]", "inner wheel angle", "" },
 	[X_ROLL] = { -1, "body roll [deg], + right side down", "body roll", "roll 0 deg" },
 };
-
-/* ---- the designs plotted ---- */
-
-struct subject {
-	struct design d;
-	char name[160];
-};
-
-static int load_with(struct session *s, const struct with *w, const char *base, struct subject *sj)
-{
-	const struct preset *p = NULL;
-
-	if (w->kind == WITH_LOADED) {
-		sj->d = s->base;
-		snprintf(sj->name, sizeof sj->name, "%s (as loaded)", base);
-		return 0;
-	}
-	if (w->kind == WITH_TOPOLOGY) { /* the other topology: kept or built (cmd-topo.h) */
-		enum geom_kind k = kind_other(s->d.g.kind);
-		enum topo_done done;
-		if (topo_other(s, k, &sj->d, &done) < 0)
-			return -1;
-		snprintf(sj->name, sizeof sj->name, "%s as %s", base, kind_name(k));
-		return 0;
-	}
-	if (w->kind == WITH_PRESET && !(p = preset_find(w->arg)))
-		return preset_unknown(s, w->arg);
-	if (design_build(s, p, w->arg, &sj->d) != 0)
-		return -1; /* build_design's script reported why, with file:line */
-	snprintf(sj->name, sizeof sj->name, "%s", p ? p->name : design_file_base(w->arg));
-	return 0;
-}
-
-/* subjects[0] is the live design, then one per 'with'. */
-static int load_subjects(struct session *s, const struct request *q, struct subject *sj)
-{
-	char base[120];
-
-	design_base_name(s, 0, base, sizeof base);
-	sj[0].d = s->d;
-	design_base_name(s, 1, sj[0].name, sizeof sj[0].name);
-	for (int i = 0; i < q->nwith; i++)
-		if (load_with(s, &q->with[i], base, &sj[i + 1]) < 0)
-			return -1;
-	return 0;
-}
 
 /* ---- curves ---- */
 
@@ -501,7 +454,7 @@ static int build_figure(struct session *s, const struct request *q, struct figur
 		                   " range %g %g %g gives %zu in all", MAX_POINTS, MAX_TOTAL, r.from,
 		                   r.to, r.step, total);
 	sj = xcalloc((size_t)q->nwith + 1, sizeof *sj);
-	rc = load_subjects(s, q, sj);
+	rc = plot_load_subjects(s, q->with, q->nwith, sj);
 	f->points = q->points;
 	f->from_zero = q->y == Y_STEERING ? 2 : q->y == Y_ERROR;
 	for (int di = 0; rc == 0 && di <= q->nwith; di++)
@@ -566,8 +519,8 @@ int cmd_plot(struct session *s, int argc, char **argv)
 
 	if (!strchr(argv[1], ',') && (y = plot_quantity(s, argv[1], 1)) < 0) /* else parse_y splits it */
 		return -1;
-	if (y >= Y_STUDY) { /* sensitivity, tolerance, study */
-		rc = study_plot(s, y - Y_STUDY, argc, argv);
+	if (y >= Y_STUDY || y == Y_GEOMETRY) { /* sensitivity, tolerance, study; the mechanism */
+		rc = y == Y_GEOMETRY ? plot_geometry(s, argc, argv) : study_plot(s, y - Y_STUDY, argc, argv);
 		remember(plot_session_state(s), argc, argv);
 		return rc;
 	}
@@ -596,11 +549,13 @@ int cmd_replot(struct session *s, int argc, char **argv)
 }
 
 static const struct choice term_kinds[] = {
-	{ "dumb", PLOT_DUMB }, { "png", PLOT_PNG }, { "svg", PLOT_SVG }, { NULL, 0 },
+	{ "dumb", PLOT_DUMB }, { "png", PLOT_PNG }, { "svg", PLOT_SVG }, { "pdf", PLOT_PDF },
+	{ "gif", PLOT_GIF }, { "sixel", PLOT_SIXEL }, { NULL, 0 },
 };
 
 static void show_term(struct session *s, const struct plot_term *t)
 {
+	const char *name = choice_name(term_kinds, (int)t->kind);
 	int w, h;
 
 	if (t->kind == PLOT_DUMB && !t->w) {
@@ -608,13 +563,15 @@ static void show_term(struct session *s, const struct plot_term *t)
 		session_out(s, "term dumb (text, inline; sized to the window: %d %d)\n", w, h);
 	} else if (t->kind == PLOT_DUMB) {
 		session_out(s, "term dumb %d %d\n", t->w, t->h);
+	} else if (t->kind == PLOT_SIXEL) {
+		session_out(s, "term sixel %d %d\n", t->w ? t->w : 900, t->h ? t->h : 600);
 	} else {
-		session_out(s, "term %s %s %d %d\n", t->kind == PLOT_PNG ? "png" : "svg", t->file,
-		            t->w ? t->w : 900, t->h ? t->h : 600);
+		session_out(s, "term %s %s %d %d%s\n", name, t->file, t->w ? t->w : 900, t->h ? t->h : 600,
+		            t->animate ? " animate" : "");
 	}
 }
 
-/* W H: characters for dumb, pixels for png and svg. */
+/* W H: characters for dumb, pixels for the others. */
 static int term_size(struct session *s, int kind, char **wh, int *w, int *h)
 {
 	long lo = kind == PLOT_DUMB ? 20 : 100, hi = kind == PLOT_DUMB ? 1000 : 10000, x, y;
@@ -626,10 +583,17 @@ static int term_size(struct session *s, int kind, char **wh, int *w, int *h)
 	return 0;
 }
 
+static const char *term_usage(int kind)
+{
+	return kind == PLOT_GIF ? "term gif FILE [W H] [animate]"
+	       : plot_term_file((enum plot_term_kind)kind) ? "term png|svg|pdf FILE [W H]"
+	       : "term dumb|sixel [W H]";
+}
+
 int cmd_term(struct session *s, int argc, char **argv)
 {
 	struct plot_term *t = &plot_session_state(s)->term;
-	int kind, w = 0, h = 0, nfile;
+	int kind, w = 0, h = 0, nfile, animate = 0;
 	const char *why;
 
 	if (argc == 1) {
@@ -638,9 +602,13 @@ int cmd_term(struct session *s, int argc, char **argv)
 	}
 	if (arg_choice(s, "terminal", term_kinds, argv[1], &kind) < 0)
 		return -1;
-	nfile = kind != PLOT_DUMB;
+	nfile = plot_term_file((enum plot_term_kind)kind);
+	if (kind == PLOT_GIF && argc > 3 && strcmp(argv[argc - 1], "animate") == 0) {
+		animate = 1;
+		argc--;
+	}
 	if (argc != 2 + nfile && argc != 4 + nfile)
-		return session_err(s, "usage: %s", nfile ? "term png|svg FILE [W H]" : "term dumb [W H]");
+		return session_err(s, "usage: %s", term_usage(kind));
 	if (nfile && plot_path_check(argv[2], &why) < 0)
 		return session_err(s, "'%.80s': %s", argv[2], why);
 	if (argc == 4 + nfile && term_size(s, kind, argv + 2 + nfile, &w, &h) < 0)
@@ -650,5 +618,6 @@ int cmd_term(struct session *s, int argc, char **argv)
 	t->kind = (enum plot_term_kind)kind;
 	t->w = w;
 	t->h = h;
+	t->animate = animate;
 	return 0;
 }

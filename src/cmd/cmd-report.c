@@ -156,7 +156,7 @@ static void svg_own_ids(struct strbuf *b, const char *svg, int n)
 /* The figure as SVG from gnuplot's standard output, inline. */
 static int html_figure(struct session *s, const struct figure *f, struct strbuf *b, int n)
 {
-	struct plot_term t = { PLOT_SVG, NULL, 900, 560 };
+	struct plot_term t = { .kind = PLOT_SVG, .w = 900, .h = 560 };
 	struct strbuf script, out, why;
 	const char *bad, *svg;
 	int rc = 0;
@@ -288,7 +288,7 @@ static int pdf_text(struct session *s, const char *title, const char *text)
 
 static int pdf_section(struct session *s, const struct section *sec, int *figs)
 {
-	struct plot_term t = { PLOT_PNG, NULL, 1100, 780 }; /* the look of a cairo picture */
+	struct plot_term t = { .kind = PLOT_PNG, .w = 1100, .h = 780 }; /* the look of a cairo picture */
 	struct strbuf text;
 	int rc = 0;
 

@@ -13,9 +13,9 @@ static const char *const target_words[] = { "ackermann", "anti", "parallel", "pe
 /* weight and plot also complete the characteristics of their flag (.charac). */
 static const char *const weight_words[] = { "steer", "all", NULL };
 static const char *const steer_words[] = { "table", "lock", "bump", "inner", NULL };
-static const char *const plot_words[] = { "steering", "error", "sensitivity", "tolerance", "study", NULL };
+static const char *const plot_words[] = { "steering", "error", "geometry", "sensitivity", "tolerance", "study", NULL };
 static const char *const dynamics_words[] = { "model", "step", "ramp", "sine", "csv", "bode", "plot", NULL };
-static const char *const term_words[] = { "dumb", "png", "svg", NULL };
+static const char *const term_words[] = { "dumb", "png", "svg", "pdf", "gif", "sixel", NULL };
 
 static const struct cmd table[] = {
 	{ .name = "preset", .usage = "preset [NAME]", .min_args = 0, .max_args = 1,
@@ -79,8 +79,9 @@ static const struct cmd table[] = {
 	  .run = cmd_plot, .complete = CMPL_WORDS, .words = plot_words, .charac = CF_PLOT },
 	{ .name = "replot", .usage = "replot", .min_args = 0, .max_args = 0,
 	  .summary = "run the last plot again on the current design and terminal", .run = cmd_replot },
-	{ .name = "term", .usage = "term [dumb [W H] | png FILE [W H] | svg FILE [W H]]", .min_args = 0,
-	  .max_args = 4, .summary = "show or choose where plots go: text inline, a PNG or an SVG file",
+	{ .name = "term", .usage = "term [dumb|sixel [W H] | png|svg|pdf FILE [W H] | gif FILE [W H] [animate]]",
+	  .min_args = 0, .max_args = 5,
+	  .summary = "show or choose where plots go: inline (text or sixel), or a PNG, SVG, PDF or GIF file",
 	  .run = cmd_term, .complete = CMPL_WORDS, .words = term_words },
 	/* --- cost and optimizer commands --- */
 	{ .name = "weight", .usage = "weight [NAME VALUE | NAME|all grid W1 ... W9]", .min_args = 0, .max_args = 11,

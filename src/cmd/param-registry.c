@@ -8,7 +8,7 @@
 
 extern const struct param_group geometry_params, vehicle_params, sweep_params, steering_params,
 	cost_params, dynamics_params, equiv_params, arb_params, spring_params, joint_params,
-	stop_params, loads_params, ride_params;
+	stop_params, loads_params, ride_params, view_params;
 
 static const struct param_group *const groups[] = {
 	&geometry_params,
@@ -24,6 +24,7 @@ static const struct param_group *const groups[] = {
 	&stop_params,
 	&loads_params,
 	&ride_params,
+	&view_params,
 };
 
 const struct param_group *const *param_groups(size_t *n)

@@ -117,23 +117,46 @@ static int title_columns(const struct plot_term *t)
 	return t->kind == PLOT_DUMB ? w - 4 : (w - 60) / 10;
 }
 
-static int terminal_lines(const struct plot_term *t, struct strbuf *b, const char **why)
+/* The GIF's frame delay: hundredths of a second, at least one. */
+static int gif_delay(double frame_ms)
+{
+	long cs = lround(frame_ms / 10);
+	return cs < 1 ? 1 : cs > 100000 ? 100000 : (int)cs;
+}
+
+int figure_terminal(const struct plot_term *t, double frame_ms, struct strbuf *b, const char **why)
 {
 	int w, h;
 
 	picture_size(t, &w, &h);
-	if (t->kind == PLOT_DUMB) {
+	switch (t->kind) {
+	case PLOT_DUMB:
 		sb_printf(b, "set terminal dumb size %d,%d noenhanced\nset output\n", w, h);
 		return 0;
-	}
-	if (t->kind == PLOT_PNG) /* cairo's antialiased PNG where gnuplot has it, else libgd's */
+	case PLOT_SIXEL: /* the picture comes back on gnuplot's standard output */
+		sb_printf(b, "set terminal sixelgd size %d,%d truecolor noenhanced font 'Sans,11'\n"
+		          "set output\n", w, h);
+		return 0;
+	case PLOT_PNG: /* cairo's antialiased PNG where gnuplot has it, else libgd's */
 		sb_printf(b, "if (strstrt(GPVAL_TERMINALS, ' pngcairo ') > 0) {\n"
 		          "  set terminal pngcairo size %d,%d noenhanced font 'Sans,11' linewidth 1.2\n"
 		          "} else {\n  set terminal png size %d,%d noenhanced font 'Sans,11'\n}\n",
 		          w, h, w, h);
-	else
+		break;
+	case PLOT_PDF: /* cairo's, 100 pixels to the inch (plot-send.c checks gnuplot has it) */
+		sb_printf(b, "set terminal pdfcairo size %gin,%gin noenhanced font 'Sans,9' linewidth 1.2\n",
+		          w / 100.0, h / 100.0);
+		break;
+	case PLOT_GIF: /* libgd's; an animation takes a frame per plot until 'set output' */
+		sb_add(b, "set terminal gif");
+		if (t->animate)
+			sb_printf(b, " animate loop 0 delay %d", gif_delay(frame_ms));
+		sb_printf(b, " size %d,%d noenhanced font 'Sans,11'\n", w, h);
+		break;
+	default:
 		sb_printf(b, "set terminal svg size %d,%d noenhanced font 'Sans,11' linewidth 1.2 "
 		          "background '#ffffff'\n", w, h);
+	}
 	if (!t->file) { /* standard output: the text comes back through the pipe */
 		sb_add(b, "set output\n");
 		return 0;
@@ -143,6 +166,11 @@ static int terminal_lines(const struct plot_term *t, struct strbuf *b, const cha
 		return -1;
 	sb_add(b, "\n");
 	return 0;
+}
+
+static int terminal_lines(const struct plot_term *t, struct strbuf *b, const char **why)
+{
+	return figure_terminal(t, 0, b, why);
 }
 
 int figure_quote_wrapped(struct strbuf *b, const char *text, int width)

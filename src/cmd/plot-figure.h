@@ -53,6 +53,11 @@ const char *figure_colour(size_t i);
  * number of lines. */
 int figure_quote_wrapped(struct strbuf *b, const char *text, int width);
 
+/* The lines that set terminal t and its output: a GIF animation's time
+ * per frame is frame_ms.  0, or -1 with a static reason if t's file name
+ * cannot be used. */
+int figure_terminal(const struct plot_term *t, double frame_ms, struct strbuf *b, const char **why);
+
 /* The whole script for terminal t (dumb: sized to the window when t has
  * no size).  Returns 0, or -1 with a static reason if t's file name
  * cannot be used.  Curves without points are left out.  Titles wrap to

@@ -490,6 +490,11 @@ int plot_quote_path(struct strbuf *b, const char *path, const char **why)
 	return 0;
 }
 
+int plot_term_file(enum plot_term_kind k)
+{
+	return k != PLOT_DUMB && k != PLOT_SIXEL;
+}
+
 /* ---- the window ---- */
 
 static int env_int(const char *name)

@@ -21,13 +21,19 @@ struct plot_proc {
 	const volatile int *stop; /* if set and it becomes non-zero (Ctrl-C), give up */
 };
 
-enum plot_term_kind { PLOT_DUMB, PLOT_PNG, PLOT_SVG };
+/* Inline: dumb (text) and sixel (a picture on terminals that show
+ * sixel graphics); the others write a file. */
+enum plot_term_kind { PLOT_DUMB, PLOT_PNG, PLOT_SVG, PLOT_PDF, PLOT_GIF, PLOT_SIXEL };
 
 struct plot_term {
 	enum plot_term_kind kind;
-	char *file;             /* png and svg: the file written, owned */
+	char *file;             /* png, svg, pdf and gif: the file written, owned */
 	int w, h;               /* size (characters or pixels); 0 = default */
+	int animate;            /* gif: an animation, a frame per plot command */
 };
+
+/* Whether the terminal writes a file (else its picture comes back inline). */
+int plot_term_file(enum plot_term_kind k);
 
 /* What the plot commands keep in a session (struct session's plot). */
 struct plot_state {

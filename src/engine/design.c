@@ -17,4 +17,5 @@ void design_init(struct design *d)
 	problem_init(&d->prob);
 	column_spec_init(&d->column);
 	loads_spec_init(&d->loads);
+	view_spec_init(&d->view);
 }

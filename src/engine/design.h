@@ -15,6 +15,7 @@
 #include "sweep.h"
 #include "topo.h"
 #include "vehicle.h"
+#include "view.h"
 
 struct design {
 	struct geom g;          /* the wheel's geometry */
@@ -29,6 +30,7 @@ struct design {
 	struct topo_store topo;    /* the other topologies' own points (topo.h) */
 	struct equiv_spec equiv;   /* the free choices of building one (equiv.h) */
 	struct load_spec loads;    /* the load cases' settings and the user's cases (loads.h) */
+	struct view_spec view;     /* the views of plot geometry (view.h) */
 };
 
 void design_init(struct design *d);

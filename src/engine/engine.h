@@ -46,5 +46,7 @@
 #include "column.h"
 #include "sanity.h"
 #include "distance.h"
+#include "sketch.h"
+#include "view.h"
 
 #endif

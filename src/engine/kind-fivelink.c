@@ -21,6 +21,7 @@
 #include "lin.h"
 #include "loads.h"
 #include "patch.h"
+#include "sketch.h"
 
 #include <stddef.h>
 #include <string.h>
@@ -697,6 +698,17 @@ static const struct kind_link ml_links[] = {
 
 static const char *const ml_aliases[] = { "five-link", "multilink", "multi-link", NULL };
 
+/* The five rods, each from its body joint to the upright: D-A and E-A2
+ * (E-A when paired), F-C and G-C2 (G-C); the tie rod is every kind's. */
+static void ml_sketch(const struct rig *r, const struct chain *c, struct sketch *s)
+{
+	(void)c;
+	sketch_link(s, SK_LOWER_ARM, PT_D, PT_A);
+	sketch_link(s, SK_LOWER_ARM, PT_E, geom_has(&r->g, PT_A2) ? PT_A2 : PT_A);
+	sketch_link(s, SK_UPPER_ARM, PT_F, PT_C);
+	sketch_link(s, SK_UPPER_ARM, PT_G, geom_has(&r->g, PT_C2) ? PT_C2 : PT_C);
+}
+
 const struct kind kind_fivelink = {
 	.name = "fivelink",
 	.aliases = ml_aliases,
@@ -734,4 +746,5 @@ const struct kind kind_fivelink = {
 	 * body (no spin of its own) and spherical at the upright */
 	.bodies = 7, .revolute = 0, .prismatic = 1, .universal = 5, .spherical = 5,
 	.equiv = ml_equiv,
+	.sketch = ml_sketch,
 };

@@ -8,6 +8,7 @@
 #include "arm.h"
 #include "equiv.h"
 #include "loads.h"
+#include "sketch.h"
 
 #include <stddef.h>
 
@@ -155,6 +156,16 @@ static const char *mac_equiv(const struct equiv_ctx *x, struct geom *dst)
 	return NULL;
 }
 
+/* The lower arm, and the strut: from C, rigid with the upright, up its
+ * axis to the top mount C0. */
+static void mac_sketch(const struct rig *r, const struct chain *c, struct sketch *s)
+{
+	(void)r;
+	(void)c;
+	sketch_lower_arm(s);
+	sketch_link(s, SK_STRUT, PT_C, PT_C0);
+}
+
 #define BIT(p) (1u << (p))
 #define MAC_POINTS (BIT(PT_A) | BIT(PT_B) | BIT(PT_C) | BIT(PT_C0) | BIT(PT_D) | \
                     BIT(PT_E) | BIT(PT_B0) | BIT(PT_P))
@@ -198,4 +209,5 @@ const struct kind kind_macpherson = {
 	.upper_loads = mac_upper_loads,
 	.upper_result = mac_upper_result,
 	.equiv = mac_equiv,
+	.sketch = mac_sketch,
 };

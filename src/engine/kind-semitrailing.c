@@ -4,6 +4,7 @@
  * change because the axis is not across the car: a rotation theta about
  * the axis turns the spin axis with it (swing.h).  A rear axle: no rack,
  * no steering axis.  No I/O. */
+#include "sketch.h"
 #include "swing.h"
 
 #include <stddef.h>
@@ -31,6 +32,16 @@ static const char *st_check(const struct geom *g)
 	return NULL;
 }
 
+/* The arm: its axis D-E and the triangle to the wheel centre. */
+static void st_sketch(const struct rig *r, const struct chain *c, struct sketch *s)
+{
+	(void)r;
+	(void)c;
+	sketch_link(s, SK_ARM, PT_D, PT_E);
+	sketch_link(s, SK_ARM, PT_D, PT_P);
+	sketch_link(s, SK_ARM, PT_E, PT_P);
+}
+
 #define BIT(p) (1u << (p))
 #define ST_POINTS (BIT(PT_D) | BIT(PT_E) | BIT(PT_P))
 
@@ -56,6 +67,7 @@ const struct kind kind_semitrailing = {
 	.check = st_check,
 	SWING_FAMILY,
 	.setup = st_setup,
+	.sketch = st_sketch,
 	/* the arm with the wheel carrier, one revolute joint about D-E */
 	.bodies = 1, .revolute = 1, .prismatic = 0, .universal = 0, .spherical = 0,
 };

@@ -4,6 +4,7 @@
  * centre plane: camber and toe stay as they are over the travel, the
  * wheelbase changes with it.  A rear axle: no rack, no steering axis
  * (swing.h).  No I/O. */
+#include "sketch.h"
 #include "swing.h"
 
 #include <stddef.h>
@@ -23,6 +24,17 @@ static const char *ta_check(const struct geom *g)
 	if (hypot(d.x, d.z) < 1e-6)
 		return "the wheel centre P lies on the arm's axis (across the car through D)";
 	return NULL;
+}
+
+/* The arm from its pivot D to the wheel centre, and the pivot's axis
+ * across the car, as wide as the tyre. */
+static void ta_sketch(const struct rig *r, const struct chain *c, struct sketch *s)
+{
+	vec3 d = r->g.pt[PT_D], half = v3(0, 0.5 * s->width, 0);
+
+	(void)c;
+	sketch_link(s, SK_ARM, PT_D, PT_P);
+	sketch_add(s, SK_ARM, v3_sub(d, half), -1, v3_add(d, half), -1);
 }
 
 #define BIT(p) (1u << (p))
@@ -49,6 +61,7 @@ const struct kind kind_trailing = {
 	.check = ta_check,
 	SWING_FAMILY,
 	.setup = ta_setup,
+	.sketch = ta_sketch,
 	/* the arm with the wheel carrier, one revolute joint across the car */
 	.bodies = 1, .revolute = 1, .prismatic = 0, .universal = 0, .spherical = 0,
 };

@@ -7,6 +7,7 @@
 #include "arm.h"
 #include "equiv.h"
 #include "loads.h"
+#include "sketch.h"
 
 #include <stddef.h>
 
@@ -180,6 +181,30 @@ static const char *dw_equiv(const struct equiv_ctx *x, struct geom *dst)
 	return NULL;
 }
 
+/* The lower arm, and the upper arm: the triangle F-C-G and its axis;
+ * without F and G, C to C0 and the axis through C0 parallel to D-E,
+ * drawn over the lower arm's pivots' span (their feet on it). */
+static void dw_sketch(const struct rig *r, const struct chain *c, struct sketch *s)
+{
+	const vec3 *p = r->g.pt;
+	vec3 f, g, n = r->u.dw.n, o = p[PT_C0];
+	int pf = PT_F, pg = PT_G;
+
+	sketch_lower_arm(s);
+	if (geom_has(&r->g, PT_F)) {
+		f = p[PT_F];
+		g = p[PT_G];
+	} else {
+		f = v3_axpy(o, v3_dot(v3_sub(p[PT_D], o), n), n);
+		g = v3_axpy(o, v3_dot(v3_sub(p[PT_E], o), n), n);
+		pf = pg = -1;
+		sketch_add(s, SK_UPPER_ARM, c->C, PT_C, o, PT_C0);
+	}
+	sketch_add(s, SK_UPPER_ARM, f, pf, c->C, PT_C);
+	sketch_add(s, SK_UPPER_ARM, g, pg, c->C, PT_C);
+	sketch_add(s, SK_UPPER_ARM, f, pf, g, pg);
+}
+
 #define BIT(p) (1u << (p))
 #define DW_REQUIRED (BIT(PT_A) | BIT(PT_B) | BIT(PT_C) | BIT(PT_C0) | BIT(PT_D) | \
                      BIT(PT_E) | BIT(PT_B0) | BIT(PT_P))
@@ -225,4 +250,5 @@ const struct kind kind_wishbone = {
 	.upper_loads = dw_upper_loads,
 	.upper_result = dw_upper_result,
 	.equiv = dw_equiv,
+	.sketch = dw_sketch,
 };

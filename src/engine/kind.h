@@ -14,6 +14,7 @@
 struct equiv_ctx;
 struct load_upper;
 struct loads;
+struct sketch;
 
 /* A rod of the kind with a ball joint at each end: from hard point a to
  * b, or to alt where the design does not give b (the five-link's links
@@ -90,6 +91,11 @@ struct kind {
 	 * that its design has the velocity state and steering axis of x
 	 * (equiv.h).  NULL, or a static reason. */
 	const char *(*equiv)(const struct equiv_ctx *x, struct geom *dst);
+
+	/* Add the kind's own bodies (the strut, the upper arm) at chain c to
+	 * a sketch whose points are placed (sketch.h, sketch_add).  NULL: the
+	 * kind has none beyond the shared ones. */
+	void (*sketch)(const struct rig *r, const struct chain *c, struct sketch *s);
 };
 
 /* The accessories' points (geom.h): every kind uses them, none requires

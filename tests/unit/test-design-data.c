@@ -48,7 +48,7 @@ static void write_file(const char *path, const char *text)
 
 /* The entries that build a design from a file: %s is the file. */
 static const char *const entries[] = {
-	"load %s", "compare %s", "diff %s", "plot camber with %s",
+	"load %s", "compare %s", "diff %s", "plot camber with %s", "plot geometry front with %s",
 };
 
 /* One refused command through one entry. */

@@ -37,7 +37,8 @@
  * is_concept adds them). */
 static const char *const concept_topics[] = {
 	"conventions", "characteristics", "presets",
-	"settings", "files", "statuses", "roll-centre", "roll-ride", "numbers", "arb", "spring", "packaging", NULL,
+	"settings", "files", "statuses", "roll-centre", "roll-ride", "numbers", "arb", "spring", "packaging",
+	"geometry", NULL,
 };
 
 static char srcdir[PATH_MAX];
