@@ -88,7 +88,7 @@ LIB_LAYERS = libcmd.a libnumeric.a libengine.a $(NLOPT_LIBS) $(GSL_LIBS)
 
 # The front ends.
 bin_PROGRAMS = hardpoint
-TUI_SOURCES = src/ui/tui-gnuplot.c src/ui/tui-int.h src/ui/tui-io.c src/ui/tui-keys.c src/ui/tui-model.c src/ui/tui-model.h \
+TUI_SOURCES = src/ui/tui-geom.c src/ui/tui-gnuplot.c src/ui/tui-int.h src/ui/tui-io.c src/ui/tui-keys.c src/ui/tui-model.c src/ui/tui-model.h \
 	src/ui/tui-plot.c src/ui/tui-screen.c src/ui/tui-sens.c src/ui/tui-text.c src/ui/tui.c src/ui/tui.h
 hardpoint_SOURCES = src/ui/main.c src/ui/repl.h src/ui/repl.c $(TUI_SOURCES)
 hardpoint_CPPFLAGS = -D_GNU_SOURCE $(UI_INC)

@@ -6,7 +6,10 @@
 # most 5 s.  Checks: the numbers shown are the design's (the preset file)
 # and the characteristic ranges are those of the `sweep travel` table
 # (min and max worked out here with awk); + changes A.z and the ranges,
-# u restores them; t builds the equivalent wishbone, shows both, and back;
+# u restores them; G shows the geometry panel, where a nudge of A.z moves
+# the drawn lower arm (and nothing above C), V its views, at 80x24 too,
+# in braille on a UTF-8 terminal; t builds the equivalent wishbone, shows
+# both, and back;
 # ? shows the key help; : runs commands (one line, error, pager); an
 # unsolvable design shows its reason; a 30x10 window asks to be enlarged;
 # s asks for a file name and saves; q asks about unsaved changes; NO_COLOR
@@ -139,6 +142,55 @@ keys S
 wait_for 'Statics at design'
 ok $? "S again brings the statics back"
 
+# --- G: the geometry panel; a nudge of A.z moves the drawn lower arm ---
+# The panel is columns 44 on, rows 3 to 38 of the 120x40 screen (its
+# header on row 2); without UTF-8 (this shell has no locale) it draws in
+# plain characters, the selected point A as '@'.
+panel() { cut -c 44- "$1" | sed -n '3,38p'; }
+# at CHAR FILE: "row col" of the first CHAR in the panel
+at() { panel "$2" | awk -v c="$1" '{ i = index($0, c); if (i) { print NR, i; exit } }'; }
+keys G
+wait_for 'front view at design, a cell [0-9]+ mm'
+ok $? "G shows the geometry panel: the front view of the design pose"
+panel "$tmp/screen" > "$tmp/geo-before"
+for p in C0 B0 C B P D E; do
+	grep -Eq -- "o$p|${p}o" "$tmp/geo-before" || ok 1 "the front view names $p beside its point"
+done
+grep -q '@A' "$tmp/geo-before" && grep -q 'C0' "$tmp/geo-before" && grep -q 'B0' "$tmp/geo-before" &&
+	grep -Eq '[-|/\\]' "$tmp/geo-before" && ! grep -q "$(printf '\342\240')" "$tmp/geo-before"
+ok $? "without UTF-8 the panel draws in plain characters, the points named, A selected (@)"
+! grep -q 'Statics at design' "$tmp/screen" && grep -q 'camber (deg) over travel' "$tmp/screen"
+ok $? "the geometry panel takes the info panel's place, the curve stays"
+a0=$(at @ "$tmp/screen"); c0=$(at C "$tmp/screen")
+keys ']' + + + + +
+wait_for "$(a_row 50)"
+ok $? "] and + five times raise A.z by 50 mm"
+sleep 0.3; snap
+panel "$tmp/screen" > "$tmp/geo-after"
+a1=$(at @ "$tmp/screen")
+set -- $a0 $a1 $c0
+[ $# -eq 6 ] && [ "$3" -lt "$1" ]
+ok $? "the selected A is drawn higher after the nudge (row $1 -> $3 of the panel)"
+# The cells that changed: all below C's row, some on the lower arm's
+# span (between A's column and the pivots D, E inboard of it).
+changed=$(awk 'NR == FNR { b[FNR] = $0; next } { n = length($0) > length(b[FNR]) ? length($0) : length(b[FNR])
+	for (i = 1; i <= n; i++) if (substr($0, i, 1) != substr(b[FNR], i, 1)) print FNR, i }' "$tmp/geo-before" "$tmp/geo-after")
+arm=$(echo "$changed" | awk -v r="$1" -v c="$2" '$1 >= r - 5 && $1 <= r + 1 && $2 > c + 3' | wc -l)
+above=$(echo "$changed" | awk -v cr="$5" '$1 < cr - 1' | wc -l)
+[ -n "$changed" ] && [ "$arm" -ge 3 ] && [ "$above" -eq 0 ]
+ok $? "the drawn lower arm moves: $arm changed cells on its span, $above above C (row $5), of $(echo "$changed" | wc -l)"
+keys u u u u u '['
+wait_for "$(a_row 0)"
+keys V
+wait_for 'side view at design'
+ok $? "V turns the panel to the side view"
+keys V
+wait_for 'top view at design'
+ok $? "V again: the top view"
+keys V G
+wait_for 'Statics at design'
+ok $? "G again brings the info panel back"
+
 # --- an edit changes the numbers, undo restores them ---
 keys + + +
 wait_for "$(a_row 3)"
@@ -192,12 +244,16 @@ ok $? "t a third time switches back to MacPherson"
 keys '?'
 wait_for 'Keys of the full-screen view'
 ok $? "? opens the key help"
-for k in '+' 'u' 't' 'q' ':' '?'; do
-	grep -Eq "^  $(re "$k") +[a-z]" "$tmp/screen" || { ok 1 "the help lists key $k"; continue; }
+cp "$tmp/screen" "$tmp/help-page" # and its last page, if it has more
+keys G # the pager's end
+wait_for 'for a command of the language'
+cat "$tmp/screen" >> "$tmp/help-page"
+for k in '+' 'u' 't' 'q' ':' '?' 'G' 'V'; do
+	grep -Eq "^  $(re "$k") +[a-z]" "$tmp/help-page" || { ok 1 "the help lists key $k"; continue; }
 	ok 0 "the help lists key $k"
 done
-key_rows() { grep -E '^  ([^ ]|Ctrl-L|Up|Down|Left|Right|Enter) {2,}[a-z]' "$1" | sed 's/ *$//' | sort; }
-key_rows "$tmp/screen" > "$tmp/keys-view"
+key_rows() { grep -E '^  ([^ ]|Ctrl-L|Up|Down|Left|Right|Enter) {2,}[a-z]' "$1" | sed 's/ *$//' | sort -u; }
+key_rows "$tmp/help-page" > "$tmp/keys-view"
 key_rows "$srcdir/help/tui.txt" > "$tmp/keys-topic"
 [ -s "$tmp/keys-view" ] && cmp -s "$tmp/keys-view" "$tmp/keys-topic"
 ok $? "help/tui.txt lists the keys exactly as ? shows them ($(wc -l < "$tmp/keys-view") keys)"
@@ -360,6 +416,14 @@ grep -q "B\.z .* in \[$(re "$(awk -v z="$bz" 'BEGIN { print z - 5 }')"), $(re "$
 ok $? "free lists B.z within [$bz - 5, $bz + 5], not +-100"
 keys f
 keys Up
+keys G
+wait_for 'front view at design'
+small=$(cut -c 44- "$tmp/screen" | sed -n '3,21p')
+echo "$small" | grep -q '@A' && echo "$small" | grep -Eq 'oC0|C0o' && echo "$small" | grep -Eq 'oB0|B0o' &&
+	echo "$small" | grep -Eq 'oP|Po' && [ "$(echo "$small" | grep -c '[-|/\\]')" -ge 10 ]
+ok $? "80x24: the geometry panel draws the front view in 37x19 cells, every point named"
+keys G
+wait_for 'Statics at design'
 tm resize-window -t hp -x 120 -y 40
 # --- 120x40: the info panel uses the width: the results beside the design
 wait_for '^ Hard points.*Statics at design.*Ackermann'
@@ -367,6 +431,18 @@ ok $? "120x40: Ackermann and the cost stand beside the statics"
 want=$("$HARDPOINT" -c 'sweep travel' | awk '$NF == "ok" { v = $7 + 0; if (k++ == 0 || v < lo) lo = v; if (k == 1 || v > hi) hi = v } END { printf "%.3f .. %.3f", lo, hi }')
 grep -Eq "caster +$(re "$want") deg" "$tmp/screen"
 ok $? "120x40: more ranges over travel: caster $want, as sweep travel's column"
+keys q
+alt_off
+shell_back
+
+# --- on a UTF-8 terminal the geometry panel draws in braille ---
+type_line "LANG=C.UTF-8 '$HARDPOINT' --tui"
+wait_for 'Hard points'
+keys G
+wait_for 'front view at design'
+braille=$(cut -c 44- "$tmp/screen" | grep -c "$(printf '\342\240\|\342\241\|\342\242\|\342\243')")
+[ "$braille" -ge 15 ] && grep -q '@A' "$tmp/screen"
+ok $? "LANG=C.UTF-8: the geometry panel draws in braille cells ($braille rows), A selected"
 keys q
 alt_off
 shell_back

@@ -30,7 +30,7 @@ enum {
 	TUI_DRAW = 1 << 0,    /* redraw the screen */
 	TUI_DESIGN = 1 << 1,  /* the design may have changed: recompute */
 	TUI_CURVE = 1 << 2,   /* the curve panel's choice changed: resample */
-	TUI_LAYOUT = 1 << 3,  /* the terminal size changed: relayout */
+	TUI_LAYOUT = 1 << 3,  /* the terminal size changed (or the panels): relayout */
 	TUI_LEAVE = 1 << 4,   /* leave the view */
 };
 
@@ -60,6 +60,10 @@ struct tui {
 	int sens;                 /* the info panel shows the selection's sensitivities */
 	int step;                 /* index into tui_steps */
 	int curve, axis;          /* the curve panel's characteristic and x axis */
+	int geo;                  /* the geometry panel is shown (in the info panel's place) */
+	int geo_view;             /* its view: VIEW_FRONT, VIEW_SIDE or VIEW_TOP */
+	struct tui_geo geo_pic;   /* ... and its picture */
+	int utf8;                 /* the terminal takes UTF-8: braille cells */
 
 	char msg[512];            /* the message line */
 	int msg_err;

@@ -57,6 +57,17 @@ static void curve_picture(struct tui *t, int resample)
 	}
 }
 
+/* The geometry panel's picture: every frame, since the selection marks a
+ * point in it; not while a command runs (the design may be half made). */
+static void geometry_picture(struct tui *t)
+{
+	const struct tui_rect *g = &t->lay.geom;
+
+	if (!t->geo || t->lay.too_small || t->live)
+		return;
+	tui_geo_draw(&t->geo_pic, t->s, (enum view_kind)t->geo_view, g->w - 1, g->h - 1, t->utf8, t->row);
+}
+
 void tui_frame(struct tui *t, unsigned flags)
 {
 	double t0 = tui_now_ms();
@@ -64,7 +75,7 @@ void tui_frame(struct tui *t, unsigned flags)
 
 	if (flags & TUI_LAYOUT) {
 		screen_size(&w, &h);
-		tui_layout(w, h, &t->lay);
+		tui_layout(w, h, t->geo, &t->lay);
 		screen_relayout();
 		flags |= TUI_CURVE;
 	}
@@ -78,6 +89,7 @@ void tui_frame(struct tui *t, unsigned flags)
 		curve_picture(t, !t->live);
 	if (t->sens && !t->live)
 		tui_model_sens(&t->m, t->s, t->row, t->col);
+	geometry_picture(t);
 	screen_draw(t);
 	screen_flush();
 	t->frame_ms = tui_now_ms() - t0;

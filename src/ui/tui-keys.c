@@ -257,6 +257,23 @@ static unsigned gnuplot(struct tui *t)
 	return TUI_DRAW | TUI_CURVE;
 }
 
+static unsigned geometry(struct tui *t)
+{
+	t->geo = !t->geo;
+	if (t->geo)
+		tui_message(t, 0, "%s of the design pose (V: the next view)", view_title((enum view_kind)t->geo_view));
+	return TUI_DRAW | TUI_LAYOUT;
+}
+
+static unsigned next_view(struct tui *t)
+{
+	t->geo_view = (t->geo_view + 1) % VIEW_3D; /* the 2-D views */
+	if (!t->geo)
+		t->geo = 1;
+	tui_message(t, 0, "%s", view_title((enum view_kind)t->geo_view));
+	return TUI_DRAW | TUI_LAYOUT;
+}
+
 static unsigned sensitivities(struct tui *t)
 {
 	t->sens = !t->sens;
@@ -341,6 +358,8 @@ static const struct tui_key keys[] = {
 	{ 'v', "v", "curve over wheel travel or over rack travel", axis },
 	{ 'g', "g", "curve from gnuplot's dumb terminal or the built-in plot", gnuplot },
 	{ 'S', "S", "info panel: the selected coordinate's sensitivities, or the statics", sensitivities },
+	{ 'G', "G", "the geometry panel in the info panel's place, or the info panel", geometry },
+	{ 'V', "V", "the geometry panel's view: front, side, top", next_view },
 	{ 'm', "m", "show the output of the commands run so far", messages },
 	{ TK_CTRL('l'), "Ctrl-L", "repaint the screen", repaint },
 	{ TK_RESIZE, NULL, NULL, repaint },

@@ -68,28 +68,25 @@ void tui_model_free(struct tui_model *m)
 
 /* ---- a sink that keeps what it is told ---- */
 
-struct capture { struct strbuf out, err; };
+static void cap_out(void *ctx, const char *text) { sb_add(&((struct tui_capture *)ctx)->out, text); }
+static void cap_err(void *ctx, const char *text) { sb_add(&((struct tui_capture *)ctx)->err, text); }
 
-static void cap_out(void *ctx, const char *text) { sb_add(&((struct capture *)ctx)->out, text); }
-static void cap_err(void *ctx, const char *text) { sb_add(&((struct capture *)ctx)->err, text); }
-
-/* What a command needs kept around it when it runs inside another. */
-struct saved { struct sink sink; const char *cmd; struct script_loc *loc; };
-
-static void capture_begin(struct session *s, struct capture *c, struct saved *sv)
+void tui_capture_begin(struct session *s, struct tui_capture *c)
 {
 	sb_init(&c->out);
 	sb_init(&c->err);
-	*sv = (struct saved){ s->sink, s->cmd, s->loc };
+	c->sink = s->sink;
+	c->cmd = s->cmd;
+	c->loc = s->loc;
 	s->sink = (struct sink){ .out = cap_out, .err = cap_err, .ctx = c };
 	s->loc = NULL;
 }
 
-static void capture_end(struct session *s, struct capture *c, const struct saved *sv)
+void tui_capture_end(struct session *s, struct tui_capture *c)
 {
-	s->sink = sv->sink;
-	s->cmd = sv->cmd;
-	s->loc = sv->loc;
+	s->sink = c->sink;
+	s->cmd = c->cmd;
+	s->loc = c->loc;
 	sb_free(&c->out);
 	sb_free(&c->err);
 }
@@ -97,13 +94,12 @@ static void capture_end(struct session *s, struct capture *c, const struct saved
 /* The rig, or NULL with the reason in m->why; reports nothing. */
 static const struct rig *rig_quietly(struct tui_model *m, struct session *s)
 {
-	struct capture c;
-	struct saved sv;
+	struct tui_capture c;
 	const struct rig *r;
 
-	capture_begin(s, &c, &sv);
+	tui_capture_begin(s, &c);
 	r = session_rig(s);
-	capture_end(s, &c, &sv);
+	tui_capture_end(s, &c);
 	if (!r)
 		snprintf(m->why, sizeof m->why, "the design cannot be solved: %s",
 		         s->rig_why ? s->rig_why : solve_reason(s->rig_status));
@@ -256,7 +252,7 @@ static struct tui_rect rect(int y, int x, int h, int w)
 	return (struct tui_rect){ y, x, h, w };
 }
 
-void tui_layout(int w, int h, struct tui_layout *l)
+void tui_layout(int w, int h, int geom, struct tui_layout *l)
 {
 	int top, pw = 42;
 
@@ -274,6 +270,11 @@ void tui_layout(int w, int h, struct tui_layout *l)
 	l->points = rect(1, 0, top, pw);
 	l->info = rect(1, pw, top, w - pw);
 	l->curve = rect(1 + top, 0, h - 3 - top, w);
+	if (geom) {
+		l->info = rect(1, pw, 0, 0);
+		l->geom = rect(1, pw, h - 3, w - pw);
+		l->curve.w = pw;
+	}
 	l->message = rect(h - 2, 0, 1, w);
 	l->status = rect(h - 1, 0, 1, w);
 }

@@ -114,6 +114,43 @@ void tui_plot_free(struct tui_plot *p);
 int tui_gnuplot_draw(struct session *s, int w, int h, const double *x, const double *y, size_t n,
                      struct strbuf *out, char *why, size_t whysize);
 
+/* ---- the geometry panel (tui-geom.c) ---- */
+
+/* What a cell of the picture draws: a body (its colour), a reference, a
+ * point's name (selected, or named by a warning) or the point itself. */
+enum tui_geo_cell {
+	GEO_BLANK, GEO_LOWER, GEO_UPPER, GEO_STRUT, GEO_UPRIGHT, GEO_TIE, GEO_ARB, GEO_TYRE, GEO_REF,
+	GEO_LABEL, GEO_POINT, GEO_SELECTED, GEO_WARN
+};
+
+struct tui_geo {
+	int w, h;                   /* cells */
+	int braille;                /* each cell 2 x 4 dots (UTF-8); else a character */
+	unsigned char *dots;        /* w*h braille dot masks (U+2800 + mask) */
+	char *ch;                   /* w*h characters: names, and lines without braille */
+	unsigned char *cls;         /* w*h enum tui_geo_cell */
+	double mm;                  /* mm per cell across */
+	char why[160];              /* "" when drawn, else why not */
+};
+
+/* The view of the design pose into a w x h grid, as `plot geometry VIEW`
+ * draws it, with the point selected (enum geom_pt, or -1) marked.  A
+ * design that cannot be solved leaves its reason in g->why. */
+void tui_geo_draw(struct tui_geo *g, struct session *s, enum view_kind view, int w, int h, int braille,
+                  int selected);
+void tui_geo_free(struct tui_geo *g);
+
+/* Commands of the command layer run inside the view without their
+ * messages reaching it: what they print is kept in out and err. */
+struct tui_capture {
+	struct strbuf out, err;
+	struct sink sink;
+	const char *cmd;
+	struct script_loc *loc;
+};
+void tui_capture_begin(struct session *s, struct tui_capture *c);
+void tui_capture_end(struct session *s, struct tui_capture *c);
+
 /* ---- layout ---- */
 
 #define TUI_MIN_W 80
@@ -123,10 +160,13 @@ struct tui_rect { int y, x, h, w; };
 
 struct tui_layout {
 	int w, h, too_small;
-	struct tui_rect title, points, info, curve, message, status;
+	struct tui_rect title, points, info, curve, geom, message, status;
 };
 
-/* Panels of a w x h screen; too_small when below TUI_MIN_W x TUI_MIN_H. */
-void tui_layout(int w, int h, struct tui_layout *l);
+/* Panels of a w x h screen; too_small when below TUI_MIN_W x TUI_MIN_H.
+ * With geom set, the geometry panel takes the info panel's place and
+ * reaches down to the message line, and the curve is under the points;
+ * else geom is empty. */
+void tui_layout(int w, int h, int geom, struct tui_layout *l);
 
 #endif

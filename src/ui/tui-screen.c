@@ -8,6 +8,8 @@
  * bold, reverse and underline.  A window below the minimum size gets a
  * message saying so instead of panels. */
 #include <curses.h>
+#include <langinfo.h>
+#include <locale.h>
 #include <math.h>
 #include <poll.h>
 #include <stdarg.h>
@@ -27,12 +29,31 @@ const double tui_steps[TUI_NSTEPS] = { 0.1, 1, 10 };
 static SCREEN *scr;
 static int in_fd = -1, out_fd = -1;
 
-enum { PAIR_TITLE = 1, PAIR_ERR, PAIR_CURVE, PAIR_FAIL, PAIR_HEAD, PAIR_ZERO };
+enum { PAIR_TITLE = 1, PAIR_ERR, PAIR_CURVE, PAIR_FAIL, PAIR_HEAD, PAIR_ZERO, PAIR_STRUT, PAIR_ARB };
 
-/* Attributes by role, set once colours are known. */
+/* Attributes by role, set once colours are known; geo[] by the geometry
+ * panel's cell (enum tui_geo_cell). */
 static struct {
 	attr_t title, err, curve, fail, head, zero, sel, dim, label;
+	attr_t geo[GEO_WARN + 1];
 } at;
+
+static void geo_attributes(int colour)
+{
+	for (int i = 0; i <= GEO_WARN; i++)
+		at.geo[i] = A_NORMAL;
+	at.geo[GEO_TYRE] = at.geo[GEO_REF] = A_DIM;
+	at.geo[GEO_LABEL] = at.geo[GEO_POINT] = A_BOLD;
+	at.geo[GEO_SELECTED] = A_REVERSE | A_BOLD;
+	at.geo[GEO_WARN] = at.err;
+	if (!colour)
+		return;
+	at.geo[GEO_LOWER] = COLOR_PAIR(PAIR_ZERO) | A_BOLD;
+	at.geo[GEO_UPPER] = COLOR_PAIR(PAIR_HEAD);
+	at.geo[GEO_STRUT] = COLOR_PAIR(PAIR_STRUT);
+	at.geo[GEO_TIE] = COLOR_PAIR(PAIR_CURVE);
+	at.geo[GEO_ARB] = COLOR_PAIR(PAIR_ARB);
+}
 
 static void attributes(int colour)
 {
@@ -54,6 +75,7 @@ static void attributes(int colour)
 	at.sel = A_REVERSE;
 	at.dim = A_DIM;
 	at.label = A_NORMAL;
+	geo_attributes(colour);
 }
 
 static void colours(struct tui *t)
@@ -67,6 +89,8 @@ static void colours(struct tui *t)
 		init_pair(PAIR_FAIL, COLOR_YELLOW, bg);
 		init_pair(PAIR_HEAD, COLOR_CYAN, bg);
 		init_pair(PAIR_ZERO, COLOR_BLUE, bg);
+		init_pair(PAIR_STRUT, COLOR_RED, bg);
+		init_pair(PAIR_ARB, COLOR_MAGENTA, bg);
 	} else {
 		t->colour = 0;
 	}
@@ -82,8 +106,13 @@ int screen_open(struct tui *t, FILE *out, FILE *in, const char *term, char *why,
 		return -1;
 	}
 	use_tioctl(TRUE); /* the size from the terminal, not stale LINES/COLUMNS */
+	/* The character set only (numbers keep their C form): braille cells
+	 * on a UTF-8 terminal, before curses starts, so that it sends them. */
+	setlocale(LC_CTYPE, "");
+	t->utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
 	scr = newterm(name, out, in);
 	if (!scr) {
+		setlocale(LC_CTYPE, "C");
 		snprintf(why, size, "unknown terminal type '%.60s'", name);
 		return -1;
 	}
@@ -108,6 +137,7 @@ void screen_close(void)
 	endwin();
 	delscreen(scr);
 	scr = NULL;
+	setlocale(LC_CTYPE, "C");
 	fflush(stdout);
 }
 
@@ -695,6 +725,41 @@ static void draw_curve(const struct tui *t)
 		draw_grid(t, r->y + 1);
 }
 
+/* A braille cell: U+2800 + its dots, in UTF-8. */
+static void braille(int y, int x, unsigned char dots, attr_t a)
+{
+	char u[4] = { (char)0xE2, (char)(0xA0 | (dots >> 6)), (char)(0x80 | (dots & 0x3F)), '\0' };
+
+	use(a);
+	mvaddstr(y, x, u);
+	use(A_NORMAL);
+}
+
+static void draw_geom(const struct tui *t)
+{
+	const struct tui_rect *r = &t->lay.geom;
+	const struct tui_geo *g = &t->geo_pic;
+
+	use(at.dim);
+	mvvline(r->y, r->x, ACS_VLINE, r->h);
+	use(A_NORMAL);
+	put(r->y, r->x + 2, r->w - 2, at.head, " %s view at design, a cell %.0f mm (V) ",
+	    view_name((enum view_kind)t->geo_view), g->mm);
+	if (*g->why) {
+		put(r->y + 2, r->x + 2, r->w - 2, at.err, "%s", g->why);
+		return;
+	}
+	for (int y = 0; y < g->h && r->y + 1 + y < LINES; y++)
+		for (int x = 0; x < g->w && r->x + 1 + x < COLS; x++) {
+			size_t k = (size_t)y * (size_t)g->w + (size_t)x;
+			attr_t a = at.geo[g->cls[k] <= GEO_WARN ? g->cls[k] : GEO_BLANK];
+			if (g->ch[k] != ' ' || !g->braille)
+				mvaddch(r->y + 1 + y, r->x + 1 + x, (chtype)(unsigned char)g->ch[k] | a);
+			else if (g->dots[k])
+				braille(r->y + 1 + y, r->x + 1 + x, g->dots[k], a);
+		}
+}
+
 static void draw_prompt(const struct tui *t)
 {
 	const struct tui_rect *r = &t->lay.message;
@@ -807,7 +872,10 @@ void screen_draw(struct tui *t)
 	else {
 		draw_title(t);
 		draw_points(t);
-		draw_info(t);
+		if (t->geo)
+			draw_geom(t);
+		else
+			draw_info(t);
 		draw_curve(t);
 		draw_status(t);
 		draw_message_line(t);

@@ -39,6 +39,7 @@ void tui_free(struct tui *t)
 {
 	tui_model_free(&t->m);
 	tui_plot_free(&t->plot);
+	tui_geo_free(&t->geo_pic);
 	sb_free(&t->gplot);
 	sb_free(&t->out);
 	sb_free(&t->log);
