@@ -232,8 +232,8 @@ ok "$(t grep -q "title 'my-design.hp'" "$tmp/script.log")" "the legend names a d
 long="camber of the sports car design, compared over the whole wheel travel for a report that needs a long title"
 rec "term png long.png; plot camber title \"$long\""
 tl=$(grep '^set title' "$tmp/script.log")
-pieces=$(echo "$tl" | sed "s/^set title //" | awk -F' [.] "\\\\n" [.] ' '{ for (i = 1; i <= NF; i++) print length($i) - 2 }')
-joined=$(echo "$tl" | sed -e "s/^set title '//" -e "s/'\$//" -e "s/' [.] \"\\\\n\" [.] '/ /g")
+pieces=$(printf "%s\n" "$tl" | sed "s/^set title //" | awk -F' [.] "\\\\n" [.] ' '{ for (i = 1; i <= NF; i++) print length($i) - 2 }')
+joined=$(printf "%s\n" "$tl" | sed -e "s/^set title '//" -e "s/'\$//" -e "s/' [.] \"\\\\n\" [.] '/ /g")
 ok "$([ "$(echo "$pieces" | wc -l)" -ge 3 ] && [ "$(echo "$pieces" | sort -n | tail -1)" -le 84 ] &&
 	case "$joined" in "$long "*) true;; *) false;; esac; echo $?)" \
 	"a long title wraps in a 900-pixel PNG: lines of $(echo $pieces) characters, the words kept"
