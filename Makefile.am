@@ -153,13 +153,17 @@ EXTRA_DIST = bootstrap presets/embed.sh README.md HACKING NEWS LICENSE .ci/run d
 # one file and linked with the layers (a static library adds only what a
 # test calls, so an engine test links the engine alone); the shell suites
 # drive the program.  A new unit test is a file and a word in check_PROGRAMS.
-check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-cost \
+check_PROGRAMS = tests/unit/test-arb tests/unit/test-charac tests/unit/test-confine tests/unit/test-cost \
 	tests/unit/test-design-data tests/unit/test-distance tests/unit/test-dynamics tests/unit/test-equiv \
 	tests/unit/test-fivelink tests/unit/test-help tests/unit/test-joint tests/unit/test-loads \
 	tests/unit/test-mask tests/unit/test-metric tests/unit/test-optim tests/unit/test-ratio \
 	tests/unit/test-reader tests/unit/test-rear tests/unit/test-roundtrip tests/unit/test-sanity \
 	tests/unit/test-ride tests/unit/test-solve tests/unit/test-steer tests/unit/test-study \
 	tests/unit/test-trust tests/unit/test-vehicle tests/unit/test-view
+# tests/fuzz/words prints the registries' words for the fuzzing dictionary
+# (tests/fuzz/dict.sh; tests/fuzz.sh checks it): built with the program, as
+# the campaigns and tests/fuzz.sh need it; not a test.
+noinst_PROGRAMS = tests/fuzz/words
 LDADD = $(LIB_LAYERS)
 noinst_HEADERS = tests/unit/tap.h tests/unit/preset-load.h
 tests_unit_test_trust_SOURCES = tests/unit/test-trust.c bench/trust-tasks.h bench/trust-tasks.c
@@ -173,7 +177,8 @@ SHELL_TESTS = tests/append.sh tests/check-bad.sh tests/check-golden.sh tests/che
 	tests/verify.sh
 TESTS = $(check_PROGRAMS) $(SHELL_TESTS)
 EXTRA_DIST += $(SHELL_TESTS) tests/tap.sh tests/numdiff.awk tests/one-reader.awk tests/golden tests/bad tests/import \
-	tests/fuzz .ci/readme-command tests/valgrind.sh docs/fuzzing.md
+	tests/fuzz/build.sh tests/fuzz/campaign.sh tests/fuzz/campaign-afl.sh tests/fuzz/dict.sh \
+	tests/fuzz/driver.c tests/fuzz/fuzz-hardpoint.c tests/fuzz/corpus tests/fuzz/crashes .ci/readme-command tests/valgrind.sh docs/fuzzing.md
 
 # --- suites: fast and slow ---
 # `make check` runs every suite.  `make check-fast` leaves out the slow
@@ -198,7 +203,7 @@ AM_DISTCHECK_CONFIGURE_FLAGS = --enable-debug
 FUZZ_TIME = 600
 FUZZ_JOBS = 1
 .PHONY: fuzz
-fuzz: $(BUILT_SOURCES) hardpoint$(EXEEXT)
+fuzz: $(BUILT_SOURCES) hardpoint$(EXEEXT) tests/fuzz/words$(EXEEXT)
 	srcdir=$(abs_top_srcdir) build=$(abs_top_builddir) sh $(srcdir)/tests/fuzz/campaign.sh $(FUZZ_TIME) $(FUZZ_JOBS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

@@ -7,9 +7,12 @@
 #    input that ever crashed (tests/fuzz/crashes) through the harness
 #    (tests/fuzz/driver.c): no crash, no failed round trip, no sanitizer
 #    report;
+#  - the dictionary (tests/fuzz/dict.sh) has every command, setting,
+#    metric and point, the special paths and the harness's special files;
 #  - when clang's libFuzzer runtime is there, a short fuzzing run
-#    (FUZZ_SMOKE_RUNS executions, default 3000) from that corpus, which
-#    must find nothing; else that check is skipped, saying why.
+#    (FUZZ_SMOKE_RUNS executions, default 3000) from that corpus with that
+#    dictionary, which must find nothing; else that check is skipped,
+#    saying why.
 # `make fuzz` runs a real campaign (tests/fuzz/campaign.sh, docs/fuzzing.md).
 #
 # Environment (Makefile.am): HARDPOINT (its directory holds config.h and
@@ -81,6 +84,27 @@ fi
 ok $? "the seed corpus and every crash input run clean ($(cat "$tmp/replay.out"))"
 [ $st -eq 0 ] || { diag "$tmp/replay.err" | tail -n 30; for f in "$tmp"/logs/*; do [ -f "$f" ] && diag "$f" | head -n 30; done; }
 
+# The dictionary (dict.sh) from the registries: every command, setting,
+# point and metric the program knows, the special paths, and each special
+# entry of the harness's scratch directory (special[] in fuzz-hardpoint.c).
+dict=$tmp/hardpoint.dict
+st=1
+if [ -x "$build/tests/fuzz/words" ] && sh "$srcdir/tests/fuzz/dict.sh" "$build/tests/fuzz/words" "$srcdir" >"$dict"; then
+	st=0
+	"$HARDPOINT" -q -c help | awk '/^Other topics/ { exit } /^  [a-z]/ { print $1 }' >"$tmp/want"
+	"$HARDPOINT" -q -c 'show params' | awk 'NF { print $1 }' >>"$tmp/want"
+	"$HARDPOINT" -q -c metrics | awk 'NF > 2 && $1 ~ /^[a-z]/ { print $1 }' >>"$tmp/want"
+	printf '%s\n' A B0 F G L L0 K S S0 C0.z /dev/zero /dev/stdin fifo append -k >>"$tmp/want"
+	sed -n 's/^\t{ "\([^"]*\)", SP_.*/\1/p' "$srcdir/tests/fuzz/fuzz-hardpoint.c" >"$tmp/special"
+	[ -s "$tmp/special" ] || st=1
+	cat "$tmp/special" >>"$tmp/want"
+	while IFS= read -r w; do
+		grep -qxF "\"$w\"" "$dict" || { echo "# not in the dictionary: $w"; st=1; }
+	done <"$tmp/want"
+	grep -qv '^".*"$' "$dict" && st=1
+fi
+ok $st "the dictionary has every command, setting, metric, point, special path and scratch entry ($(wc -l <"$dict") words)"
+
 if [ $libfuzzer = no ]; then
 	skip "libFuzzer smoke run: clang's fuzzer runtime (libclang-rt-14-dev) is not installed"
 else
@@ -91,7 +115,7 @@ else
 	cp "$srcdir"/tests/fuzz/corpus/* "$tmp/corpus/"
 	rm -f "$tmp"/logs/*
 	(cd "$tmp" && ./libfuzzer -runs="${FUZZ_SMOKE_RUNS:-3000}" -max_len=1024 -timeout=20 -print_final_stats=1 \
-		-artifact_prefix="$tmp/found/" "$tmp/corpus" >"$tmp/smoke.log" 2>&1)
+		-dict="$dict" -artifact_prefix="$tmp/found/" "$tmp/corpus" >"$tmp/smoke.log" 2>&1)
 	st=$?
 	[ $st -eq 0 ] && [ -z "$(ls "$tmp/found")" ]
 	ok $? "libFuzzer smoke run: $(grep -a -o 'stat::number_of_executed_units: [0-9]*' "$tmp/smoke.log" | sed 's/.*: //') executions, nothing found"

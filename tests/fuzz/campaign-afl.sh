@@ -31,7 +31,8 @@ AFL_QUIET=1
 export srcdir build engine_cflags AFL_QUIET
 sh "$srcdir/tests/fuzz/build.sh" "$FUZZ_DIR/fuzz-hardpoint-afl" afl-clang-fast \
 	"-g $FUZZ_OPT -fno-omit-frame-pointer" "-fsanitize=fuzzer"
-sh "$srcdir/tests/fuzz/dict.sh" "$build/hardpoint" >"$FUZZ_DIR/hardpoint.dict"
+[ -x "$build/tests/fuzz/words" ] || make -C "$build" tests/fuzz/words >/dev/null
+sh "$srcdir/tests/fuzz/dict.sh" "$build/tests/fuzz/words" "$srcdir" >"$FUZZ_DIR/hardpoint.dict"
 cp "$srcdir"/tests/fuzz/corpus/* "$FUZZ_DIR/seeds/"
 cp "$srcdir"/tests/fuzz/crashes/* "$FUZZ_DIR/seeds/" 2>/dev/null || true
 [ -n "${FUZZ_SEEDS:-}" ] && find "$FUZZ_SEEDS" -maxdepth 1 -type f -size -"$((FUZZ_MAX_LEN + 1))"c \

@@ -14,8 +14,10 @@
 # and exec/s, and the coverage (cov: edges, ft: features) of the corpus it
 # ends with.
 # libFuzzer gets a dictionary of hardpoint's words (tests/fuzz/dict.sh, from
-# $build/hardpoint: commands, settings, points, characteristics).  Paths are made absolute: the harness works in a scratch directory
-# of its own.
+# the registries through $build/tests/fuzz/words, made if missing: every
+# command, option, setting, point, metric, characteristic, keyword,
+# topology and preset, and the special paths).  Paths are made absolute:
+# the harness works in a scratch directory of its own.
 #
 # FUZZ_MAX_LEN (default 256) bounds an input: its work grows with its
 # commands, and 256 bytes hold a dozen of them.  The engine is built
@@ -39,7 +41,8 @@ sh "$srcdir/tests/fuzz/build.sh" "$FUZZ_DIR/fuzz-hardpoint" "$FUZZ_CC" \
 	"-g $FUZZ_OPT -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,$FUZZ_SANITIZE -fno-sanitize-recover=undefined" \
 	"-fsanitize=fuzzer,$FUZZ_SANITIZE"
 # The dictionary of hardpoint's words (dict.sh), from the built program.
-sh "$srcdir/tests/fuzz/dict.sh" "$build/hardpoint" >"$FUZZ_DIR/hardpoint.dict"
+[ -x "$build/tests/fuzz/words" ] || make -C "$build" tests/fuzz/words >/dev/null
+sh "$srcdir/tests/fuzz/dict.sh" "$build/tests/fuzz/words" "$srcdir" >"$FUZZ_DIR/hardpoint.dict"
 cp "$srcdir"/tests/fuzz/corpus/* "$FUZZ_DIR/corpus/"
 cp "$srcdir"/tests/fuzz/crashes/* "$FUZZ_DIR/corpus/" 2>/dev/null || true
 set -- -max_total_time="$secs" -max_len="$FUZZ_MAX_LEN" -timeout=10 -rss_limit_mb=2048 -dict="$FUZZ_DIR/hardpoint.dict" \

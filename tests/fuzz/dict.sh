@@ -1,31 +1,37 @@
 #!/bin/sh
-# dict.sh - a libFuzzer/AFL++ dictionary of hardpoint's words, from the
-# program itself (so it follows the tables it is built from):
+# dict.sh - a libFuzzer/AFL++ dictionary of hardpoint's words, from its
+# registries and tables, so that it follows them:
 #
-#   tests/fuzz/dict.sh HARDPOINT >hardpoint.dict
+#   tests/fuzz/dict.sh WORDS [SRCDIR] >hardpoint.dict
 #
-# Commands (help), settings and their values (show params), every word of
-# every preset's saved design (point names, characteristics of weight and
-# desired, types, setting values) and the presets' names, the plot quantities and
-# the CSV columns (characteristic names), plus the language's own tokens
-# and a few numbers at the edges of the grammar (the presets' own numbers
-# are left out: the fuzzer finds numbers well by itself).
-# One "word" a line, as both fuzzers read it.
+# WORDS is the program tests/fuzz/words (built by make check, or `make
+# tests/fuzz/words`): every command and alias and the words of its usage,
+# every setting and its choices, every hard point (and POINT.x/.y/.z),
+# metric, characteristic and CSV column, topology and preset.  From the
+# sources in SRCDIR (default: this tree): every keyword and option of the
+# choice and option tables of src/cmd and src/engine (struct choice,
+# struct optdef).  Then the special paths a reader must refuse (/dev/zero,
+# /dev/stdin, directories, ...), the harness's special files (a FIFO, a
+# directory, symlinks to devices and to themselves, a file past the size
+# limit, one with a long line: fuzz-hardpoint.c), the language's own
+# tokens and numbers at the edges of the grammar.  One entry a line, as
+# both fuzzers read it; entries of printable ASCII only, at most 40 bytes.
 set -e
-hp=${1:?usage: dict.sh HARDPOINT}
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/dict.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp"
+words=${1:?usage: dict.sh WORDS [SRCDIR]}
+src=${2:-$(cd "$(dirname "$0")/../.." && pwd)}
 {
-	"$hp" -q -c help | awk '/^  [a-z]/ { print $1 }'
-	"$hp" -q -c 'show params' | awk '{ print $1; print $2 }'
-	"$hp" -q -c preset | awk '{ print $1 }'
-	for p in $("$hp" -q -c preset | awk '{ print $1 }'); do
-		"$hp" -q -c "preset $p; save d.hp" && tr -s ' \t' '\n\n' <d.hp
-	done
-	"$hp" -q -c 'sweep travel -10 10 10; export csv -' | grep '^travel_mm,' | tr ',' '\n' |
-		sed 's/_\(mm\|deg\|pct\|n_per_mm\|deg_per_mm\)$//'
-	printf '%s\n' for in '{' '}' '$' '${' ';' '#' all travel rack grid roll table lock bump inner \
-		points csv png svg text append with - on off '+x' '-x' '+y' '-y' 1e6 -1e6 1e-310 0x10 nan inf
-} | grep -v '^$' | grep -v '^#' | grep -v '^[-+0-9.]*$' | sort -u | awk '
-	length($0) <= 40 { gsub(/\\/, "\\\\"); gsub(/"/, "\\\""); printf "\"%s\"\n", $0 }'
+	"$words"
+	awk '/struct (choice|optdef) [A-Za-z_0-9]+\[\][^=]*=/ { inside = 1 }
+		inside { s = $0
+			while (match(s, /"([^"\\]|\\.)*"/)) { print substr(s, RSTART + 1, RLENGTH - 2); s = substr(s, RSTART + RLENGTH) } }
+		inside && /};/ { inside = 0 }' "$src"/src/cmd/*.c "$src"/src/engine/*.c
+	# paths no reader may read: devices, a FIFO, directories, loops
+	printf '%s\n' /dev/zero /dev/null /dev/stdin /dev/stdout /dev/stderr /dev/full /dev/tty /dev/urandom \
+		/proc/self/fd/0 /proc/self/mem /etc/passwd /tmp / . .. ./ '../x' '~' 'a b' 'x.hp' 'x.csv'
+	# the harness's scratch entries (fuzz-hardpoint.c, special[])
+	printf '%s\n' fifo dir zero null full tty loop big long nul bom.csv
+	# the language, and numbers at its edges
+	printf '%s\n' for in '=' '{' '}' '$' '${' '$$' ';' '#' '"' "'" '\' '+-' '-' '--' \
+		1e6 -1e6 1e-6 1e-310 1e308 1e400 -0 0x10 nan inf -inf 1e9 4096 10000 1000000 9007199254740991
+} | LC_ALL=C grep -v '^$' | LC_ALL=C grep -v '[^ -~]' | LC_ALL=C grep -v '^.\{41,\}$' | LC_ALL=C sort -u |
+	sed 's/\\/\\\\/g; s/"/\\"/g; s/.*/"&"/'
