@@ -13,16 +13,20 @@
 # the corpus of an earlier libFuzzer campaign).  WORKERS afl-fuzz
 # processes (one -M, the others -S) share $FUZZ_DIR/afl for SECONDS, with
 # the dictionary of tests/fuzz/dict.sh, inputs of at most FUZZ_MAX_LEN
-# bytes (256) and a 10 s timeout.  Then the script sums the workers'
-# executions (fuzzer_stats execs_done), prints the wall time and exec/s,
-# the edges found, and copies what crashed or hung to $FUZZ_DIR/crashes/.
-# Run it at `nice -n 19` on a shared machine.
+# bytes (256) and a 10 s timeout; with FUZZ_EXECS, each stops after its
+# share of that many executions (afl-fuzz -E) if SECONDS have not passed
+# first.  Then the script sums the workers' executions (fuzzer_stats
+# execs_done), prints the wall time and exec/s, the edges found, and
+# copies what crashed or hung to $FUZZ_DIR/crashes/.  With FUZZ_COVERAGE=1
+# it then builds the libFuzzer harness (clang -fsanitize=fuzzer) and counts
+# the coverage of the seeds and queues as the earlier campaigns were
+# counted (-runs=0: cov, ft).  Run it at `nice -n 19` on a shared machine.
 set -e
 secs=${1:-600} workers=${2:-1}
 here=$(cd "$(dirname "$0")/../.." && pwd)
 : "${srcdir:=$here}" "${build:=$(pwd)}" "${FUZZ_DIR:=$(pwd)/fuzz-out}"
 : "${FUZZ_SANITIZE:=address,undefined}" "${FUZZ_OPT:=-O1}" "${FUZZ_MAX_LEN:=256}"
-mkdir -p "$FUZZ_DIR/seeds" "$FUZZ_DIR/crashes"
+mkdir -p "$FUZZ_DIR/seeds" "$FUZZ_DIR/crashes" "$FUZZ_DIR/cov"
 FUZZ_DIR=$(cd "$FUZZ_DIR" && pwd)
 case ",$FUZZ_SANITIZE," in *,address,*) AFL_USE_ASAN=1 && export AFL_USE_ASAN ;; esac
 case ",$FUZZ_SANITIZE," in *,undefined,*) AFL_USE_UBSAN=1 && export AFL_USE_UBSAN ;; esac
@@ -41,6 +45,7 @@ AFL_NO_UI=1 AFL_SKIP_CPUFREQ=1 AFL_NO_AFFINITY=1 AFL_I_DONT_CARE_ABOUT_MISSING_C
 export AFL_NO_UI AFL_SKIP_CPUFREQ AFL_NO_AFFINITY AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES AFL_SKIP_CRASHES
 cd "$FUZZ_DIR"
 set -- -V "$secs" -m none -t 10000 -G "$FUZZ_MAX_LEN" -x "$FUZZ_DIR/hardpoint.dict" -i "$FUZZ_DIR/seeds" -o "$FUZZ_DIR/afl"
+[ -n "${FUZZ_EXECS:-}" ] && set -- -E "$((FUZZ_EXECS / workers))" "$@"
 echo "fuzzing for $secs s with $workers worker(s) in $FUZZ_DIR: afl-fuzz -M|-S wN $* -- $FUZZ_DIR/fuzz-hardpoint-afl"
 t0=$(date +%s)
 w=0
@@ -64,4 +69,13 @@ for f in "$FUZZ_DIR"/afl/*/crashes/id* "$FUZZ_DIR"/afl/*/hangs/id*; do
 	cp "$f" "$FUZZ_DIR/crashes/$(basename "$(dirname "$(dirname "$f")")")-$(basename "$(dirname "$f")")-$(basename "$f" | tr -c 'A-Za-z0-9_.\n-' _)"
 done
 ls crashes | sed 's/^/crash: /'
+if [ "${FUZZ_COVERAGE:-0}" = 1 ]; then
+	engine_cflags=-fno-sanitize-coverage=trace-cmp
+	export engine_cflags
+	sh "$srcdir/tests/fuzz/build.sh" "$FUZZ_DIR/cov/fuzz-hardpoint" clang \
+		"-g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined" \
+		"-fsanitize=fuzzer,address,undefined" >"$FUZZ_DIR/cov/build.log" 2>&1 &&
+		(cd "$FUZZ_DIR/cov" && ./fuzz-hardpoint -runs=0 -max_len="$FUZZ_MAX_LEN" -timeout=10 \
+			"$FUZZ_DIR/seeds" "$FUZZ_DIR"/afl/*/queue 2>&1) | grep -a -E '^#[0-9]+.*INITED' | sed 's/^/coverage: /'
+fi
 exit "$st"
