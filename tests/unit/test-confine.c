@@ -28,7 +28,7 @@ static const char *const lines[] = {
 	"load %s", "source %s", "diff %s", "compare %s", "plot camber with %s", "import %s",
 	"import points %s", "import %s format adams", "dynamics csv %s", "save %s",
 	"sweep travel -10 10 10; export csv %s", "sweep travel -10 10 10; export csv %s append",
-	"export points %s",
+	"export points %s", "report %s.html",
 };
 static const char *const paths[] = { "/etc/passwd", "/dev/zero", "sub/x.hp", "../x.hp", "/tmp/hp-confine-x" };
 
